@@ -1,0 +1,144 @@
+//! The commands, each a thin function over the library. Errors become a
+//! [`Failure`]: one message and an exit status (2 bad input, 1 otherwise).
+
+use crate::{Cli, Command};
+use motion_doodle::sketch::{LoadError, Sketch};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// A command that did not succeed: what to print, and the exit status.
+pub struct Failure {
+    pub message: String,
+    pub status: u8,
+}
+
+impl Failure {
+    fn bad_input(message: impl ToString) -> Self {
+        Failure {
+            message: message.to_string(),
+            status: 2,
+        }
+    }
+
+    fn other(message: impl ToString) -> Self {
+        Failure {
+            message: message.to_string(),
+            status: 1,
+        }
+    }
+}
+
+impl From<LoadError> for Failure {
+    fn from(e: LoadError) -> Self {
+        // Every load failure is bad input, a missing file included: the
+        // person named a file that cannot be read as a sketch.
+        Failure::bad_input(e)
+    }
+}
+
+pub fn run(cli: Cli) -> Result<(), Failure> {
+    match cli.command {
+        None => not_built("the window (doodle [FILE])", "the app"),
+        Some(Command::Play { .. }) => not_built("doodle play", "the app"),
+        Some(Command::Info { file }) => info(&file),
+        Some(Command::Parse { file, .. }) => {
+            Sketch::load(&file)?;
+            not_built("doodle parse", "the segmenter")
+        }
+        Some(Command::Export { file, .. }) => {
+            Sketch::load(&file)?;
+            not_built("doodle export", "the synthesizer and export")
+        }
+        Some(Command::Render { file, .. }) => {
+            Sketch::load(&file)?;
+            not_built("doodle render", "the renderer")
+        }
+    }
+}
+
+fn not_built(what: &str, stage: &str) -> Result<(), Failure> {
+    Err(Failure::other(format!(
+        "{what} is not built yet (it arrives with {stage})"
+    )))
+}
+
+/// Parses `WxH`, both sides from 1 to 16384.
+pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("size \"{text}\" is not WxH, e.g. 1280x720"))?;
+    let side = |s: &str| match s.trim().parse::<u32>() {
+        Ok(v) if (1..=16384).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "size \"{text}\": each side is a whole number from 1 to 16384"
+        )),
+    };
+    Ok((side(w)?, side(h)?))
+}
+
+fn info(path: &Path) -> Result<(), Failure> {
+    let sketch = Sketch::load(path)?;
+    print!("{}", describe(path, &sketch));
+    Ok(())
+}
+
+fn describe(path: &Path, s: &Sketch) -> String {
+    let mut out = String::new();
+    let samples = |strokes: &[motion_doodle::sketch::Stroke]| -> usize {
+        strokes.iter().map(|s| s.points.len()).sum()
+    };
+    let plural = |n: usize, word: &str| {
+        if n == 1 {
+            format!("{n} {word}")
+        } else {
+            format!("{n} {word}s")
+        }
+    };
+    let _ = writeln!(out, "{}: sketch, format version 1", path.display());
+    let _ = writeln!(
+        out,
+        "  canvas     {} × {} px, ground at y = {}",
+        s.canvas.width, s.canvas.height, s.ground
+    );
+    if s.uses_builtin_character() {
+        let _ = writeln!(out, "  character  built-in");
+    } else {
+        let _ = writeln!(
+            out,
+            "  character  drawn: {}, {}; links {}",
+            plural(s.character.len(), "stroke"),
+            plural(samples(&s.character), "sample"),
+            if s.links.is_some() {
+                "set by hand"
+            } else {
+                "inferred"
+            }
+        );
+    }
+    let motion_span = match (
+        s.motion.first().and_then(|m| m.start()),
+        s.motion.last().and_then(|m| m.end()),
+    ) {
+        (Some(a), Some(b)) => format!(", {:.2} s (sketch time {a:.3} to {b:.3} s)", b - a),
+        _ => String::new(),
+    };
+    let _ = writeln!(
+        out,
+        "  motion     {}, {}{motion_span}",
+        plural(s.motion.len(), "stroke"),
+        plural(samples(&s.motion), "sample"),
+    );
+    let duration = match (s.first_time(), s.last_time()) {
+        (Some(a), Some(b)) => format!("{:.2} s", b - a),
+        _ => "empty".into(),
+    };
+    let _ = writeln!(
+        out,
+        "  in all     {}, {}, drawn over {duration}",
+        plural(s.character.len() + s.motion.len(), "stroke"),
+        plural(s.sample_count(), "sample"),
+    );
+    let _ = writeln!(out, "  speed      {}", s.speed);
+    let _ = writeln!(out, "  edits      {}", s.edits.len());
+    out
+}

@@ -1,0 +1,2 @@
+//! Keyframes, interpolation, rotations and timing curves: the layer beneath
+//! every stage (see `lesson-animation-curves.txt`).

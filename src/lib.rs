@@ -1,0 +1,23 @@
+//! # Motion Doodle
+//!
+//! Sketch a character, doodle its motion, watch it move: after Thorne, Burke
+//! and van de Panne, *Motion Doodles: An Interface for Sketching Character
+//! Motion* (SIGGRAPH 2004).
+//!
+//! The pipeline, one module per stage; data flows forward and a stage uses
+//! only the types of the stages before it:
+//!
+//! ```text
+//! sketch ─► character ─► segment ─► synth ─► render / export ─► app
+//!                 (curves beneath them all)
+//! ```
+//!
+//! - [`sketch`]: what was drawn, with timing; the file format.
+//! - [`curves`]: keyframes, interpolation, rotations and timing curves.
+//! - [`testkit`]: hand-like doodles and characters with their truth, for
+//!   tests, benchmarks and the sample sketches.
+
+pub mod atomic;
+pub mod curves;
+pub mod sketch;
+pub mod testkit;

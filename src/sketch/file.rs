@@ -1,0 +1,248 @@
+//! Reading and writing sketch files (RON, `docs/sketch-format.md`).
+//!
+//! Loading checks the size limits before the file is read whole, refuses
+//! binary data and newer versions by name, and reports each broken rule with
+//! the file name, the line and column where RON gives one, and what is wrong.
+//! Saving is atomic ([`crate::atomic`]) and round-trips exactly: floats are
+//! written in their shortest form that reads back to the same bits.
+
+use super::{Canvas, Edit, FORMAT_VERSION, Links, Sketch, Stroke, Violation};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// The largest sketch file read: 64 MiB.
+pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+/// The most samples a sketch may hold.
+pub const MAX_SAMPLES: usize = 10_000_000;
+
+/// The file as written: the sketch with its version.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename = "sketch")]
+struct SketchFile {
+    version: u32,
+    canvas: Canvas,
+    ground: f32,
+    character: Vec<Stroke>,
+    motion: Vec<Stroke>,
+    #[serde(default = "default_speed")]
+    speed: f64,
+    #[serde(default)]
+    links: Option<Links>,
+    #[serde(default)]
+    edits: Vec<Edit>,
+}
+
+fn default_speed() -> f64 {
+    1.0
+}
+
+/// Only the version, read leniently, so a newer file is refused by its
+/// version rather than by the first field this build does not know.
+#[derive(Deserialize)]
+struct VersionOnly {
+    version: u32,
+}
+
+/// What is wrong with a file that does not load.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadProblem {
+    #[error("cannot read it: {0}")]
+    Io(#[from] std::io::Error),
+    #[error("it is {bytes} bytes; a sketch file is at most {} MiB", MAX_FILE_BYTES >> 20)]
+    TooLarge { bytes: u64 },
+    #[error("it is not a text file (binary data at byte {offset}); a sketch file is RON text")]
+    NotText { offset: usize },
+    #[error("{0}")]
+    Format(String),
+    #[error(
+        "it is format version {0}, written by a newer Motion Doodle; this one reads version {FORMAT_VERSION}"
+    )]
+    NewerVersion(u32),
+    #[error("format version {0} does not exist; the first version is 1")]
+    UnknownVersion(u32),
+    #[error("{0}")]
+    Rule(#[from] Violation),
+}
+
+/// A file that does not load: which file, where in it, and what is wrong.
+#[derive(Debug, thiserror::Error)]
+pub struct LoadError {
+    pub path: PathBuf,
+    /// Line and column (1-based), where the RON reader gives them.
+    pub position: Option<(usize, usize)>,
+    #[source]
+    pub problem: LoadProblem,
+}
+
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.path.display())?;
+        if let Some((line, col)) = self.position {
+            write!(f, ":{line}:{col}")?;
+        }
+        write!(f, ": {}", self.problem)
+    }
+}
+
+/// A sketch that could not be saved.
+#[derive(Debug, thiserror::Error)]
+#[error("{}: cannot save: {source}", path.display())]
+pub struct SaveError {
+    pub path: PathBuf,
+    #[source]
+    pub source: std::io::Error,
+}
+
+impl Sketch {
+    /// Loads and checks a sketch file.
+    pub fn load(path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
+        let path = path.as_ref();
+        let fail = |problem| LoadError {
+            path: path.to_owned(),
+            position: None,
+            problem,
+        };
+        let file = std::fs::File::open(path).map_err(|e| fail(e.into()))?;
+        let bytes = file.metadata().map_err(|e| fail(e.into()))?.len();
+        if bytes > MAX_FILE_BYTES {
+            return Err(fail(LoadProblem::TooLarge { bytes }));
+        }
+        // Read at most one byte past the limit: a file that grows while it
+        // is read, or a pipe, is still refused without being read whole.
+        let mut data = Vec::with_capacity(bytes as usize);
+        file.take(MAX_FILE_BYTES + 1)
+            .read_to_end(&mut data)
+            .map_err(|e| fail(e.into()))?;
+        if data.len() as u64 > MAX_FILE_BYTES {
+            return Err(fail(LoadProblem::TooLarge {
+                bytes: data.len() as u64,
+            }));
+        }
+        let text = text_of(&data).map_err(fail)?;
+        parse(text, path)
+    }
+
+    /// Saves the sketch atomically (temp file beside it, then rename).
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<(), SaveError> {
+        let path = path.as_ref();
+        crate::atomic::write(path, write_ron(self).as_bytes()).map_err(|source| SaveError {
+            path: path.to_owned(),
+            source,
+        })
+    }
+}
+
+/// The file's bytes as text, refusing binary data: invalid UTF-8, or a NUL
+/// or other control byte no text editor writes.
+fn text_of(data: &[u8]) -> Result<&str, LoadProblem> {
+    let text = std::str::from_utf8(data).map_err(|e| LoadProblem::NotText {
+        offset: e.valid_up_to(),
+    })?;
+    match text
+        .bytes()
+        .position(|b| b < 0x20 && !matches!(b, b'\n' | b'\r' | b'\t'))
+    {
+        Some(offset) => Err(LoadProblem::NotText { offset }),
+        None => Ok(text),
+    }
+}
+
+/// Parses and checks sketch text; `path` names it in errors.
+pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
+    let path = path.as_ref();
+    let error = |position, problem| LoadError {
+        path: path.to_owned(),
+        position,
+        problem,
+    };
+    let file: SketchFile = match ron::from_str(text) {
+        Ok(file) => file,
+        Err(strict) => {
+            if let Ok(VersionOnly { version }) = ron::from_str(text) {
+                if version > FORMAT_VERSION {
+                    return Err(error(None, LoadProblem::NewerVersion(version)));
+                }
+            }
+            let at = (strict.span.start.line, strict.span.start.col);
+            let mut message = ron_message(&strict.code);
+            if strict.code != ron::Error::Eof && ends_open(text) {
+                message += "; the file ends before its brackets close (is it truncated?)";
+            }
+            return Err(error(Some(at), LoadProblem::Format(message)));
+        }
+    };
+    match file.version {
+        FORMAT_VERSION => {}
+        v if v > FORMAT_VERSION => return Err(error(None, LoadProblem::NewerVersion(v))),
+        v => return Err(error(None, LoadProblem::UnknownVersion(v))),
+    }
+    let sketch = Sketch {
+        canvas: file.canvas,
+        ground: file.ground,
+        character: file.character,
+        motion: file.motion,
+        speed: file.speed,
+        links: file.links,
+        edits: file.edits,
+    };
+    sketch.validate().map_err(|v| error(None, v.into()))?;
+    Ok(sketch)
+}
+
+/// Whether the text ends inside an open bracket: the mark of a truncated
+/// file. Strings and comments are skipped.
+fn ends_open(text: &str) -> bool {
+    let (mut depth, mut chars) = (0i64, text.chars().peekable());
+    while let Some(c) = chars.next() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            '"' => {
+                while let Some(c) = chars.next() {
+                    match c {
+                        '\\' => {
+                            chars.next();
+                        }
+                        '"' => break,
+                        _ => {}
+                    }
+                }
+            }
+            '/' if chars.peek() == Some(&'/') => {
+                chars.by_ref().take_while(|&c| c != '\n').for_each(drop);
+            }
+            _ => {}
+        }
+    }
+    depth > 0
+}
+
+/// RON's own wording, made plainer where it is terse.
+fn ron_message(code: &ron::Error) -> String {
+    match code {
+        ron::Error::Eof => "the file ends too early (is it truncated?)".into(),
+        other => other.to_string(),
+    }
+}
+
+/// The sketch as RON text, one stroke per line.
+pub fn write_ron(sketch: &Sketch) -> String {
+    let file = SketchFile {
+        version: FORMAT_VERSION,
+        canvas: sketch.canvas,
+        ground: sketch.ground,
+        character: sketch.character.clone(),
+        motion: sketch.motion.clone(),
+        speed: sketch.speed,
+        links: sketch.links,
+        edits: sketch.edits.clone(),
+    };
+    // Depth 3 keeps each stroke `(points: [...])` on its own line.
+    let config = ron::ser::PrettyConfig::new()
+        .depth_limit(3)
+        .struct_names(false)
+        .indentor("    ");
+    ron::ser::to_string_pretty(&file, config).expect("a sketch always serialises") + "\n"
+}

@@ -1,0 +1,171 @@
+//! The product's vocabulary, as far as a sketch file names it: the seven
+//! links of a drawn character (`skeleton.md`) and the motion kinds and
+//! directions an edit may set (`gestures.md`).
+//!
+//! They live in the sketch layer because the file stores them; every later
+//! stage uses these same types.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// One of the seven links a character is drawn with, one stroke each.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Link {
+    Head,
+    Torso,
+    UpperArm,
+    LowerArm,
+    UpperLeg,
+    LowerLeg,
+    Foot,
+}
+
+impl Link {
+    /// All seven, in the order of [`Links`](super::Links)' array.
+    pub const ALL: [Link; 7] = [
+        Link::Head,
+        Link::Torso,
+        Link::UpperArm,
+        Link::LowerArm,
+        Link::UpperLeg,
+        Link::LowerLeg,
+        Link::Foot,
+    ];
+
+    /// The snake_case key used in files and JSON.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Link::Head => "head",
+            Link::Torso => "torso",
+            Link::UpperArm => "upper_arm",
+            Link::LowerArm => "lower_arm",
+            Link::UpperLeg => "upper_leg",
+            Link::LowerLeg => "lower_leg",
+            Link::Foot => "foot",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Link> {
+        Link::ALL.into_iter().find(|l| l.as_str() == name)
+    }
+
+    /// The seven keys, comma separated, for messages.
+    pub fn names() -> String {
+        Link::ALL.map(Link::as_str).join(", ")
+    }
+}
+
+impl fmt::Display for Link {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// The twelve motion kinds of the gesture vocabulary (`gestures.md`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotionKind {
+    Walk,
+    Tiptoe,
+    Stomp,
+    Shuffle,
+    Hop,
+    Jump,
+    Leap,
+    FrontFlip,
+    BackFlip,
+    JumpInPlace,
+    StompInPlace,
+    Pause,
+}
+
+impl MotionKind {
+    pub const ALL: [MotionKind; 12] = [
+        MotionKind::Walk,
+        MotionKind::Tiptoe,
+        MotionKind::Stomp,
+        MotionKind::Shuffle,
+        MotionKind::Hop,
+        MotionKind::Jump,
+        MotionKind::Leap,
+        MotionKind::FrontFlip,
+        MotionKind::BackFlip,
+        MotionKind::JumpInPlace,
+        MotionKind::StompInPlace,
+        MotionKind::Pause,
+    ];
+
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            MotionKind::Walk => "walk",
+            MotionKind::Tiptoe => "tiptoe",
+            MotionKind::Stomp => "stomp",
+            MotionKind::Shuffle => "shuffle",
+            MotionKind::Hop => "hop",
+            MotionKind::Jump => "jump",
+            MotionKind::Leap => "leap",
+            MotionKind::FrontFlip => "front_flip",
+            MotionKind::BackFlip => "back_flip",
+            MotionKind::JumpInPlace => "jump_in_place",
+            MotionKind::StompInPlace => "stomp_in_place",
+            MotionKind::Pause => "pause",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<MotionKind> {
+        MotionKind::ALL.into_iter().find(|k| k.as_str() == name)
+    }
+
+    /// Whether this kind may be drawn with `direction` (`gestures.md`,
+    /// Direction): the nine travelling kinds go forward or backward, flips
+    /// also in place, and the three in-place kinds only in place.
+    pub const fn allows(self, direction: Direction) -> bool {
+        use MotionKind::*;
+        match self {
+            JumpInPlace | StompInPlace | Pause => matches!(direction, Direction::InPlace),
+            FrontFlip | BackFlip => true,
+            Walk | Tiptoe | Stomp | Shuffle | Hop | Jump | Leap => {
+                !matches!(direction, Direction::InPlace)
+            }
+        }
+    }
+
+    /// Whether the character leaves the ground (the take-off, flight and
+    /// landing kinds).
+    pub const fn is_airborne(self) -> bool {
+        use MotionKind::*;
+        matches!(self, Hop | Jump | Leap | FrontFlip | BackFlip | JumpInPlace)
+    }
+}
+
+impl fmt::Display for MotionKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Which way a motion travels, against the way the character faces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    Forward,
+    Backward,
+    InPlace,
+}
+
+impl Direction {
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Direction::Forward => "forward",
+            Direction::Backward => "backward",
+            Direction::InPlace => "in_place",
+        }
+    }
+}
+
+impl fmt::Display for Direction {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
