@@ -1,1 +1,12 @@
 //! Test doodles and test characters drawn like a hand, each with its truth.
+//!
+//! Every stage's tests, the benchmarks and the sample sketches in
+//! `sketches/` are made with this module, so that what a reader is asked to
+//! read is always what a person might draw, and what it should read is
+//! known exactly.
+//!
+//! - [`hand`]: a seeded pen that times and samples a path like a hand.
+
+pub mod hand;
+
+pub use hand::{Hand, Pen, Rng, Slant};
