@@ -120,8 +120,7 @@ impl Sketch {
                 bytes: data.len() as u64,
             }));
         }
-        let text = text_of(&data).map_err(fail)?;
-        parse(text, path)
+        parse_bytes(&data, path)
     }
 
     /// Saves the sketch atomically (temp file beside it, then rename).
@@ -146,6 +145,20 @@ fn text_of(data: &[u8]) -> Result<&str, LoadProblem> {
     {
         Some(offset) => Err(LoadProblem::NotText { offset }),
         None => Ok(text),
+    }
+}
+
+/// Parses and checks a sketch file's bytes, refusing binary data; `path`
+/// names it in errors.
+pub fn parse_bytes(data: &[u8], path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
+    let path = path.as_ref();
+    match text_of(data) {
+        Ok(text) => parse(text, path),
+        Err(problem) => Err(LoadError {
+            path: path.to_owned(),
+            position: None,
+            problem,
+        }),
     }
 }
 

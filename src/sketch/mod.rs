@@ -14,9 +14,11 @@ mod file;
 mod validate;
 mod vocab;
 
-pub use file::{LoadError, LoadProblem, MAX_FILE_BYTES, MAX_SAMPLES, SaveError, parse, write_ron};
+pub use file::{
+    LoadError, LoadProblem, MAX_FILE_BYTES, MAX_SAMPLES, SaveError, parse, parse_bytes, write_ron,
+};
 pub use validate::{Layer, Place, Violation};
-pub use vocab::{Direction, Link, MotionKind};
+pub use vocab::{Direction, Facing, Link, MotionKind};
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

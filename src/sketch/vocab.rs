@@ -169,3 +169,41 @@ impl fmt::Display for Direction {
         f.write_str(self.as_str())
     }
 }
+
+/// The way a character faces: the way its foot points (`skeleton.md`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Facing {
+    Left,
+    Right,
+}
+
+impl Facing {
+    /// +1 for right (+x), −1 for left.
+    pub const fn sign(self) -> f32 {
+        match self {
+            Facing::Left => -1.0,
+            Facing::Right => 1.0,
+        }
+    }
+
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Facing::Left => "left",
+            Facing::Right => "right",
+        }
+    }
+
+    pub const fn flipped(self) -> Facing {
+        match self {
+            Facing::Left => Facing::Right,
+            Facing::Right => Facing::Left,
+        }
+    }
+}
+
+impl fmt::Display for Facing {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}

@@ -304,8 +304,10 @@ impl Pen {
                     (along / wave2 + phase2).sin() * 0.7,
                 );
             let tremor = self.hand.tremor * Vec2::new(self.rng.normal(), self.rng.normal());
-            let p = pos + wob + tremor;
-            points.push(Sample::new(p.x, p.y, t));
+            // Pointer APIs report to a fraction of a pixel and of a
+            // millisecond; rounding keeps the sample files small.
+            let p = ((pos + wob + tremor) * 100.0).round() / 100.0;
+            points.push(Sample::new(p.x, p.y, (t * 1e5).round() / 1e5));
             if last {
                 break;
             }

@@ -6,7 +6,11 @@
 //! known exactly.
 //!
 //! - [`hand`]: a seeded pen that times and samples a path like a hand.
+//! - [`doodle`]: every gesture of the vocabulary, and sequences of them.
 
+pub mod doodle;
 pub mod hand;
+pub mod samples;
 
+pub use doodle::{Doodle, DoodleSpec, Gesture, GestureTruth, Variety};
 pub use hand::{Hand, Pen, Rng, Slant};

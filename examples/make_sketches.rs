@@ -1,0 +1,15 @@
+//! Writes the sample sketches into `sketches/` (a test checks that the
+//! files there are what this writes).
+
+use motion_doodle::testkit::samples;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches");
+    std::fs::create_dir_all(&dir)?;
+    for s in samples::doodle_samples() {
+        let path = dir.join(format!("{}.ron", s.name));
+        s.sketch.save(&path)?;
+        println!("{}", path.display());
+    }
+    Ok(())
+}

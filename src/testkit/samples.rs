@@ -1,0 +1,121 @@
+//! The sample sketches in `sketches/`: one per gesture, mixed doodles, and
+//! drawn characters, all made with this test kit so they can be made again
+//! (`cargo run --example make_sketches`; a test checks they are current).
+
+use super::doodle::{self, Doodle, Variety};
+use super::hand::Rng;
+use crate::sketch::{Direction, Facing, MotionKind, Sketch};
+use glam::Vec2;
+
+/// One sample: its file name in `sketches/`, the sketch, and what it holds.
+pub struct Sample {
+    pub name: &'static str,
+    pub sketch: Sketch,
+    pub doodle: Doodle,
+}
+
+/// The built-in character's H.
+const H: f32 = 160.0;
+
+fn sample(name: &'static str, seed: u64, gestures: &[(MotionKind, Direction)]) -> Sample {
+    sample_with(name, seed, gestures, Facing::Right, 0.0)
+}
+
+fn sample_with(
+    name: &'static str,
+    seed: u64,
+    gestures: &[(MotionKind, Direction)],
+    facing: Facing,
+    lift_chance: f64,
+) -> Sample {
+    // Where the window stands the character (`skeleton.md`, Placement), or
+    // mid-canvas for a doodle that starts out backward.
+    let at = match (facing, gestures.first().map(|g| g.1)) {
+        (_, Some(Direction::Backward)) => 0.6,
+        (Facing::Right, _) => 0.15,
+        (Facing::Left, _) => 0.85,
+    };
+    sample_at(name, seed, gestures, facing, lift_chance, at)
+}
+
+fn sample_at(
+    name: &'static str,
+    seed: u64,
+    gestures: &[(MotionKind, Direction)],
+    facing: Facing,
+    lift_chance: f64,
+    at: f32,
+) -> Sample {
+    let mut rng = Rng::new(seed);
+    let mut sketch = Sketch::default();
+    let x = at * sketch.canvas.width;
+    let variety = Variety {
+        h: (H, H),
+        lift_chance,
+        ..Variety::default()
+    };
+    let start = Vec2::new(x + facing.sign() * 10.0, sketch.ground);
+    let spec = doodle::spec_for(gestures, facing, start, 0.5, &variety, &mut rng);
+    let drawn = doodle::draw(&spec, &mut rng);
+    sketch.motion = drawn.strokes.clone();
+    Sample {
+        name,
+        sketch,
+        doodle: drawn,
+    }
+}
+
+/// Every sample sketch made from the built-in character and a doodle.
+pub fn doodle_samples() -> Vec<Sample> {
+    use Direction::*;
+    use MotionKind::*;
+    vec![
+        sample("walk", 1, &[(Walk, Forward); 4]),
+        sample("tiptoe", 2, &[(Tiptoe, Forward); 4]),
+        sample("stomp", 3, &[(Stomp, Forward); 3]),
+        sample("shuffle", 4, &[(Shuffle, Forward)]),
+        sample("moonwalk", 5, &[(Shuffle, Backward)]),
+        sample("hop", 6, &[(Hop, Forward); 4]),
+        sample("jump", 7, &[(Jump, Forward)]),
+        sample("leap", 8, &[(Leap, Forward)]),
+        sample("front-flip", 9, &[(FrontFlip, Forward)]),
+        sample("back-flip", 10, &[(BackFlip, Forward)]),
+        sample("jump-in-place", 11, &[(JumpInPlace, InPlace); 2]),
+        sample("stomp-in-place", 12, &[(StompInPlace, InPlace); 2]),
+        sample("pause", 13, &[(Walk, Forward), (Pause, InPlace), (Walk, Forward)]),
+        sample("walk-backward", 14, &[(Walk, Backward); 3]),
+        sample(
+            "mixed",
+            15,
+            &[
+                (Walk, Forward),
+                (Walk, Forward),
+                (Jump, Forward),
+                (Tiptoe, Forward),
+                (FrontFlip, Forward),
+                (Hop, Backward),
+                (Shuffle, Forward),
+            ],
+        ),
+        sample_with(
+            "mixed-facing-left",
+            16,
+            &[
+                (Walk, Forward),
+                (Leap, Forward),
+                (BackFlip, InPlace),
+                (Stomp, Forward),
+                (Walk, Backward),
+            ],
+            Facing::Left,
+            0.0,
+        ),
+        sample_with(
+            "two-strokes",
+            17,
+            &[(Walk, Forward), (Walk, Forward), (Hop, Forward), (Walk, Forward)],
+            Facing::Right,
+            0.5,
+        ),
+    ]
+}
