@@ -13,11 +13,14 @@
 //! ```
 //!
 //! - [`sketch`]: what was drawn, with timing; the file format.
+//! - [`character`]: seven drawn links become a skeleton; the built-in
+//!   character.
 //! - [`curves`]: keyframes, interpolation, rotations and timing curves.
 //! - [`testkit`]: hand-like doodles and characters with their truth, for
 //!   tests, benchmarks and the sample sketches.
 
 pub mod atomic;
+pub mod character;
 pub mod curves;
 pub mod sketch;
 pub mod testkit;

@@ -6,11 +6,17 @@
 //! known exactly.
 //!
 //! - [`hand`]: a seeded pen that times and samples a path like a hand.
+//! - [`character`]: seven-link characters, well formed or not.
 //! - [`doodle`]: every gesture of the vocabulary, and sequences of them.
 
+pub mod character;
 pub mod doodle;
 pub mod hand;
 pub mod samples;
 
+pub use character::{
+    CharacterSpec, CharacterTruth, Details, DrawnCharacter, DrawnJoints, Malformation, Proportions,
+    Stance,
+};
 pub use doodle::{Doodle, DoodleSpec, Gesture, GestureTruth, Variety};
 pub use hand::{Hand, Pen, Rng, Slant};
