@@ -2,8 +2,10 @@
 //! [`Failure`]: one message and an exit status (2 bad input, 1 otherwise).
 
 use crate::{Cli, Command};
+use motion_doodle::character::{Character, Summary};
 use motion_doodle::sketch::{LoadError, Sketch};
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::Path;
 
 /// A command that did not succeed: what to print, and the exit status.
@@ -41,10 +43,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         None => not_built("the window (doodle [FILE])", "the app"),
         Some(Command::Play { .. }) => not_built("doodle play", "the app"),
         Some(Command::Info { file }) => info(&file),
-        Some(Command::Parse { file, .. }) => {
-            Sketch::load(&file)?;
-            not_built("doodle parse", "the segmenter")
-        }
+        Some(Command::Parse { file, json }) => parse(&file, json),
         Some(Command::Export { file, .. }) => {
             Sketch::load(&file)?;
             not_built("doodle export", "the synthesizer and export")
@@ -76,6 +75,41 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
     Ok((side(w)?, side(h)?))
 }
 
+/// The sketch's character, or the refusal naming the file (exit 2).
+fn character(path: &Path, sketch: &Sketch) -> Result<Character, Failure> {
+    Character::from_sketch(sketch).map_err(|e| {
+        Failure::bad_input(format!(
+            "{}: the character cannot be read: {e}",
+            path.display()
+        ))
+    })
+}
+
+/// `doodle parse`: the character now; the motions arrive with the
+/// segmenter, so `--json` lists none yet.
+fn parse(path: &Path, json: bool) -> Result<(), Failure> {
+    #[derive(serde::Serialize)]
+    struct Parsed {
+        character: Summary,
+        motions: [(); 0],
+        tokens: [(); 0],
+    }
+    let sketch = Sketch::load(path)?;
+    let character = character(path, &sketch)?;
+    if !json {
+        return not_built("doodle parse without --json", "the segmenter");
+    }
+    let parsed = Parsed {
+        character: character.summary(),
+        motions: [],
+        tokens: [],
+    };
+    let text = serde_json::to_string_pretty(&parsed).map_err(Failure::other)?;
+    // A reader that stops early (`| head`) is no failure of ours.
+    let _ = writeln!(std::io::stdout().lock(), "{text}");
+    Ok(())
+}
+
 fn info(path: &Path) -> Result<(), Failure> {
     let sketch = Sketch::load(path)?;
     print!("{}", describe(path, &sketch));
@@ -100,8 +134,20 @@ fn describe(path: &Path, s: &Sketch) -> String {
         "  canvas     {} × {} px, ground at y = {}",
         s.canvas.width, s.canvas.height, s.ground
     );
+    let reading = match Character::from_sketch(s) {
+        Ok(c) => format!(
+            "reads as a character H = {:.1} px facing {}{}",
+            c.height,
+            c.facing,
+            match c.details.len() {
+                0 => String::new(),
+                n => format!(", {}", plural(n, "detail")),
+            }
+        ),
+        Err(e) => format!("does not read as a character: {e}"),
+    };
     if s.uses_builtin_character() {
-        let _ = writeln!(out, "  character  built-in");
+        let _ = writeln!(out, "  character  built-in; {reading}");
     } else {
         let _ = writeln!(
             out,
@@ -114,6 +160,7 @@ fn describe(path: &Path, s: &Sketch) -> String {
                 "inferred"
             }
         );
+        let _ = writeln!(out, "             {reading}");
     }
     let motion_span = match (
         s.motion.first().and_then(|m| m.start()),

@@ -88,12 +88,10 @@ pub(crate) fn bindings(
     };
     let n = scene.parts.len();
     let near = (0..n).map(|i| bind(i, Bone::of(owner(i), Side::Near)));
-    let far = (0..n).filter_map(|i| {
-        Bone::of(owner(i), Side::Far)
-            .side()
-            .is_some()
-            .then(|| bind(i, Bone::of(owner(i), Side::Far)))
-    });
+    let far = (0..n)
+        .map(|i| (i, Bone::of(owner(i), Side::Far)))
+        .filter(|(_, bone)| bone.side().is_some())
+        .map(|(i, bone)| bind(i, bone));
     near.chain(far).collect()
 }
 

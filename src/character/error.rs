@@ -58,15 +58,15 @@ pub enum Doubt {
 impl fmt::Display for Doubt {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Doubt::NotRound => f.write_str("no stroke round enough for a head"),
-            Doubt::NotElongated => f.write_str("the stroke read as it is round, not elongated"),
-            Doubt::NotUpright => f.write_str("the stroke read as it lies down"),
-            Doubt::NotHorizontal => f.write_str("the stroke read as it does not lie flat"),
-            Doubt::NotLowest => f.write_str("the stroke read as it is not at the bottom"),
-            Doubt::TooSmall => f.write_str("the stroke read as it is too small"),
-            Doubt::TooLarge => f.write_str("the stroke read as it is too large"),
-            Doubt::NotOnTop => f.write_str("the stroke read as it is not on top of the torso"),
-            Doubt::Detached { from } => write!(f, "the stroke read as it does not meet the {from}"),
+            Doubt::NotRound => f.write_str("its stroke is not round (a head is a round blob)"),
+            Doubt::NotElongated => f.write_str("its stroke is round, not elongated"),
+            Doubt::NotUpright => f.write_str("its stroke lies down (a torso stands up)"),
+            Doubt::NotHorizontal => f.write_str("its stroke does not lie flat (a foot does)"),
+            Doubt::NotLowest => f.write_str("its stroke is not at the bottom (a foot is lowest)"),
+            Doubt::TooSmall => f.write_str("its stroke is too small for the drawing"),
+            Doubt::TooLarge => f.write_str("its stroke is too large for the drawing"),
+            Doubt::NotOnTop => f.write_str("its stroke is not on top of the torso"),
+            Doubt::Detached { from } => write!(f, "its stroke does not meet the {from}"),
         }
     }
 }

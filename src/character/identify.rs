@@ -441,10 +441,14 @@ pub(crate) fn identify(scene: &Scene) -> Result<Links, CharacterError> {
     Ok(links)
 }
 
-/// Refuses a reading with a doubtful term, or with a second head.
+/// A link is doubtful when the terms that touch it (its shape and the
+/// joints it takes part in) sum to this: one clearly bad term, or several
+/// half-bad ones, as when a limb stands in for a missing torso and meets
+/// neither the head, the arm nor the leg well.
+const DOUBTFUL: f32 = 0.8;
+
+/// Refuses a reading with a doubtful link, or with a second head.
 fn check(scene: &Scene, links: Links, candidates: &[usize]) -> Result<(), CharacterError> {
-    let terms = explain(scene, links).terms.unwrap_or_default();
-    let doubtful: Vec<&Term> = terms.iter().filter(|t| t.cost >= 1.0).collect();
     if let Some(second) = second_head(scene, links, candidates) {
         let first = links.get(Link::Head);
         return Err(CharacterError::TwoHeads {
@@ -452,42 +456,44 @@ fn check(scene: &Scene, links: Links, candidates: &[usize]) -> Result<(), Charac
             second: first.max(second),
         });
     }
-    if doubtful.is_empty() {
-        return Ok(());
-    }
-    // The link most doubtful terms touch, then the one with the worst term.
-    let mut marks = [(0usize, 0.0f32, Doubt::TooSmall); 7];
-    for t in &doubtful {
+    // Per link: the summed cost of its terms, and its worst term's doubt.
+    let mut sums = [(0.0f32, 0.0f32, Doubt::TooSmall); 7];
+    for t in explain(scene, links).terms.unwrap_or_default() {
         let ends = [
             Some((t.link, t.doubt)),
             t.other.map(|o| (o, Doubt::Detached { from: t.link })),
         ];
         for (link, doubt) in ends.into_iter().flatten() {
-            let m = &mut marks[link as usize];
-            m.0 += 1;
+            let m = &mut sums[link as usize];
+            m.0 += t.cost;
             if t.cost > m.1 {
                 (m.1, m.2) = (t.cost, doubt);
             }
         }
     }
-    let (link, (_, _, doubt)) = Link::ALL
+    let worst = Link::ALL
         .into_iter()
-        .map(|l| (l, marks[l as usize]))
-        .max_by(|a, b| {
-            (a.1.0)
-                .cmp(&b.1.0)
-                .then(a.1.1.total_cmp(&b.1.1))
-                .then(b.0.cmp(&a.0))
+        .max_by(|&a, &b| {
+            sums[a as usize]
+                .0
+                .total_cmp(&sums[b as usize].0)
+                .then(b.cmp(&a))
         })
-        .unwrap_or((Link::Head, marks[0]));
-    Err(CharacterError::Doubtful { link, doubt })
+        .unwrap_or(Link::Torso);
+    let (sum, _, doubt) = sums[worst as usize];
+    if sum >= DOUBTFUL {
+        return Err(CharacterError::Doubtful { link: worst, doubt });
+    }
+    Ok(())
 }
 
 /// A stroke left over that reads as well as the head: round, of about the
-/// head's size, sitting on the torso's top too.
+/// head's size, and sitting on the torso's top too, within 6% of the
+/// drawing's height (hair and a hat sit on the head, a head's height above
+/// the torso).
 fn second_head(scene: &Scene, links: Links, candidates: &[usize]) -> Option<usize> {
     let head = links.get(Link::Head);
-    let ends = torso_ends(scene, links.get(Link::Torso), head);
+    let top = torso_ends(scene, links.get(Link::Torso), head).dist;
     let size = scene.parts[head].obb().length();
     candidates.iter().copied().find(|&i| {
         if links.0.contains(&i) {
@@ -496,9 +502,8 @@ fn second_head(scene: &Scene, links: Links, candidates: &[usize]) -> Option<usiz
         let mut shape = Tally::sum();
         head_shape(&mut shape, scene, i);
         let ratio = scene.parts[i].obb().length() / size.max(1e-6);
-        let mut neck = Tally::explain();
-        neck_terms(&mut neck, scene, i, ends);
-        let terms = neck.terms.unwrap_or_default();
-        shape.total < 0.5 && (0.6..1.6).contains(&ratio) && terms.iter().all(|t| t.cost < 0.3)
+        let c = scene.parts[i].obb().centre;
+        let gap = (top.distance(c) - head_base(scene, i, top).distance(c)).abs();
+        shape.total < 0.5 && (0.6..1.6).contains(&ratio) && gap < 0.06 * scene.scale && c.y < top.y
     })
 }

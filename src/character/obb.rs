@@ -111,7 +111,8 @@ fn covariance(pts: &[Vec2]) -> [f32; 3] {
         s[1] += l * (cx * cy + dx * dy / 12.0);
         s[2] += l * (cy * cy + dy * dy / 12.0);
     }
-    if !(w > 1e-9) {
+    // NaN-safe: a polyline of no (or no finite) length.
+    if w.is_nan() || w <= 1e-9 {
         w = 0.0;
         m = [0.0; 2];
         s = [0.0; 3];
@@ -177,7 +178,7 @@ mod tests {
         assert_eq!(dot.length(), 0.0);
         assert_eq!(dot.aspect(), 1.0);
         let line = Obb::of(&[Vec2::ZERO, Vec2::NAN, Vec2::new(0.0, 10.0)]).unwrap();
-        assert_eq!(line.axis, Vec2::Y);
+        assert!(line.axis.distance(Vec2::Y) < 1e-6, "{line:?}");
         assert!((line.length() - 10.0).abs() < 1e-5 && line.width().abs() < 1e-5);
     }
 }

@@ -303,13 +303,13 @@ fn check_edits(sketch: &Sketch) -> Result<(), Violation> {
                 format!("duration is {d}; it must be finite and above 0"),
             ));
         }
-        if let (Some(kind), Some(direction)) = (e.kind, e.direction) {
-            if !kind.allows(direction) {
-                return Err(violation(
-                    place,
-                    format!("{kind} cannot be {direction} (gestures.md, Direction)"),
-                ));
-            }
+        if let (Some(kind), Some(direction)) = (e.kind, e.direction)
+            && !kind.allows(direction)
+        {
+            return Err(violation(
+                place,
+                format!("{kind} cannot be {direction} (gestures.md, Direction)"),
+            ));
         }
     }
     Ok(())
