@@ -6,9 +6,9 @@
 //! meet their parent along its length, not at an end; the neck meets the
 //! head's outline. Ends are those of each box's centre line.
 
-use super::identify::{Frame, head_base};
 use super::names::Joint;
 use super::part::{Scene, nearest_on_segment};
+use super::terms::{Frame, head_base};
 use crate::sketch::Link;
 use glam::Vec2;
 

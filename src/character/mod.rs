@@ -26,6 +26,7 @@ pub mod obb;
 mod part;
 pub mod skeleton;
 mod summary;
+mod terms;
 
 pub use bind::{Binding, Detail};
 pub use builtin::{BUILTIN_FILE, BUILTIN_SKETCH, builtin_sketch};
@@ -69,7 +70,7 @@ impl Character {
             Some(links) => checked(&scene, links)?,
             None => identify::identify(&scene)?,
         };
-        let frame = identify::frame(&scene, links);
+        let frame = terms::frame(&scene, links);
         let placed = joints::place(&scene, &frame);
         let skeleton = Skeleton::new(placed.joints, placed.masses, placed.sole);
         let details = bind::details(&scene, links);
