@@ -23,83 +23,66 @@ impl Side {
     }
 }
 
-/// A joint (a point) of the skeleton. `Head` is the top of the head.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Joint {
-    Pelvis,
-    Neck,
-    Head,
-    NearShoulder,
-    NearElbow,
-    NearWrist,
-    NearHip,
-    NearKnee,
-    NearAnkle,
-    NearToe,
-    FarShoulder,
-    FarElbow,
-    FarWrist,
-    FarHip,
-    FarKnee,
-    FarAnkle,
-    FarToe,
+/// Declares a name enum in one list: the enum, `ALL` (in declaration
+/// order, the order of arrays indexed by `as usize`), `COUNT`, `as_str`,
+/// `from_name` and `Display`.
+macro_rules! names {
+    ($(#[$doc:meta])* $name:ident { $($variant:ident => $text:literal,)* }) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum $name {
+            $($variant,)*
+        }
+
+        impl $name {
+            /// Every one, in declaration order.
+            pub const ALL: [$name; [$($text),*].len()] = [$($name::$variant),*];
+            pub const COUNT: usize = $name::ALL.len();
+
+            /// The snake_case name of `skeleton.md`.
+            pub const fn as_str(self) -> &'static str {
+                match self {
+                    $($name::$variant => $text,)*
+                }
+            }
+
+            pub fn from_name(name: &str) -> Option<$name> {
+                $name::ALL.into_iter().find(|v| v.as_str() == name)
+            }
+        }
+
+        impl fmt::Display for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.as_str())
+            }
+        }
+    };
+}
+
+names! {
+    /// A joint (a point) of the skeleton. `Head` is the top of the head.
+    Joint {
+        Pelvis => "pelvis",
+        Neck => "neck",
+        Head => "head",
+        NearShoulder => "near_shoulder",
+        NearElbow => "near_elbow",
+        NearWrist => "near_wrist",
+        NearHip => "near_hip",
+        NearKnee => "near_knee",
+        NearAnkle => "near_ankle",
+        NearToe => "near_toe",
+        FarShoulder => "far_shoulder",
+        FarElbow => "far_elbow",
+        FarWrist => "far_wrist",
+        FarHip => "far_hip",
+        FarKnee => "far_knee",
+        FarAnkle => "far_ankle",
+        FarToe => "far_toe",
+    }
 }
 
 impl Joint {
-    pub const COUNT: usize = 17;
-
-    /// Every joint, in the order of the arrays indexed by `Joint as usize`.
-    pub const ALL: [Joint; Joint::COUNT] = {
-        use Joint::*;
-        [
-            Pelvis,
-            Neck,
-            Head,
-            NearShoulder,
-            NearElbow,
-            NearWrist,
-            NearHip,
-            NearKnee,
-            NearAnkle,
-            NearToe,
-            FarShoulder,
-            FarElbow,
-            FarWrist,
-            FarHip,
-            FarKnee,
-            FarAnkle,
-            FarToe,
-        ]
-    };
-
-    /// The snake_case name of `skeleton.md`.
-    pub const fn as_str(self) -> &'static str {
-        use Joint::*;
-        match self {
-            Pelvis => "pelvis",
-            Neck => "neck",
-            Head => "head",
-            NearShoulder => "near_shoulder",
-            NearElbow => "near_elbow",
-            NearWrist => "near_wrist",
-            NearHip => "near_hip",
-            NearKnee => "near_knee",
-            NearAnkle => "near_ankle",
-            NearToe => "near_toe",
-            FarShoulder => "far_shoulder",
-            FarElbow => "far_elbow",
-            FarWrist => "far_wrist",
-            FarHip => "far_hip",
-            FarKnee => "far_knee",
-            FarAnkle => "far_ankle",
-            FarToe => "far_toe",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Joint> {
-        Joint::ALL.into_iter().find(|j| j.as_str() == name)
-    }
-
     /// The side of a limb joint; `None` for pelvis, neck and head.
     pub const fn side(self) -> Option<Side> {
         match self as usize {
@@ -110,79 +93,28 @@ impl Joint {
     }
 }
 
-impl fmt::Display for Joint {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
+names! {
+    /// A bone: a rigid segment from its start joint to its end joint, turning
+    /// about its start joint. `Torso` is the root. [`Bone::ALL`] lists
+    /// parents before children, so one pass over it is a forward-kinematics
+    /// pass.
+    Bone {
+        Torso => "torso",
+        Head => "head",
+        NearUpperArm => "near_upper_arm",
+        NearLowerArm => "near_lower_arm",
+        NearUpperLeg => "near_upper_leg",
+        NearLowerLeg => "near_lower_leg",
+        NearFoot => "near_foot",
+        FarUpperArm => "far_upper_arm",
+        FarLowerArm => "far_lower_arm",
+        FarUpperLeg => "far_upper_leg",
+        FarLowerLeg => "far_lower_leg",
+        FarFoot => "far_foot",
     }
-}
-
-/// A bone: a rigid segment from its start joint to its end joint, turning
-/// about its start joint. `Torso` is the root.
-///
-/// [`Bone::ALL`] lists parents before children, so one pass over it is a
-/// forward-kinematics pass.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Bone {
-    Torso,
-    Head,
-    NearUpperArm,
-    NearLowerArm,
-    NearUpperLeg,
-    NearLowerLeg,
-    NearFoot,
-    FarUpperArm,
-    FarLowerArm,
-    FarUpperLeg,
-    FarLowerLeg,
-    FarFoot,
 }
 
 impl Bone {
-    pub const COUNT: usize = 12;
-
-    /// Every bone, parents first, in the order of arrays indexed by
-    /// `Bone as usize`.
-    pub const ALL: [Bone; Bone::COUNT] = {
-        use Bone::*;
-        [
-            Torso,
-            Head,
-            NearUpperArm,
-            NearLowerArm,
-            NearUpperLeg,
-            NearLowerLeg,
-            NearFoot,
-            FarUpperArm,
-            FarLowerArm,
-            FarUpperLeg,
-            FarLowerLeg,
-            FarFoot,
-        ]
-    };
-
-    /// The snake_case name of `skeleton.md`.
-    pub const fn as_str(self) -> &'static str {
-        use Bone::*;
-        match self {
-            Torso => "torso",
-            Head => "head",
-            NearUpperArm => "near_upper_arm",
-            NearLowerArm => "near_lower_arm",
-            NearUpperLeg => "near_upper_leg",
-            NearLowerLeg => "near_lower_leg",
-            NearFoot => "near_foot",
-            FarUpperArm => "far_upper_arm",
-            FarLowerArm => "far_lower_arm",
-            FarUpperLeg => "far_upper_leg",
-            FarLowerLeg => "far_lower_leg",
-            FarFoot => "far_foot",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Bone> {
-        Bone::ALL.into_iter().find(|b| b.as_str() == name)
-    }
-
     /// The drawn link this bone stands for (both sides share one).
     pub const fn link(self) -> Link {
         use Bone::*;
@@ -275,12 +207,6 @@ impl Bone {
             Bone::FarLowerLeg => (FarKnee, FarAnkle),
             Bone::FarFoot => (FarAnkle, FarToe),
         }
-    }
-}
-
-impl fmt::Display for Bone {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
     }
 }
 
