@@ -31,13 +31,9 @@ pub struct Cli {
 pub enum Command {
     /// Replay the drawing at its recorded speed in the window, then loop the
     /// animation.
-    Play {
-        file: PathBuf,
-    },
+    Play { file: PathBuf },
     /// What the file holds: strokes, samples, duration, canvas, character.
-    Info {
-        file: PathBuf,
-    },
+    Info { file: PathBuf },
     /// The motions read from the doodle, and the character.
     Parse {
         file: PathBuf,

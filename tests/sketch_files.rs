@@ -32,7 +32,10 @@ fn samples() -> Vec<PathBuf> {
 #[test]
 fn info_loads_every_sample() {
     let files = samples();
-    assert!(files.len() >= 15, "expected the sample set, found {files:?}");
+    assert!(
+        files.len() >= 15,
+        "expected the sample set, found {files:?}"
+    );
     for file in files {
         let (code, out, err) = doodle(&["info", file.to_str().unwrap()]);
         assert_eq!(code, 0, "{}: {err}", file.display());
@@ -72,7 +75,10 @@ fn info_of(name: &str, bytes: &[u8]) -> (i32, String) {
 fn refused(name: &str, text: &str, problem: &str) -> String {
     let (code, err) = info_of(name, text.as_bytes());
     assert_eq!(code, 2, "{name}: exit 2 expected, got {code}: {err}");
-    assert!(err.contains(problem), "{name}: expected «{problem}» in: {err}");
+    assert!(
+        err.contains(problem),
+        "{name}: expected «{problem}» in: {err}"
+    );
     err
 }
 
@@ -88,38 +94,72 @@ fn nan_and_infinity_are_refused_with_their_line() {
     assert!(err.contains("nan.ron:7:"), "line of the sample: {err}");
     refused("inf.ron", &GOOD.replace("4.218", "inf"), "t is inf");
     refused("neg-inf.ron", &GOOD.replace("124.0", "-inf"), "x is -inf");
-    refused("ground-nan.ron", &GOOD.replace("ground: 600.0", "ground: NaN"), "ground");
+    refused(
+        "ground-nan.ron",
+        &GOOD.replace("ground: 600.0", "ground: NaN"),
+        "ground",
+    );
     refused("huge-x.ron", &GOOD.replace("124.0", "1e39"), "x is inf");
 }
 
 #[test]
 fn time_running_backward_is_refused() {
-    refused("back.ron", &GOOD.replace("4.218", "4.0"), "time runs backward");
+    refused(
+        "back.ron",
+        &GOOD.replace("4.218", "4.0"),
+        "time runs backward",
+    );
     // Across strokes: the second starts before the first ended.
-    refused("overlap.ron", &GOOD.replace("5.0)]", "4.22)]"), "before motion stroke 0 ended");
+    refused(
+        "overlap.ron",
+        &GOOD.replace("5.0)]", "4.22)]"),
+        "before motion stroke 0 ended",
+    );
 }
 
 #[test]
 fn an_empty_stroke_is_refused() {
-    refused("empty-stroke.ron", &GOOD.replace("(points: [(140.0, 598.0, 5.0)])", "(points: [])"), "no samples");
+    refused(
+        "empty-stroke.ron",
+        &GOOD.replace("(points: [(140.0, 598.0, 5.0)])", "(points: [])"),
+        "no samples",
+    );
 }
 
 #[test]
 fn missing_and_unknown_fields_are_refused() {
-    refused("missing.ron", &GOOD.replace("    ground: 600.0,\n", ""), "ground");
+    refused(
+        "missing.ron",
+        &GOOD.replace("    ground: 600.0,\n", ""),
+        "ground",
+    );
     let err = refused("unknown.ron", &GOOD.replace("ground:", "grund:"), "grund");
     assert!(err.contains("unknown.ron:4:"), "{err}");
-    refused("unknown-stroke-field.ron", &GOOD.replace("(points: [(140", "(pressure: 1.0, points: [(140"), "pressure");
+    refused(
+        "unknown-stroke-field.ron",
+        &GOOD.replace("(points: [(140", "(pressure: 1.0, points: [(140"),
+        "pressure",
+    );
 }
 
 #[test]
 fn a_newer_version_is_refused_by_name() {
-    refused("v2.ron", &GOOD.replace("version: 1", "version: 2"), "format version 2");
+    refused(
+        "v2.ron",
+        &GOOD.replace("version: 1", "version: 2"),
+        "format version 2",
+    );
     // A newer file with fields this build does not know is refused by its
     // version, not by the first unknown field.
-    let v2 = GOOD.replace("version: 1", "version: 2").replace("ground:", "layers: [], ground:");
+    let v2 = GOOD
+        .replace("version: 1", "version: 2")
+        .replace("ground:", "layers: [], ground:");
     refused("v2-fields.ron", &v2, "written by a newer Motion Doodle");
-    refused("v0.ron", &GOOD.replace("version: 1", "version: 0"), "version 0");
+    refused(
+        "v0.ron",
+        &GOOD.replace("version: 1", "version: 0"),
+        "version 0",
+    );
 }
 
 #[test]
@@ -150,33 +190,63 @@ fn a_file_over_the_size_limit_is_refused_before_it_is_read() {
     // A sparse file: the limit is checked from the file's size, so this
     // takes no time and no disk.
     let f = std::fs::File::create(&path).unwrap();
-    f.set_len(motion_doodle::sketch::MAX_FILE_BYTES + 1).unwrap();
+    f.set_len(motion_doodle::sketch::MAX_FILE_BYTES + 1)
+        .unwrap();
     let (code, _, err) = doodle(&["info", path.to_str().unwrap()]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("huge.ron") && err.contains("at most 64 MiB"), "{err}");
+    assert!(
+        err.contains("huge.ron") && err.contains("at most 64 MiB"),
+        "{err}"
+    );
 }
 
 #[test]
 fn other_broken_rules_are_refused() {
-    refused("canvas.ron", &GOOD.replace("width: 1280.0", "width: -5.0"), "canvas");
-    refused("ground-out.ron", &GOOD.replace("ground: 600.0", "ground: 900.0"), "inside the canvas");
-    refused("speed.ron", &GOOD.replace("ground: 600.0,", "ground: 600.0, speed: 0.0,"), "speed");
+    refused(
+        "canvas.ron",
+        &GOOD.replace("width: 1280.0", "width: -5.0"),
+        "canvas",
+    );
+    refused(
+        "ground-out.ron",
+        &GOOD.replace("ground: 600.0", "ground: 900.0"),
+        "inside the canvas",
+    );
+    refused(
+        "speed.ron",
+        &GOOD.replace("ground: 600.0,", "ground: 600.0, speed: 0.0,"),
+        "speed",
+    );
     let links = GOOD.replace(
         "ground: 600.0,",
         r#"ground: 600.0, links: Some({"head": 0, "torso": 1, "upper_arm": 2, "lower_arm": 3, "upper_leg": 4, "lower_leg": 5, "foot": 6}),"#,
     );
     refused("links-range.ron", &links, "the character has 0 strokes");
-    refused("links-key.ron", &links.replace("\"foot\"", "\"hand\""), "unknown link \"hand\"");
-    let edit = GOOD.replace("ground: 600.0,", "ground: 600.0, edits: [(at: 4.21, kind: Some(pause), direction: Some(forward))],");
+    refused(
+        "links-key.ron",
+        &links.replace("\"foot\"", "\"hand\""),
+        "unknown link \"hand\"",
+    );
+    let edit = GOOD.replace(
+        "ground: 600.0,",
+        "ground: 600.0, edits: [(at: 4.21, kind: Some(pause), direction: Some(forward))],",
+    );
     refused("edit.ron", &edit, "pause cannot be forward");
-    refused("edit-kind.ron", &edit.replace("Some(pause)", "Some(moonwalk)"), "moonwalk");
+    refused(
+        "edit-kind.ron",
+        &edit.replace("Some(pause)", "Some(moonwalk)"),
+        "moonwalk",
+    );
 }
 
 #[test]
 fn a_missing_file_is_a_clear_error() {
     let (code, _, err) = doodle(&["info", "/nonexistent/sketch.ron"]);
     assert_eq!(code, 2);
-    assert!(err.contains("/nonexistent/sketch.ron") && err.contains("cannot read"), "{err}");
+    assert!(
+        err.contains("/nonexistent/sketch.ron") && err.contains("cannot read"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -200,7 +270,12 @@ fn samples_round_trip_exactly() {
         let b = Sketch::load(&copy).unwrap();
         assert_eq!(a, b, "{}", file.display());
         // And the text is stable: saving again writes the same bytes.
-        assert_eq!(std::fs::read(&file).unwrap(), std::fs::read(&copy).unwrap(), "{}", file.display());
+        assert_eq!(
+            std::fs::read(&file).unwrap(),
+            std::fs::read(&copy).unwrap(),
+            "{}",
+            file.display()
+        );
     }
 }
 
@@ -213,7 +288,10 @@ fn saving_leaves_no_temp_file_and_replaces_the_old_one() {
     s.speed = 2.0;
     s.save(&path).unwrap();
     assert_eq!(Sketch::load(&path).unwrap().speed, 2.0);
-    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names.len(), 1, "only the sketch remains: {names:?}");
 }
 

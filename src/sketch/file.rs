@@ -173,10 +173,10 @@ pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
     let file: SketchFile = match ron::from_str(text) {
         Ok(file) => file,
         Err(strict) => {
-            if let Ok(VersionOnly { version }) = ron::from_str(text) {
-                if version > FORMAT_VERSION {
-                    return Err(error(None, LoadProblem::NewerVersion(version)));
-                }
+            if let Ok(VersionOnly { version }) = ron::from_str(text)
+                && version > FORMAT_VERSION
+            {
+                return Err(error(None, LoadProblem::NewerVersion(version)));
             }
             let at = (strict.span.start.line, strict.span.start.col);
             let mut message = ron_message(&strict.code);

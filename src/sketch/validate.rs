@@ -34,8 +34,15 @@ pub enum Place {
     Speed,
     Links,
     Edit(usize),
-    Stroke { layer: Layer, stroke: usize },
-    Sample { layer: Layer, stroke: usize, sample: usize },
+    Stroke {
+        layer: Layer,
+        stroke: usize,
+    },
+    Sample {
+        layer: Layer,
+        stroke: usize,
+        sample: usize,
+    },
 }
 
 impl fmt::Display for Place {
@@ -48,7 +55,11 @@ impl fmt::Display for Place {
             Place::Links => f.write_str("links"),
             Place::Edit(i) => write!(f, "edits[{i}]"),
             Place::Stroke { layer, stroke } => write!(f, "{layer} stroke {stroke}"),
-            Place::Sample { layer, stroke, sample } => {
+            Place::Sample {
+                layer,
+                stroke,
+                sample,
+            } => {
                 write!(f, "{layer} stroke {stroke}, sample {sample}")
             }
         }
@@ -82,7 +93,10 @@ pub(super) fn sample_problem(s: &Sample) -> Option<String> {
 /// the index of the offending sample with the problem.
 fn stroke_problem(points: &[Sample]) -> Option<(usize, String)> {
     if points.is_empty() {
-        return Some((0, "the stroke has no samples; a stroke needs at least one".into()));
+        return Some((
+            0,
+            "the stroke has no samples; a stroke needs at least one".into(),
+        ));
     }
     points.windows(2).enumerate().find_map(|(i, w)| {
         (w[1].t < w[0].t).then(|| {
@@ -192,18 +206,36 @@ fn check_strokes(sketch: &Sketch) -> Result<(), Violation> {
     for (layer, stroke, s) in layered(sketch) {
         for (sample, p) in s.points.iter().enumerate() {
             if let Some(problem) = sample_problem(p) {
-                return Err(violation(Place::Sample { layer, stroke, sample }, problem));
+                return Err(violation(
+                    Place::Sample {
+                        layer,
+                        stroke,
+                        sample,
+                    },
+                    problem,
+                ));
             }
         }
         if let Some((sample, problem)) = stroke_problem(&s.points) {
-            return Err(violation(Place::Sample { layer, stroke, sample }, problem));
+            return Err(violation(
+                Place::Sample {
+                    layer,
+                    stroke,
+                    sample,
+                },
+                problem,
+            ));
         }
     }
     // Across all strokes, character and motion together, a stroke starts no
     // earlier than the one drawn before it ended: strokes order by time.
     // The order drawn is the order of the start times, so sort by those.
     let mut by_start: Vec<_> = layered(sketch).collect();
-    by_start.sort_by(|a, b| a.2.start().unwrap_or(0.0).total_cmp(&b.2.start().unwrap_or(0.0)));
+    by_start.sort_by(|a, b| {
+        a.2.start()
+            .unwrap_or(0.0)
+            .total_cmp(&b.2.start().unwrap_or(0.0))
+    });
     for w in by_start.windows(2) {
         let (prev_layer, prev_index, prev) = w[0];
         let (layer, stroke, next) = w[1];
@@ -251,7 +283,10 @@ fn check_edits(sketch: &Sketch) -> Result<(), Violation> {
     for (i, e) in sketch.edits.iter().enumerate() {
         let place = Place::Edit(i);
         if !e.at.is_finite() {
-            return Err(violation(place, format!("at is {}; it must be finite", e.at)));
+            return Err(violation(
+                place,
+                format!("at is {}; it must be finite", e.at),
+            ));
         }
         let non_negative = [("height", e.height), ("distance", e.distance)];
         for (name, v) in non_negative {
@@ -268,13 +303,13 @@ fn check_edits(sketch: &Sketch) -> Result<(), Violation> {
                 format!("duration is {d}; it must be finite and above 0"),
             ));
         }
-        if let (Some(kind), Some(direction)) = (e.kind, e.direction) {
-            if !kind.allows(direction) {
-                return Err(violation(
-                    place,
-                    format!("{kind} cannot be {direction} (gestures.md, Direction)"),
-                ));
-            }
+        if let (Some(kind), Some(direction)) = (e.kind, e.direction)
+            && !kind.allows(direction)
+        {
+            return Err(violation(
+                place,
+                format!("{kind} cannot be {direction} (gestures.md, Direction)"),
+            ));
         }
     }
     Ok(())

@@ -192,8 +192,7 @@ impl Gesture {
             Stomp => {
                 let w = (self.dip * 0.35).max(2.0);
                 let arc = l - 2.0 * w;
-                let mut pts: Vec<Vec2> =
-                    along(&|s| Vec2::new(arc * s, h * (PI * s).sin()));
+                let mut pts: Vec<Vec2> = along(&|s| Vec2::new(arc * s, h * (PI * s).sin()));
                 let m = (self.dip as usize).max(6);
                 for i in 1..=m {
                     let s = i as f32 / m as f32;
@@ -214,10 +213,7 @@ impl Gesture {
                 )
             }
             // Tall and long arcs: parabolas.
-            Hop | Jump | Leap => (
-                along(&|s| Vec2::new(l * s, 4.0 * h * s * (1.0 - s))),
-                None,
-            ),
+            Hop | Jump | Leap => (along(&|s| Vec2::new(l * s, 4.0 * h * s * (1.0 - s))), None),
             JumpInPlace => (
                 vec![Vec2::ZERO, Vec2::new(l * 0.5, h), Vec2::new(l, 0.0)],
                 None,
@@ -236,7 +232,11 @@ impl Gesture {
     /// the apex when it turns right; `height` is the loop's top either way.
     fn flip_path(&self, left_turn: bool, n: usize) -> (Vec<Vec2>, Option<Vec2>) {
         let (l, r) = (self.length, self.radius);
-        let arc_top = if left_turn { self.height - 2.0 * r } else { self.height };
+        let arc_top = if left_turn {
+            self.height - 2.0 * r
+        } else {
+            self.height
+        };
         let arc = |s: f32| Vec2::new(l * s, 4.0 * arc_top * s * (1.0 - s));
         let mut pts: Vec<Vec2> = (0..=n / 2).map(|i| arc(i as f32 / n as f32)).collect();
         let apex = arc(0.5);

@@ -82,7 +82,11 @@ pub fn doodle_samples() -> Vec<Sample> {
         sample("back-flip", 10, &[(BackFlip, Forward)]),
         sample("jump-in-place", 11, &[(JumpInPlace, InPlace); 2]),
         sample("stomp-in-place", 12, &[(StompInPlace, InPlace); 2]),
-        sample("pause", 13, &[(Walk, Forward), (Pause, InPlace), (Walk, Forward)]),
+        sample(
+            "pause",
+            13,
+            &[(Walk, Forward), (Pause, InPlace), (Walk, Forward)],
+        ),
         sample("walk-backward", 14, &[(Walk, Backward); 3]),
         sample(
             "mixed",
@@ -113,7 +117,12 @@ pub fn doodle_samples() -> Vec<Sample> {
         sample_with(
             "two-strokes",
             17,
-            &[(Walk, Forward), (Walk, Forward), (Hop, Forward), (Walk, Forward)],
+            &[
+                (Walk, Forward),
+                (Walk, Forward),
+                (Hop, Forward),
+                (Walk, Forward),
+            ],
             Facing::Right,
             0.5,
         ),
