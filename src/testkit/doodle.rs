@@ -121,17 +121,19 @@ impl Gesture {
         };
         let in_place = direction == Direction::InPlace;
         match kind {
+            // Walk-like arcs rise at least 0.1 H: lower, they would stand
+            // within 0.1 H of the baseline, where a shuffle is drawn.
             Walk => {
                 g.length = h * rng.range(0.35, 0.95);
-                g.height = g.length * rng.range(0.15, 0.4);
+                g.height = (g.length * rng.range(0.15, 0.4)).max(0.12 * h);
             }
             Tiptoe => {
-                g.length = h * rng.range(0.25, 0.6);
-                g.height = g.length * rng.range(0.2, 0.45);
+                g.length = h * rng.range(0.3, 0.6);
+                g.height = (g.length * rng.range(0.25, 0.5)).max(0.12 * h);
             }
             Stomp => {
                 g.length = h * rng.range(0.45, 0.95);
-                g.height = g.length * rng.range(0.15, 0.4);
+                g.height = (g.length * rng.range(0.15, 0.4)).max(0.12 * h);
                 g.dip = h * rng.range(0.13, 0.22);
             }
             Shuffle => g.length = h * rng.range(0.45, 1.2),
@@ -407,11 +409,17 @@ impl Default for Variety {
     }
 }
 
-/// Whether `b` may follow `a` in a doodle: two straight lines along the
-/// ground, or two holds, would run into one.
+/// Whether `b` may follow `a` in a doodle and still be read as drawn: two
+/// straight lines along the ground, or two holds, run into one; and a V
+/// drawn straight out of an arc's landing is that arc's stomp, so a stomp in
+/// place follows only what ends on the ground without coming down into it.
 pub fn may_follow(a: MotionKind, b: MotionKind) -> bool {
     use MotionKind::*;
-    !matches!((a, b), (Shuffle, Shuffle) | (Pause, Pause))
+    match (a, b) {
+        (Shuffle, Shuffle) | (Pause, Pause) => false,
+        (_, StompInPlace) => matches!(a, Shuffle | Pause | Stomp | StompInPlace),
+        _ => true,
+    }
 }
 
 /// A random doodle spec of the given gestures for a character of height in
