@@ -19,5 +19,6 @@
 
 pub mod atomic;
 pub mod curves;
+pub mod segment;
 pub mod sketch;
 pub mod testkit;

@@ -11,6 +11,7 @@
 pub mod doodle;
 pub mod hand;
 pub mod samples;
+pub mod score;
 
 pub use doodle::{Doodle, DoodleSpec, Gesture, GestureTruth, Variety};
 pub use hand::{Hand, Pen, Rng, Slant};
