@@ -2,7 +2,8 @@
 //! [`Failure`]: one message and an exit status (2 bad input, 1 otherwise).
 
 use crate::{Cli, Command};
-use motion_doodle::sketch::{LoadError, Sketch};
+use motion_doodle::segment::{self, Motion, Reading};
+use motion_doodle::sketch::{Facing, LoadError, Sketch};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -41,10 +42,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         None => not_built("the window (doodle [FILE])", "the app"),
         Some(Command::Play { .. }) => not_built("doodle play", "the app"),
         Some(Command::Info { file }) => info(&file),
-        Some(Command::Parse { file, .. }) => {
-            Sketch::load(&file)?;
-            not_built("doodle parse", "the segmenter")
-        }
+        Some(Command::Parse { file, json }) => parse(&file, json),
         Some(Command::Export { file, .. }) => {
             Sketch::load(&file)?;
             not_built("doodle export", "the synthesizer and export")
@@ -78,8 +76,7 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
 
 fn info(path: &Path) -> Result<(), Failure> {
     let sketch = Sketch::load(path)?;
-    print!("{}", describe(path, &sketch));
-    Ok(())
+    emit(&describe(path, &sketch))
 }
 
 fn describe(path: &Path, s: &Sketch) -> String {
@@ -140,5 +137,101 @@ fn describe(path: &Path, s: &Sketch) -> String {
     );
     let _ = writeln!(out, "  speed      {}", s.speed);
     let _ = writeln!(out, "  edits      {}", s.edits.len());
+    out
+}
+
+/// The character the doodle is read for: its height H, its facing, and the
+/// `character` block of `doodle parse --json`.
+fn character_of(path: &Path, sketch: &Sketch) -> Result<(f32, Facing, serde_json::Value), Failure> {
+    if !sketch.uses_builtin_character() {
+        return Err(Failure::other(format!(
+            "{}: reading a drawn character is not built yet (it arrives with the character stage)",
+            path.display()
+        )));
+    }
+    let block = serde_json::json!({ "builtin": true, "height": 160.0, "facing": "right" });
+    Ok((160.0, Facing::Right, block))
+}
+
+/// Reads the doodle and applies the file's edits; an edit whose motion no
+/// longer exists is reported on stderr, kept and not applied.
+fn read(path: &Path, sketch: &Sketch, h: f32, facing: Facing) -> Reading {
+    let mut reading = segment::read_sketch(sketch, h, facing);
+    let report = segment::apply_edits(&mut reading.motions, &sketch.edits);
+    for i in report.orphans {
+        eprintln!(
+            "doodle: {}: edits[{i}] (at t = {} s): no motion starts there any more; kept, not applied",
+            path.display(),
+            sketch.edits[i].at
+        );
+    }
+    reading
+}
+
+fn parse(path: &Path, json: bool) -> Result<(), Failure> {
+    let sketch = Sketch::load(path)?;
+    let (h, facing, character) = character_of(path, &sketch)?;
+    let reading = read(path, &sketch, h, facing);
+    if json {
+        /// The document of `docs/commands.md`, fields in its order.
+        #[derive(serde::Serialize)]
+        struct Doc<'a> {
+            character: serde_json::Value,
+            motions: &'a [Motion],
+            tokens: &'a [segment::Token],
+        }
+        let doc = Doc {
+            character,
+            motions: &reading.motions,
+            tokens: &reading.tokens,
+        };
+        let text = serde_json::to_string_pretty(&doc).map_err(Failure::other)?;
+        emit(&(text + "\n"))
+    } else {
+        emit(&table(path, h, facing, &reading.motions))
+    }
+}
+
+/// Writes to stdout; a reader that went away (`| head`) is no error.
+fn emit(text: &str) -> Result<(), Failure> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(Failure::other(format!("cannot write the output: {e}")))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn table(path: &Path, h: f32, facing: Facing, motions: &[Motion]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{}: {} motions read for a character {h:.1} px tall facing {facing}",
+        path.display(),
+        motions.len()
+    );
+    let _ = writeln!(
+        out,
+        "{:>3}  {:<15} {:<9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>5}",
+        "#", "kind", "direction", "t0 s", "t1 s", "x0", "x1", "distance", "height", "loops"
+    );
+    for (i, m) in motions.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "{:>3}  {:<15} {:<9} {:>8.3} {:>8.3} {:>8.1} {:>8.1} {:>8.1} {:>7.1} {:>5}{}",
+            i + 1,
+            m.kind.as_str(),
+            m.direction.as_str(),
+            m.t0,
+            m.t1,
+            m.x0,
+            m.x1,
+            m.distance,
+            m.height,
+            m.loops,
+            if m.edited { "  (edited)" } else { "" }
+        );
+    }
     out
 }

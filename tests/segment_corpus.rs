@@ -4,11 +4,10 @@
 //! every confusion, and the height and distance errors.
 
 use motion_doodle::segment::{Motion, read_strokes};
-use motion_doodle::sketch::{Direction, Facing, MotionKind};
-use motion_doodle::testkit::doodle::{self, Variety};
+use motion_doodle::sketch::{Direction, MotionKind};
+use motion_doodle::testkit::GestureTruth;
+use motion_doodle::testkit::doodle;
 use motion_doodle::testkit::score::{Step, align};
-use motion_doodle::testkit::{GestureTruth, Rng};
-use glam::Vec2;
 use std::collections::BTreeMap;
 
 struct Tally {
@@ -37,7 +36,8 @@ fn score(t: &mut Tally, truth: &[GestureTruth], read: &[Motion]) {
                     t.height_err.push((m.height - g.height).abs() / g.height);
                 }
                 if g.distance() > 0.2 * 100.0 {
-                    t.distance_err.push((m.distance - g.distance()).abs() / g.distance());
+                    t.distance_err
+                        .push((m.distance - g.distance()).abs() / g.distance());
                 }
                 continue;
             }
@@ -66,24 +66,9 @@ fn corpus(seeds: u64, single: bool) -> Tally {
         height_err: Vec::new(),
         distance_err: Vec::new(),
     };
-    let vocab = doodle::vocabulary();
     for seed in 0..seeds {
-        let mut rng = Rng::new(seed);
-        let facing = if rng.chance(0.5) { Facing::Right } else { Facing::Left };
-        let seq = if single {
-            vec![vocab[seed as usize % vocab.len()]]
-        } else {
-            let n = 1 + rng.below(8);
-            doodle::random_sequence(n, &mut rng)
-        };
-        let variety = Variety {
-            lift_chance: if single { 0.0 } else { 0.05 },
-            ..Variety::default()
-        };
-        let ground = 600.0;
-        let spec = doodle::spec_for(&seq, facing, Vec2::new(2000.0, ground), 1.0, &variety, &mut rng);
-        let drawn = doodle::draw(&spec, &mut rng);
-        let reading = read_strokes(&drawn.strokes, spec.h, facing, ground);
+        let (spec, drawn) = doodle::corpus_case(seed, single);
+        let reading = read_strokes(&drawn.strokes, spec.h, spec.facing, 600.0);
         score(&mut t, &drawn.truth, &reading.motions);
     }
     t

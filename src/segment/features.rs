@@ -132,8 +132,13 @@ pub fn pointedness(pts: &[Point], a: usize, b: usize, apex: usize) -> f32 {
     }
     let reach = 0.12 * (pts[b].s - pts[a].s);
     let s_apex = pts[apex].s;
-    let lo = (a..=apex).find(|&i| pts[i].s >= s_apex - reach).unwrap_or(a);
-    let hi = (apex..=b).rev().find(|&i| pts[i].s <= s_apex + reach).unwrap_or(b);
+    let lo = (a..=apex)
+        .find(|&i| pts[i].s >= s_apex - reach)
+        .unwrap_or(a);
+    let hi = (apex..=b)
+        .rev()
+        .find(|&i| pts[i].s <= s_apex + reach)
+        .unwrap_or(b);
     ((turn[hi - a] - turn[lo - a]).abs() / total).min(1.0)
 }
 
@@ -141,4 +146,24 @@ pub fn pointedness(pts: &[Point], a: usize, b: usize, apex: usize) -> f32 {
 pub fn centroid(pts: &[Point], a: usize, b: usize) -> Vec2 {
     let sum: Vec2 = pts[a..=b].iter().map(|p| p.pos).sum();
     sum / (b + 1 - a) as f32
+}
+
+/// How far the two halves of pts[a..=b], split at `apex`, bow from their
+/// chords, relative to the chords' lengths (the larger of the two): about 0
+/// for a pointed arc drawn as two strokes, about 0.05 to 0.1 for a rounded
+/// one.
+pub fn half_bow(pts: &[Point], a: usize, b: usize, apex: usize) -> f32 {
+    let bow = |i: usize, j: usize| {
+        let (p, q) = (pts[i].pos, pts[j].pos);
+        let chord = p.distance(q);
+        if chord < 1e-3 {
+            return 0.0;
+        }
+        let n = (q - p).perp() / chord;
+        let far = (i..=j)
+            .map(|k| (pts[k].pos - p).dot(n).abs())
+            .fold(0.0, f32::max);
+        far / chord
+    };
+    bow(a, apex).max(bow(apex, b))
 }

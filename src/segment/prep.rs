@@ -106,7 +106,11 @@ impl Prep {
         match self.kept {
             None => {
                 self.kept = Some((p, s.t, 0.0));
-                self.emit(Point { pos: p, t: s.t, s: 0.0 });
+                self.emit(Point {
+                    pos: p,
+                    t: s.t,
+                    s: 0.0,
+                });
                 self.next_s = self.step;
             }
             Some((q, tq, sq)) => {

@@ -1,6 +1,6 @@
 //! [`Reader`]: the doodle read while it is drawn.
 
-use super::grammar::{self, Context, Gesture, Step};
+use super::grammar::{self, Context, Gesture, Label, Step};
 use super::prep::{Point, Prep};
 use super::tokens::{self, Token};
 use super::{Motion, Params};
@@ -29,8 +29,7 @@ pub struct Reading {
 ///     let y = 600.0 - 40.0 * (std::f32::consts::PI * u).sin();
 ///     reader.push(Sample::new(100.0 + 100.0 * u, y, i as f64 / 120.0));
 /// }
-/// reader.lift();
-/// let reading = reader.reading();
+/// let reading = reader.finish();
 /// assert_eq!(reading.motions.len(), 1);
 /// assert_eq!(reading.motions[0].kind.as_str(), "walk");
 /// ```
@@ -56,10 +55,43 @@ struct Current {
     base: Option<f32>,
     /// Holds already read.
     holds_read: usize,
-    /// Points and holds the last parse saw, so a sample that adds neither
-    /// costs nothing.
-    seen: (usize, usize, bool),
+    /// The labels of the points since `from`, followed as they come, so
+    /// that the parse runs only where its answer can change: where the pen
+    /// meets or leaves the ground, while it is on the ground, when a hold
+    /// begins or ends, and when it passes a landing's finality point.
+    tracked: usize,
+    track_base: f32,
+    track_label: Option<Label>,
+    check_at: f32,
+    holds_seen: (usize, bool),
     ended: bool,
+}
+
+impl Current {
+    /// Follows the new points; true when one of them may change the parse.
+    fn track(&mut self, h: f32, p: &Params) -> bool {
+        let pts = &self.prep.points;
+        let mut changed = false;
+        while self.tracked < pts.len() {
+            let (_, label) = grammar::step_label(pts, self.tracked, &mut self.track_base, h, p);
+            changed |= self.track_label != Some(label) || label == Label::Ground;
+            self.track_label = Some(label);
+            self.tracked += 1;
+        }
+        let holds = (self.prep.holds.len(), self.prep.ongoing_hold().is_some());
+        changed |= holds != self.holds_seen;
+        self.holds_seen = holds;
+        changed | (self.prep.pen_s() >= self.check_at) | self.ended
+    }
+
+    /// Starts following afresh from the last landing.
+    fn restart(&mut self, from: usize, base: f32) {
+        self.from = from;
+        self.base = Some(base);
+        self.tracked = from;
+        self.track_base = base;
+        self.track_label = None;
+    }
 }
 
 impl Reader {
@@ -110,7 +142,6 @@ impl Reader {
         {
             self.last_end = Some((p.pos, cur.prep.latest()));
         }
-        self.reading.tentative = None;
     }
 
     /// The ground line the character stands on.
@@ -118,9 +149,12 @@ impl Reader {
         self.ground
     }
 
-    /// What has been read so far.
-    pub fn reading(&self) -> &Reading {
-        &self.reading
+    /// What has been read so far, the gesture under the pen included.
+    pub fn reading(&self) -> Reading {
+        Reading {
+            tentative: self.tentative(),
+            ..self.reading.clone()
+        }
     }
 
     /// Ends the stroke being drawn and returns everything read.
@@ -145,18 +179,17 @@ impl Reader {
                 self.reading.motions.push(m);
             }
         }
-        let prep = Prep::new(
-            p.step * h,
-            p.jitter * h,
-            p.hold_radius * h,
-            p.hold_time,
-        );
+        let prep = Prep::new(p.step * h, p.jitter * h, p.hold_radius * h, p.hold_time);
         self.stroke = Some(Current {
             prep,
             from: 0,
             base: None,
             holds_read: 0,
-            seen: (usize::MAX, 0, false),
+            tracked: 0,
+            track_base: s.y,
+            track_label: None,
+            check_at: f32::INFINITY,
+            holds_seen: (0, false),
             ended: false,
         });
     }
@@ -196,29 +229,18 @@ impl Reader {
 
     /// Parses from the last landing as far as the pen allows.
     fn advance(&mut self) {
+        let (h, p) = (self.h, self.params);
         let Some(cur) = self.stroke.as_mut() else {
             return;
         };
-        let ongoing = cur.prep.ongoing_hold();
-        let now = (cur.prep.points.len(), cur.prep.holds.len(), ongoing.is_some());
-        if now == cur.seen && !cur.ended {
+        if !cur.track(h, &p) {
             return;
         }
-        cur.seen = now;
-        let p = self.params;
+        cur.check_at = f32::INFINITY;
         loop {
             let pts = &cur.prep.points;
-            let cx = Context {
-                pts,
-                holds: &cur.prep.holds[cur.holds_read..],
-                ongoing_hold: ongoing,
-                h: self.h,
-                facing: self.facing,
-                p: &p,
-                pen_s: cur.prep.pen_s(),
-                ended: cur.ended,
-            };
             let Some(first) = pts.first() else { break };
+            let cx = context(cur, h, self.facing, &p, false);
             match cx.next(cur.from, cur.base.unwrap_or(first.pos.y)) {
                 Step::Final(g) => {
                     let holds_before = cur.holds_read;
@@ -233,22 +255,61 @@ impl Reader {
                     }
                     if g.b <= cur.from && cur.holds_read == holds_before {
                         // No progress: nothing more to read now.
-                        self.reading.tentative = None;
                         break;
                     }
-                    self.reading
-                        .tokens
-                        .extend(tokens::of(pts, &g, self.h, &p));
+                    self.reading.tokens.extend(tokens::of(pts, &g, h, &p));
                     self.reading.motions.push(motion(pts, &g));
-                    cur.from = g.b;
-                    cur.base = Some(g.base);
+                    cur.restart(g.b, g.base);
+                    cur.track(h, &p);
                 }
-                Step::Pending(t) => {
-                    self.reading.tentative = t.map(|g| motion(pts, &g));
+                Step::Pending(_) => {
+                    cur.check_at = cx.check_at.get();
                     break;
                 }
             }
         }
+    }
+
+    /// The final motions read so far.
+    pub fn motions(&self) -> &[Motion] {
+        &self.reading.motions
+    }
+
+    /// The tokens of the final motions.
+    pub fn tokens(&self) -> &[Token] {
+        &self.reading.tokens
+    }
+
+    /// The gesture under the pen as it reads now; it may still change.
+    pub fn tentative(&self) -> Option<Motion> {
+        let cur = self.stroke.as_ref()?;
+        let first = cur.prep.points.first()?;
+        let cx = context(cur, self.h, self.facing, &self.params, true);
+        match cx.next(cur.from, cur.base.unwrap_or(first.pos.y)) {
+            Step::Pending(Some(g)) | Step::Final(g) => Some(motion(&cur.prep.points, &g)),
+            Step::Pending(None) => None,
+        }
+    }
+}
+
+fn context<'a>(
+    cur: &'a Current,
+    h: f32,
+    facing: Facing,
+    p: &'a Params,
+    tentative: bool,
+) -> Context<'a> {
+    Context {
+        pts: &cur.prep.points,
+        holds: &cur.prep.holds[cur.holds_read..],
+        ongoing_hold: cur.prep.ongoing_hold(),
+        h,
+        facing,
+        p,
+        pen_s: cur.prep.pen_s(),
+        ended: cur.ended,
+        tentative,
+        check_at: std::cell::Cell::new(f32::INFINITY),
     }
 }
 
@@ -301,7 +362,11 @@ fn motion(pts: &[Point], g: &Gesture) -> Motion {
 /// (taps) are ignored.
 pub fn read_strokes(strokes: &[Stroke], h: f32, facing: Facing, ground: f32) -> Reading {
     let mut order: Vec<&Stroke> = strokes.iter().filter(|s| s.points.len() > 1).collect();
-    order.sort_by(|a, b| a.start().unwrap_or(0.0).total_cmp(&b.start().unwrap_or(0.0)));
+    order.sort_by(|a, b| {
+        a.start()
+            .unwrap_or(0.0)
+            .total_cmp(&b.start().unwrap_or(0.0))
+    });
     let mut reader = Reader::new(h, facing, ground);
     for stroke in order {
         for &s in &stroke.points {

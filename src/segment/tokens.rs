@@ -83,7 +83,11 @@ pub(crate) fn of(pts: &[Point], g: &Gesture, h: f32, p: &Params) -> Vec<Token> {
             if g.loop_window == Some((a, b)) {
                 let turn = features::turning(pts, a, b);
                 let cw = turn.last().copied().unwrap_or(0.0) > 0.0;
-                let kind = if cw { TokenKind::LoopCw } else { TokenKind::LoopCcw };
+                let kind = if cw {
+                    TokenKind::LoopCw
+                } else {
+                    TokenKind::LoopCcw
+                };
                 return token(kind, a, b, 0.0);
             }
             piece(pts, a, b, h, &token)
@@ -92,7 +96,13 @@ pub(crate) fn of(pts: &[Point], g: &Gesture, h: f32, p: &Params) -> Vec<Token> {
 }
 
 /// A line or an arc, by how far the piece bows from its chord.
-fn piece(pts: &[Point], a: usize, b: usize, h: f32, token: &dyn Fn(TokenKind, usize, usize, f32) -> Token) -> Token {
+fn piece(
+    pts: &[Point],
+    a: usize,
+    b: usize,
+    h: f32,
+    token: &dyn Fn(TokenKind, usize, usize, f32) -> Token,
+) -> Token {
     let (pa, pb) = (pts[a].pos, pts[b].pos);
     let chord = pa.distance(pb).max(1e-3);
     let (up, _) = features::apex(pts, a, b);
@@ -102,7 +112,11 @@ fn piece(pts: &[Point], a: usize, b: usize, h: f32, token: &dyn Fn(TokenKind, us
         let d = pb - pa;
         let steep = d.y.abs() > 1.7 * d.x.abs();
         let kind = if steep {
-            if d.y < 0.0 { TokenKind::LineUp } else { TokenKind::LineDown }
+            if d.y < 0.0 {
+                TokenKind::LineUp
+            } else {
+                TokenKind::LineDown
+            }
         } else if d.y.abs() < 0.25 * d.x.abs() && d.y.abs() < 0.1 * h {
             TokenKind::LineGround
         } else {

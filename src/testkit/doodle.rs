@@ -469,3 +469,37 @@ pub fn random_sequence(n: usize, rng: &mut Rng) -> Vec<(MotionKind, Direction)> 
     }
     out
 }
+
+/// One case of the segmenter's corpus: seed `seed` draws either one gesture
+/// of the vocabulary (`single`, cycling through it by seed) or a mixed
+/// sequence of 1 to 8, for a random H from 100 to 240 and facing, starting
+/// at x = 2000 on a ground line at y = 600, with a pen lift now and then.
+pub fn corpus_case(seed: u64, single: bool) -> (DoodleSpec, Doodle) {
+    let mut rng = Rng::new(seed);
+    let facing = if rng.chance(0.5) {
+        Facing::Right
+    } else {
+        Facing::Left
+    };
+    let seq = if single {
+        let vocab = vocabulary();
+        vec![vocab[seed as usize % vocab.len()]]
+    } else {
+        let n = 1 + rng.below(8);
+        random_sequence(n, &mut rng)
+    };
+    let variety = Variety {
+        lift_chance: if single { 0.0 } else { 0.05 },
+        ..Variety::default()
+    };
+    let spec = spec_for(
+        &seq,
+        facing,
+        Vec2::new(2000.0, 600.0),
+        1.0,
+        &variety,
+        &mut rng,
+    );
+    let drawn = draw(&spec, &mut rng);
+    (spec, drawn)
+}

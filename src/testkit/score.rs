@@ -27,8 +27,8 @@ pub fn align(truth: &[Label], read: &[Label]) -> (usize, Vec<Step>) {
     for (i, row) in d.iter_mut().enumerate() {
         row[0] = i;
     }
-    for j in 0..=m {
-        d[0][j] = j;
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
     }
     for i in 1..=n {
         for j in 1..=m {
@@ -72,6 +72,9 @@ mod tests {
         let (d, steps) = align(&truth, &read);
         assert_eq!(d, 2);
         assert!(steps.contains(&Step::Substitute(1, 1)));
-        assert_eq!(steps.iter().filter(|s| matches!(s, Step::Extra(_))).count(), 1);
+        assert_eq!(
+            steps.iter().filter(|s| matches!(s, Step::Extra(_))).count(),
+            1
+        );
     }
 }
