@@ -1,5 +1,6 @@
-//! Writes the sample sketches into `sketches/` (a test checks that the
-//! files there are what this writes).
+//! Writes the sample sketches into `sketches/` and the gesture picture to
+//! `docs/gestures.svg` (a test checks that the files there are what this
+//! writes).
 
 use motion_doodle::testkit::samples;
 
@@ -11,5 +12,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.sketch.save(&path)?;
         println!("{}", path.display());
     }
+    let picture = dir.with_file_name("docs").join("gestures.svg");
+    motion_doodle::atomic::write(
+        &picture,
+        motion_doodle::testkit::picture::gestures_svg().as_bytes(),
+    )?;
+    println!("{}", picture.display());
     Ok(())
 }

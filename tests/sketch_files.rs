@@ -306,4 +306,10 @@ fn the_samples_are_what_the_test_kit_draws() {
             path.display()
         );
     }
+    let picture = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/gestures.svg");
+    assert!(
+        std::fs::read_to_string(picture).unwrap_or_default()
+            == motion_doodle::testkit::picture::gestures_svg(),
+        "docs/gestures.svg is stale: run `cargo run --example make_sketches`"
+    );
 }

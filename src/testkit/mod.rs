@@ -10,6 +10,7 @@
 
 pub mod doodle;
 pub mod hand;
+pub mod picture;
 pub mod samples;
 pub mod score;
 
