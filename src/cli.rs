@@ -3,9 +3,9 @@
 
 use crate::{Cli, Command};
 use motion_doodle::character::{Character, Summary};
-use motion_doodle::sketch::{LoadError, Sketch};
+use motion_doodle::segment::{self, Motion, Reading};
+use motion_doodle::sketch::{Facing, LoadError, Sketch};
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::Path;
 
 /// A command that did not succeed: what to print, and the exit status.
@@ -85,35 +85,9 @@ fn character(path: &Path, sketch: &Sketch) -> Result<Character, Failure> {
     })
 }
 
-/// `doodle parse`: the character now; the motions arrive with the
-/// segmenter, so `--json` lists none yet.
-fn parse(path: &Path, json: bool) -> Result<(), Failure> {
-    #[derive(serde::Serialize)]
-    struct Parsed {
-        character: Summary,
-        motions: [(); 0],
-        tokens: [(); 0],
-    }
-    let sketch = Sketch::load(path)?;
-    let character = character(path, &sketch)?;
-    if !json {
-        return not_built("doodle parse without --json", "the segmenter");
-    }
-    let parsed = Parsed {
-        character: character.summary(),
-        motions: [],
-        tokens: [],
-    };
-    let text = serde_json::to_string_pretty(&parsed).map_err(Failure::other)?;
-    // A reader that stops early (`| head`) is no failure of ours.
-    let _ = writeln!(std::io::stdout().lock(), "{text}");
-    Ok(())
-}
-
 fn info(path: &Path) -> Result<(), Failure> {
     let sketch = Sketch::load(path)?;
-    print!("{}", describe(path, &sketch));
-    Ok(())
+    emit(&describe(path, &sketch))
 }
 
 fn describe(path: &Path, s: &Sketch) -> String {
@@ -187,5 +161,95 @@ fn describe(path: &Path, s: &Sketch) -> String {
     );
     let _ = writeln!(out, "  speed      {}", s.speed);
     let _ = writeln!(out, "  edits      {}", s.edits.len());
+    out
+}
+
+/// The character the doodle is read for: its height H, its facing, and the
+/// `character` block of `doodle parse --json`.
+fn character_of(path: &Path, sketch: &Sketch) -> Result<(f32, Facing, Summary), Failure> {
+    let c = character(path, sketch)?;
+    Ok((c.height, c.facing, c.summary()))
+}
+
+/// Reads the doodle and applies the file's edits; an edit whose motion no
+/// longer exists is reported on stderr, kept and not applied.
+fn read(path: &Path, sketch: &Sketch, h: f32, facing: Facing) -> Reading {
+    let mut reading = segment::read_sketch(sketch, h, facing);
+    let report = segment::apply_edits(&mut reading.motions, &sketch.edits);
+    for i in report.orphans {
+        eprintln!(
+            "doodle: {}: edits[{i}] (at t = {} s): no motion starts there any more; kept, not applied",
+            path.display(),
+            sketch.edits[i].at
+        );
+    }
+    reading
+}
+
+fn parse(path: &Path, json: bool) -> Result<(), Failure> {
+    let sketch = Sketch::load(path)?;
+    let (h, facing, character) = character_of(path, &sketch)?;
+    let reading = read(path, &sketch, h, facing);
+    if json {
+        /// The document of `docs/commands.md`, fields in its order.
+        #[derive(serde::Serialize)]
+        struct Doc<'a> {
+            character: Summary,
+            motions: &'a [Motion],
+            tokens: &'a [segment::Token],
+        }
+        let doc = Doc {
+            character,
+            motions: &reading.motions,
+            tokens: &reading.tokens,
+        };
+        let text = serde_json::to_string_pretty(&doc).map_err(Failure::other)?;
+        emit(&(text + "\n"))
+    } else {
+        emit(&table(path, h, facing, &reading.motions))
+    }
+}
+
+/// Writes to stdout; a reader that went away (`| head`) is no error.
+fn emit(text: &str) -> Result<(), Failure> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(Failure::other(format!("cannot write the output: {e}")))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn table(path: &Path, h: f32, facing: Facing, motions: &[Motion]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{}: {} motions read for a character {h:.1} px tall facing {facing}",
+        path.display(),
+        motions.len()
+    );
+    let _ = writeln!(
+        out,
+        "{:>3}  {:<15} {:<9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>5}",
+        "#", "kind", "direction", "t0 s", "t1 s", "x0", "x1", "distance", "height", "loops"
+    );
+    for (i, m) in motions.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "{:>3}  {:<15} {:<9} {:>8.3} {:>8.3} {:>8.1} {:>8.1} {:>8.1} {:>7.1} {:>5}{}",
+            i + 1,
+            m.kind.as_str(),
+            m.direction.as_str(),
+            m.t0,
+            m.t1,
+            m.x0,
+            m.x1,
+            m.distance,
+            m.height,
+            m.loops,
+            if m.edited { "  (edited)" } else { "" }
+        );
+    }
     out
 }

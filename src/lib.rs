@@ -22,5 +22,6 @@
 pub mod atomic;
 pub mod character;
 pub mod curves;
+pub mod segment;
 pub mod sketch;
 pub mod testkit;

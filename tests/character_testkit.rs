@@ -41,7 +41,7 @@ fn drawn_characters_are_valid_sketches_timed_like_a_hand() {
         for s in &drawn.strokes {
             for w in s.points.windows(2) {
                 let dt = w[1].t - w[0].t;
-                assert!(dt >= 0.0 && dt < 1.5 / 120.0, "about 120 Hz: {dt}");
+                assert!((0.0..1.5 / 120.0).contains(&dt), "about 120 Hz: {dt}");
             }
         }
         let h = (drawn.truth.height - spec.height).abs() / spec.height;

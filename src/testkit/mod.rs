@@ -12,7 +12,9 @@
 pub mod character;
 pub mod doodle;
 pub mod hand;
+pub mod picture;
 pub mod samples;
+pub mod score;
 
 pub use character::{
     CharacterSpec, CharacterTruth, Details, DrawnCharacter, DrawnJoints, Malformation, Proportions,
