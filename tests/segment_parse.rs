@@ -20,12 +20,9 @@ fn doodle(args: &[&str]) -> (i32, String, String) {
 #[test]
 fn every_sample_reads_as_drawn() {
     for s in samples::doodle_samples() {
-        let facing = if s.name.contains("left") {
-            Facing::Left
-        } else {
-            Facing::Right
-        };
-        let read = read_sketch(&s.sketch, 160.0, facing);
+        let character = motion_doodle::character::Character::from_sketch(&s.sketch).unwrap();
+        let (h, facing) = (character.height, character.facing);
+        let read = read_sketch(&s.sketch, h, facing);
         let got: Vec<_> = read.motions.iter().map(|m| (m.kind, m.direction)).collect();
         let want: Vec<_> = s
             .doodle
@@ -36,7 +33,7 @@ fn every_sample_reads_as_drawn() {
         assert_eq!(got, want, "{}", s.name);
         for (m, g) in read.motions.iter().zip(&s.doodle.truth) {
             assert!(
-                (m.x1 - g.x1).abs() < 0.05 * 160.0,
+                (m.x1 - g.x1).abs() < 0.05 * h,
                 "{}: landing {} vs {}",
                 s.name,
                 m.x1,

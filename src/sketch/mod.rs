@@ -133,12 +133,14 @@ impl Links {
 }
 
 impl Serialize for Links {
+    /// A map from link key to stroke, in the order of [`Link::ALL`].
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let map: BTreeMap<&str, usize> = Link::ALL
-            .iter()
-            .map(|&l| (l.as_str(), self.get(l)))
-            .collect();
-        map.serialize(s)
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(Some(Link::ALL.len()))?;
+        for link in Link::ALL {
+            map.serialize_entry(link.as_str(), &self.get(link))?;
+        }
+        map.end()
     }
 }
 

@@ -2,6 +2,7 @@
 //! drawn characters, all made with this test kit so they can be made again
 //! (`cargo run --example make_sketches`; a test checks they are current).
 
+use super::character::{CharacterSpec, Details, DrawnCharacter};
 use super::doodle::{self, Doodle, Variety};
 use super::hand::Rng;
 use crate::sketch::{Direction, Facing, MotionKind, Sketch};
@@ -12,6 +13,8 @@ pub struct Sample {
     pub name: &'static str,
     pub sketch: Sketch,
     pub doodle: Doodle,
+    /// The drawn character, if the sample has one (else the built-in).
+    pub character: Option<DrawnCharacter>,
 }
 
 /// The built-in character's H.
@@ -62,6 +65,39 @@ fn sample_at(
         name,
         sketch,
         doodle: drawn,
+        character: None,
+    }
+}
+
+/// A character drawn by hand (H, facing, details), then a doodle from its
+/// feet.
+fn drawn(
+    name: &'static str,
+    seed: u64,
+    character: CharacterSpec,
+    gestures: &[(MotionKind, Direction)],
+) -> Sample {
+    let mut rng = Rng::new(seed);
+    let mut sketch = Sketch::default();
+    let figure = character.seed(seed).draw();
+    sketch.character = figure.strokes.clone();
+    let variety = Variety {
+        h: (figure.truth.height, figure.truth.height),
+        ..Variety::default()
+    };
+    let start = Vec2::new(
+        character.at.x + character.facing.sign() * 10.0,
+        sketch.ground,
+    );
+    let t0 = sketch.next_stroke_time();
+    let spec = doodle::spec_for(gestures, character.facing, start, t0, &variety, &mut rng);
+    let doodle = doodle::draw(&spec, &mut rng);
+    sketch.motion = doodle.strokes.clone();
+    Sample {
+        name,
+        sketch,
+        doodle,
+        character: Some(figure),
     }
 }
 
@@ -101,9 +137,12 @@ pub fn doodle_samples() -> Vec<Sample> {
                 (Shuffle, Forward),
             ],
         ),
-        sample_with(
+        drawn(
             "mixed-facing-left",
             16,
+            CharacterSpec::new(160.0)
+                .facing(Facing::Left)
+                .at(Vec2::new(1100.0, 600.0)),
             &[
                 (Walk, Forward),
                 (Leap, Forward),
@@ -111,8 +150,6 @@ pub fn doodle_samples() -> Vec<Sample> {
                 (Stomp, Forward),
                 (Walk, Backward),
             ],
-            Facing::Left,
-            0.0,
         ),
         sample_with(
             "two-strokes",
@@ -125,6 +162,34 @@ pub fn doodle_samples() -> Vec<Sample> {
             ],
             Facing::Right,
             0.5,
+        ),
+        drawn(
+            "drawn-tall",
+            18,
+            CharacterSpec::new(220.0)
+                .order_index(1234)
+                .details(Details::ALL)
+                .at(Vec2::new(250.0, 600.0)),
+            &[
+                (Walk, Forward),
+                (Walk, Forward),
+                (Jump, Forward),
+                (Walk, Forward),
+            ],
+        ),
+        drawn(
+            "drawn-small-left",
+            19,
+            CharacterSpec::new(110.0)
+                .facing(Facing::Left)
+                .order_index(4321)
+                .at(Vec2::new(1050.0, 600.0)),
+            &[
+                (Hop, Forward),
+                (Hop, Forward),
+                (FrontFlip, Forward),
+                (Shuffle, Backward),
+            ],
         ),
     ]
 }

@@ -71,10 +71,9 @@ mod tests {
         let read = [(Walk, f), (Hop, f), (Walk, f), (Walk, f)];
         let (d, steps) = align(&truth, &read);
         assert_eq!(d, 2);
-        assert!(steps.contains(&Step::Substitute(1, 1)));
-        assert_eq!(
-            steps.iter().filter(|s| matches!(s, Step::Extra(_))).count(),
-            1
-        );
+        let count = |f: fn(&Step) -> bool| steps.iter().filter(|s| f(s)).count();
+        assert_eq!(count(|s| matches!(s, Step::Substitute(..))), 1);
+        assert_eq!(count(|s| matches!(s, Step::Extra(_))), 1);
+        assert_eq!(count(|s| matches!(s, Step::Match(..))), 2);
     }
 }
