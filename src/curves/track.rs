@@ -1,0 +1,511 @@
+//! Keyframe tracks: keys `(time, value, interpolation)`, sampled at any time.
+//!
+//! Each key says how the segment *from it to the next key* is interpolated
+//! ([`Interp`]): held, linear, cubic Hermite with auto-clamped tangents,
+//! Catmull–Rom, or a named [`Easing`]. A cubic segment from `(t₀, v₀, m₀)`
+//! to `(t₁, v₁, m₁)` is the Hermite cubic in `u = (t − t₀)/Δt` with tangents
+//! `m·Δt` (tangents are stored per second, so they survive retiming).
+//!
+//! Missing tangents are computed once when the track is built and stored in
+//! the keys, so export writes what playback uses:
+//!
+//! - next to a **Hermite** segment, auto-clamped (Fritsch–Carlson, see
+//!   [`monotone`](super::monotone)): flat at a local extremum, never
+//!   overshooting between two keys;
+//! - otherwise next to a **Catmull–Rom** segment, `(v₊ − v₋)/(t₊ − t₋)`
+//!   (Catmull & Rom 1974, the non-uniform cardinal form; at the first and
+//!   last key the one-sided chord `(v₁ − v₀)/(t₁ − t₀)`, which on uniform
+//!   keys is Bevy's mirrored-end rule).
+//!
+//! Sampling: segments are cached as power-basis coefficients (one Horner
+//! evaluation a sample). [`Track::sample`] finds the segment in O(1) when
+//! the keys are uniformly spaced (detected at build) and by binary search
+//! otherwise; a [`TrackCursor`] remembers its segment, so playback at
+//! increasing times costs O(1) a sample. Before the first key the track
+//! holds the first value, after the last the last; a NaN time gives the
+//! first value.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use glam::{Quat, Vec2, Vec3};
+
+use super::easing::Easing;
+use super::hermite::{CubicHermite, horner};
+use super::monotone;
+use super::rotation::{SlerpPath, slerp};
+use super::space::{Scalar as _, VectorSpace};
+
+/// How the segment from a key to the next is interpolated.
+///
+/// ```
+/// use motion_doodle::curves::Interp;
+/// let i: Interp = ron::from_str(r#"Ease("back-out")"#)?;
+/// assert_eq!(ron::to_string(&i)?, r#"Ease("back-out")"#);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub enum Interp {
+    /// Hold this key's value until the next key.
+    Constant,
+    /// Straight to the next value (slerp for rotations).
+    Linear,
+    /// Cubic Hermite through the keys' tangents (auto-clamped by default).
+    #[default]
+    Hermite,
+    /// Cubic Hermite with Catmull–Rom tangents.
+    CatmullRom,
+    /// `lerp(v₀, v₁, s(u))` with a named easing `s`.
+    Ease(Easing),
+}
+
+/// One key.
+///
+/// ```
+/// use motion_doodle::curves::{Interp, Key};
+/// let k = Key::new(0.5, 2.0_f32, Interp::Linear);
+/// assert_eq!(k.tangent, None); // computed when a track is built, if needed
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Key<T> {
+    /// Time in seconds.
+    pub time: f32,
+    /// Value at that time.
+    pub value: T,
+    /// How the segment to the next key is interpolated.
+    pub interp: Interp,
+    /// `dv/dt` at this key, per second; `None` to let the track compute it.
+    #[serde(default = "none", skip_serializing_if = "Option::is_none")]
+    pub tangent: Option<T>,
+}
+
+fn none<T>() -> Option<T> {
+    None
+}
+
+impl<T> Key<T> {
+    /// A key whose tangent (if it needs one) is computed by the track.
+    pub fn new(time: f32, value: T, interp: Interp) -> Self {
+        Self {
+            time,
+            value,
+            interp,
+            tangent: None,
+        }
+    }
+}
+
+/// What a track can hold: a vector space over f32 with two hooks for
+/// rotations.
+///
+/// ```
+/// use glam::Quat;
+/// use motion_doodle::curves::TrackValue;
+/// let q = Quat::from_xyzw(0.0, 0.0, 0.0, 2.0).finish();
+/// assert_eq!(q, Quat::IDENTITY);
+/// ```
+pub trait TrackValue: VectorSpace<Scalar = f32> {
+    /// Whether `Linear` is the straight line `v₀ + u(v₁ − v₀)` (so it can be
+    /// cached as a polynomial). False for quaternions, which slerp.
+    const LINEAR_IS_LERP: bool = true;
+    /// Applied to every sampled value (quaternions are normalised).
+    #[inline]
+    fn finish(self) -> Self {
+        self
+    }
+    /// `Linear` interpolation when it is not a straight line.
+    #[inline]
+    fn interpolate(a: Self, b: Self, u: f32) -> Self {
+        a.lerp_to(b, u)
+    }
+    /// A key value made consistent with the previous one (quaternions are
+    /// normalised and put in the previous key's hemisphere, so cubic and
+    /// linear segments take the short way).
+    #[inline]
+    fn align(self, _prev: Option<Self>) -> Self {
+        self
+    }
+}
+
+impl TrackValue for f32 {}
+impl TrackValue for Vec2 {}
+impl TrackValue for Vec3 {}
+
+impl TrackValue for Quat {
+    const LINEAR_IS_LERP: bool = false;
+    #[inline]
+    fn finish(self) -> Self {
+        let n = self.length();
+        if n > 1e-12 {
+            self * (1.0 / n)
+        } else {
+            Quat::IDENTITY
+        }
+    }
+    fn interpolate(a: Self, b: Self, u: f32) -> Self {
+        slerp(a, b, u, SlerpPath::Shortest)
+    }
+    fn align(self, prev: Option<Self>) -> Self {
+        let q = self.finish();
+        match prev {
+            Some(p) if p.dot(q) < 0.0 => -q,
+            _ => q,
+        }
+    }
+}
+
+/// Why a track could not be built.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum TrackError {
+    /// No keys.
+    #[error("a track needs at least one key")]
+    Empty,
+    /// A time, value or tangent is NaN or infinite.
+    #[error("key {index} has a non-finite time, value or tangent")]
+    NonFinite {
+        /// The key.
+        index: usize,
+    },
+    /// Key times must strictly increase.
+    #[error("key {index} is not after key {prev}", prev = index - 1)]
+    NotIncreasing {
+        /// The first key not after its predecessor.
+        index: usize,
+    },
+    /// Mismatched input lengths.
+    #[error("{times} times but {values} values")]
+    Length {
+        /// Number of times.
+        times: usize,
+        /// Number of values.
+        values: usize,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum SegKind {
+    /// Horner on `c` (constant, straight lines, Hermite, Catmull–Rom).
+    Cubic,
+    /// `T::interpolate(c[0], c[1], u)` (slerp).
+    Interpolate,
+    /// `lerp(c[0], c[1], s(u))` with the start key's easing.
+    Ease,
+}
+
+/// A cached segment: `u = (t − t0)·inv_dt` on `[t0, t1)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Segment<T> {
+    c: [T; 4],
+    t0: f32,
+    t1: f32,
+    inv_dt: f32,
+    kind: SegKind,
+}
+
+/// A keyframe track.
+///
+/// ```
+/// use motion_doodle::curves::{Interp, Key, Track};
+/// let track = Track::new(vec![
+///     Key::new(0.0, 0.0_f32, Interp::Hermite),
+///     Key::new(1.0, 1.0, Interp::Hermite),
+///     Key::new(2.0, 0.0, Interp::Hermite),
+/// ])?;
+/// assert_eq!(track.sample(1.0), 1.0);
+/// assert!(track.sample(0.5) <= 1.0); // auto-clamped: no overshoot
+/// assert_eq!(track.keys()[1].tangent, Some(0.0)); // flat at the peak, stored
+/// let mut cursor = track.cursor();
+/// assert_eq!(cursor.sample(0.25), track.sample(0.25));
+/// # Ok::<(), motion_doodle::curves::TrackError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track<T: TrackValue> {
+    keys: Vec<Key<T>>,
+    segments: Vec<Segment<T>>,
+    /// `Some(1/Δt)` when keys are uniformly spaced.
+    uniform: Option<f32>,
+}
+
+/// Keys count as uniform when each is within this fraction of a step of
+/// `t₀ + i·Δt` (a lookup is then corrected by one segment at most).
+const UNIFORM_TOLERANCE: f32 = 1e-3;
+
+impl<T: TrackValue> Track<T> {
+    /// Builds a track: checks the keys (at least one, finite, strictly
+    /// increasing times), aligns rotations, computes missing tangents and
+    /// caches the segments.
+    pub fn new(mut keys: Vec<Key<T>>) -> Result<Self, TrackError> {
+        if keys.is_empty() {
+            return Err(TrackError::Empty);
+        }
+        for (i, k) in keys.iter().enumerate() {
+            let tangent_ok = k.tangent.is_none_or(|m| m.is_finite_all());
+            if !k.time.is_finite() || !k.value.is_finite_all() || !tangent_ok {
+                return Err(TrackError::NonFinite { index: i });
+            }
+            if i > 0 && !(k.time > keys[i - 1].time) {
+                return Err(TrackError::NotIncreasing { index: i });
+            }
+        }
+        for i in 0..keys.len() {
+            let prev = i.checked_sub(1).map(|j| keys[j].value);
+            keys[i].value = keys[i].value.align(prev);
+        }
+        fill_tangents(&mut keys);
+        let segments = keys.windows(2).map(|w| segment(&w[0], &w[1])).collect();
+        let uniform = uniform_step(&keys);
+        Ok(Self {
+            keys,
+            segments,
+            uniform,
+        })
+    }
+
+    /// A track through `values` at `times`, every key with `interp`.
+    pub fn from_values(times: &[f32], values: &[T], interp: Interp) -> Result<Self, TrackError> {
+        if times.len() != values.len() {
+            return Err(TrackError::Length {
+                times: times.len(),
+                values: values.len(),
+            });
+        }
+        Self::new(
+            times
+                .iter()
+                .zip(values)
+                .map(|(&t, &v)| Key::new(t, v, interp))
+                .collect(),
+        )
+    }
+
+    /// A Catmull–Rom track through `values` at `times`.
+    pub fn catmull_rom(times: &[f32], values: &[T]) -> Result<Self, TrackError> {
+        Self::from_values(times, values, Interp::CatmullRom)
+    }
+
+    /// The keys, with their computed tangents.
+    pub fn keys(&self) -> &[Key<T>] {
+        &self.keys
+    }
+
+    /// Time of the first key.
+    pub fn start(&self) -> f32 {
+        self.keys[0].time
+    }
+
+    /// Time of the last key.
+    pub fn end(&self) -> f32 {
+        self.keys[self.keys.len() - 1].time
+    }
+
+    /// Whether the keys were found uniformly spaced (O(1) random access).
+    pub fn is_uniform(&self) -> bool {
+        self.uniform.is_some()
+    }
+
+    /// The value at time `t`.
+    #[inline]
+    pub fn sample(&self, t: f32) -> T {
+        match self.locate(t) {
+            Ok(i) => self.eval(i, t),
+            Err(v) => v,
+        }
+    }
+
+    /// A cursor for sampling at (mostly) increasing times.
+    pub fn cursor(&self) -> TrackCursor<'_, T> {
+        TrackCursor {
+            track: self,
+            index: 0,
+            seg: self.segments.first().copied(),
+        }
+    }
+
+    /// The segment containing `t`, or the held value outside the keys.
+    #[inline]
+    fn locate(&self, t: f32) -> Result<usize, T> {
+        let n = self.segments.len();
+        if !(t > self.keys[0].time) || n == 0 {
+            // Before the start, at it, NaN, or a single key.
+            return if n == 0 || !(t >= self.keys[0].time) {
+                Err(self.keys[0].value)
+            } else {
+                Ok(0)
+            };
+        }
+        if t >= self.keys[n].time {
+            return Err(self.keys[n].value);
+        }
+        Ok(match self.uniform {
+            Some(inv) => {
+                let i = ((t - self.keys[0].time) * inv).to_index().min(n - 1);
+                // Key times are only nearly uniform: step at most one over.
+                if t < self.segments[i].t0 {
+                    i - 1
+                } else if t >= self.segments[i].t1 && i + 1 < n {
+                    i + 1
+                } else {
+                    i
+                }
+            }
+            None => self.segments.partition_point(|s| s.t0 <= t) - 1,
+        })
+    }
+
+    #[inline]
+    fn eval(&self, i: usize, t: f32) -> T {
+        eval_segment(&self.segments[i], &self.keys[i], t)
+    }
+}
+
+#[inline(always)]
+fn eval_segment<T: TrackValue>(s: &Segment<T>, key: &Key<T>, t: f32) -> T {
+    let u = (t - s.t0) * s.inv_dt;
+    match s.kind {
+        SegKind::Cubic => horner(&s.c, u).finish(),
+        SegKind::Interpolate => T::interpolate(s.c[0], s.c[1], u),
+        SegKind::Ease => {
+            let e = match key.interp {
+                Interp::Ease(e) => e.eval(u),
+                _ => u,
+            };
+            s.c[0].lerp_to(s.c[1], e).finish()
+        }
+    }
+}
+
+/// Uniform step detection: `Some(1/Δt)` if every key is within
+/// [`UNIFORM_TOLERANCE`] steps of `t₀ + i·Δt`.
+fn uniform_step<T>(keys: &[Key<T>]) -> Option<f32> {
+    let n = keys.len();
+    if n < 2 {
+        return None;
+    }
+    let t0 = keys[0].time as f64;
+    let dt = (keys[n - 1].time as f64 - t0) / (n - 1) as f64;
+    let tol = dt * UNIFORM_TOLERANCE as f64;
+    keys.iter()
+        .enumerate()
+        .all(|(i, k)| (k.time as f64 - (t0 + i as f64 * dt)).abs() <= tol)
+        .then_some((1.0 / dt) as f32)
+}
+
+/// Fills `None` tangents by the rules in the module docs.
+fn fill_tangents<T: TrackValue>(keys: &mut [Key<T>]) {
+    let n = keys.len();
+    if n < 2 {
+        return;
+    }
+    let ts: Vec<f32> = keys.iter().map(|k| k.time).collect();
+    let vs: Vec<T> = keys.iter().map(|k| k.value).collect();
+    let mono = monotone::tangents(&ts, &vs);
+    for i in 0..n {
+        if keys[i].tangent.is_some() {
+            continue;
+        }
+        let before = i.checked_sub(1).map(|j| keys[j].interp);
+        let after = (i + 1 < n).then_some(keys[i].interp);
+        let touches = |x: Interp| before == Some(x) || after == Some(x);
+        keys[i].tangent = if touches(Interp::Hermite) {
+            Some(mono[i])
+        } else if touches(Interp::CatmullRom) {
+            let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+            Some((vs[b] - vs[a]) * (1.0 / (ts[b] - ts[a])))
+        } else {
+            None
+        };
+    }
+}
+
+fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> Segment<T> {
+    let dt = b.time - a.time;
+    let zero = T::ZERO;
+    let (kind, c) = match a.interp {
+        Interp::Constant => (SegKind::Cubic, [a.value, zero, zero, zero]),
+        Interp::Linear if T::LINEAR_IS_LERP => {
+            (SegKind::Cubic, [a.value, b.value - a.value, zero, zero])
+        }
+        Interp::Linear => (SegKind::Interpolate, [a.value, b.value, zero, zero]),
+        Interp::Ease(_) => (SegKind::Ease, [a.value, b.value, zero, zero]),
+        Interp::Hermite | Interp::CatmullRom => {
+            let m0 = a.tangent.unwrap_or(zero) * dt;
+            let m1 = b.tangent.unwrap_or(zero) * dt;
+            (
+                SegKind::Cubic,
+                CubicHermite::new(a.value, b.value, m0, m1).coefficients(),
+            )
+        }
+    };
+    Segment {
+        c,
+        t0: a.time,
+        t1: b.time,
+        inv_dt: 1.0 / dt,
+        kind,
+    }
+}
+
+/// Samples a track at increasing times in O(1) each: it keeps the current
+/// segment (a copy, so the common case touches nothing else), steps to the
+/// next one, and jumps (O(1) on uniform keys, galloping search otherwise)
+/// when time skips ahead. Going back in time searches again.
+///
+/// ```
+/// use motion_doodle::curves::Track;
+/// let times: Vec<f32> = (0..10).map(|i| i as f32 * 0.1).collect();
+/// let values: Vec<f32> = times.iter().map(|t| t * t).collect();
+/// let track = Track::catmull_rom(&times, &values)?;
+/// let mut cursor = track.cursor();
+/// for k in 0..100 {
+///     let t = k as f32 * 0.01;
+///     assert_eq!(cursor.sample(t), track.sample(t));
+/// }
+/// # Ok::<(), motion_doodle::curves::TrackError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct TrackCursor<'a, T: TrackValue> {
+    track: &'a Track<T>,
+    index: usize,
+    seg: Option<Segment<T>>,
+}
+
+impl<T: TrackValue> TrackCursor<'_, T> {
+    /// The value at time `t`.
+    #[inline]
+    pub fn sample(&mut self, t: f32) -> T {
+        if let Some(s) = &self.seg
+            && t >= s.t0
+            && t < s.t1
+        {
+            return eval_segment(s, &self.track.keys[self.index], t);
+        }
+        self.seek(t)
+    }
+
+    fn seek(&mut self, t: f32) -> T {
+        let track = self.track;
+        let segs = &track.segments;
+        let n = segs.len();
+        let forward = self.seg.is_some_and(|s| t >= s.t1);
+        let i = if forward && track.uniform.is_none() && t < track.end() {
+            // Playback: usually the next segment; otherwise gallop ahead
+            // (1, 2, 4, … segments) and bisect the last gap, O(log gap).
+            let from = self.index + 1;
+            let (mut lo, mut step) = (from, 1);
+            while lo + step < n && segs[lo + step].t0 <= t {
+                lo += step;
+                step *= 2;
+            }
+            let hi = (lo + step).min(n);
+            lo + segs[lo..hi].partition_point(|s| s.t0 <= t) - 1
+        } else {
+            match track.locate(t) {
+                Err(v) => return v,
+                Ok(i) => i,
+            }
+        };
+        self.index = i;
+        self.seg = Some(segs[i]);
+        track.eval(i, t)
+    }
+}
