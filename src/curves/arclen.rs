@@ -33,8 +33,8 @@ const GL5: [(f64, f64); 5] = [
     (0.0, 0.568_888_888_888_888_9),
     (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
     (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
-    (-0.906_179_845_938_664_0, 0.236_926_885_056_189_1),
-    (0.906_179_845_938_664_0, 0.236_926_885_056_189_1),
+    (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+    (0.906_179_845_938_664, 0.236_926_885_056_189_1),
 ];
 
 /// Deepest subdivision: intervals no smaller than 2⁻⁴⁰ of the domain.
@@ -250,7 +250,7 @@ impl ArcLength {
     #[inline]
     fn param_in(&self, i: usize, s: f64) -> f64 {
         let last = self.ts.len() - 1;
-        if i >= last || !(s >= 0.0) {
+        if i >= last || s.is_nan() || s < 0.0 {
             return if i >= last && s >= 0.0 {
                 self.ts[last]
             } else {
@@ -286,7 +286,7 @@ impl ArcLengthCursor<'_> {
     /// interval, or searches again when `s` went backwards.
     pub fn param_at(&mut self, s: f64) -> f64 {
         let ss = &self.table.ss;
-        if !(s >= ss[self.i]) {
+        if s.is_nan() || s < ss[self.i] {
             return self.reset_to(s);
         }
         while self.i + 1 < ss.len() - 1 && s >= ss[self.i + 1] {

@@ -239,9 +239,9 @@ mod tests {
 
     #[test]
     fn rejects_bad_knots() {
-        assert!(BSpline::new(2, vec![0.0_f32, 1.0, 0.5, 2.0, 3.0, 4.0], vec![0.0; 3]).is_err());
-        assert!(BSpline::new(2, vec![0.0_f32; 6], vec![0.0; 3]).is_err());
-        assert!(BSpline::new(9, vec![0.0_f32; 6], vec![0.0; 3]).is_err());
+        assert!(BSpline::new(2, vec![0.0_f32, 1.0, 0.5, 2.0, 3.0, 4.0], vec![0.0_f32; 3]).is_err());
+        assert!(BSpline::new(2, vec![0.0_f32; 6], vec![0.0_f32; 3]).is_err());
+        assert!(BSpline::new(9, vec![0.0_f32; 6], vec![0.0_f32; 3]).is_err());
         assert!(BSpline::<f32>::uniform(3, &[0.0, 1.0]).is_err());
     }
 }

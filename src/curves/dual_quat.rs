@@ -116,7 +116,7 @@ impl DualQuat {
     /// part (no rotation can be recovered).
     pub fn normalize(&self) -> Result<Self, CurveError> {
         let n = self.real.length();
-        if !(n > 1e-12) || !n.is_finite() {
+        if !n.is_finite() || n <= 1e-12 {
             return Err(CurveError::OutOfRange(
                 "dual quaternion has a zero real part",
             ));
@@ -219,8 +219,8 @@ impl DualQuat {
         };
         for &(w, q) in items {
             let w = if pivot.real.dot(q.real) < 0.0 { -w } else { w };
-            sum.real = sum.real + q.real * w;
-            sum.dual = sum.dual + q.dual * w;
+            sum.real += q.real * w;
+            sum.dual += q.dual * w;
         }
         sum.normalize()
     }

@@ -16,6 +16,8 @@
 //! stays between its two keys. End keys take the one-sided secant (ratio 1,
 //! also inside the region). Vectors are handled per component.
 
+use std::cmp::Ordering;
+
 use super::space::{Scalar, VectorSpace};
 
 /// The clamped tangent at an interior key from its spans and secants.
@@ -30,7 +32,7 @@ pub fn clamped_tangent<V: VectorSpace>(h0: V::Scalar, h1: V::Scalar, d0: V, d1: 
     let two = V::Scalar::ONE + V::Scalar::ONE;
     let three = two + V::Scalar::ONE;
     d0.zip_with(d1, |a, b| {
-        if !(a * b > zero) {
+        if (a * b).partial_cmp(&zero) != Some(Ordering::Greater) {
             return zero;
         }
         let m = three * (h0 + h1) / ((two * h1 + h0) / a + (h1 + two * h0) / b);

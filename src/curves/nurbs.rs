@@ -15,6 +15,7 @@
 //! weights `(1, √2/2, 1)` and knots `(0,0,0,1,1,1)` lies on the unit circle
 //! (we measure 1.2e-7 relative in f32, 2.3e-16 in f64).
 
+use std::cmp::Ordering;
 use std::ops::{Add, Mul, Sub};
 
 use super::bspline::BSpline;
@@ -92,7 +93,7 @@ impl<V: VectorSpace> Nurbs<V> {
         if weights.len() != points.len() {
             return Err(CurveError::OutOfRange("need one weight per point"));
         }
-        if let Some(index) = weights.iter().position(|w| !(*w > V::Scalar::ZERO)) {
+        if let Some(index) = weights.iter().position(|w| w.partial_cmp(&V::Scalar::ZERO) != Some(Ordering::Greater)) {
             return Err(CurveError::BadWeight { index });
         }
         if let Some(index) = weights.iter().position(|w| !w.is_finite()) {

@@ -86,7 +86,7 @@ impl TimingCurve {
         }
         let (t0, t1) = (pts[0].0, pts[pts.len() - 1].0);
         let (s0, s1) = (ss[0], ss[ss.len() - 1]);
-        if !(s1 > s0) {
+        if s1 <= s0 {
             return Err(CurveError::OutOfRange("timing samples do not move"));
         }
         let ts: Vec<f64> = pts.iter().map(|p| (p.0 - t0) / (t1 - t0)).collect();

@@ -243,7 +243,7 @@ impl<T: TrackValue> Track<T> {
             if !k.time.is_finite() || !k.value.is_finite_all() || !tangent_ok {
                 return Err(TrackError::NonFinite { index: i });
             }
-            if i > 0 && !(k.time > keys[i - 1].time) {
+            if i > 0 && k.time <= keys[i - 1].time {
                 return Err(TrackError::NotIncreasing { index: i });
             }
         }
@@ -325,13 +325,9 @@ impl<T: TrackValue> Track<T> {
     #[inline]
     fn locate(&self, t: f32) -> Result<usize, T> {
         let n = self.segments.len();
-        if !(t > self.keys[0].time) || n == 0 {
-            // Before the start, at it, NaN, or a single key.
-            return if n == 0 || !(t >= self.keys[0].time) {
-                Err(self.keys[0].value)
-            } else {
-                Ok(0)
-            };
+        if n == 0 || t.is_nan() || t < self.keys[0].time {
+            // Before the start, NaN, or a single key: the first value.
+            return Err(self.keys[0].value);
         }
         if t >= self.keys[n].time {
             return Err(self.keys[n].value);
