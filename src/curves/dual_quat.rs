@@ -38,7 +38,7 @@ use super::rotation::SlerpPath;
 /// let dq = DualQuat::from_rotation_translation(r, t);
 /// assert!((dq.transform_point(Vec3::X) - Vec3::new(1.0, 3.0, 3.0)).length() < 1e-6);
 /// let (r2, t2) = dq.to_rotation_translation();
-/// assert!(r2.angle_between(r) < 1e-6 && (t2 - t).length() < 1e-6);
+/// assert!(r2.abs_diff_eq(r, 1e-6) && (t2 - t).length() < 1e-6);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DualQuat {

@@ -24,8 +24,8 @@ use super::space::{Scalar, VectorSpace};
 ///
 /// ```
 /// use motion_doodle::curves::monotone::clamped_tangent;
-/// assert_eq!(clamped_tangent(1.0_f32, 1.0, 1.0, 1.0), 1.0); // a line stays a line
-/// assert_eq!(clamped_tangent(1.0_f32, 1.0, 1.0, -1.0), 0.0); // a peak is flat
+/// assert_eq!(clamped_tangent(1.0_f32, 1.0, 1.0_f32, 1.0), 1.0); // a line stays a line
+/// assert_eq!(clamped_tangent(1.0_f32, 1.0, 1.0_f32, -1.0), 0.0); // a peak is flat
 /// ```
 pub fn clamped_tangent<V: VectorSpace>(h0: V::Scalar, h1: V::Scalar, d0: V, d1: V) -> V {
     let zero = V::Scalar::ZERO;
