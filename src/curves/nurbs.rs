@@ -93,7 +93,10 @@ impl<V: VectorSpace> Nurbs<V> {
         if weights.len() != points.len() {
             return Err(CurveError::OutOfRange("need one weight per point"));
         }
-        if let Some(index) = weights.iter().position(|w| w.partial_cmp(&V::Scalar::ZERO) != Some(Ordering::Greater)) {
+        if let Some(index) = weights
+            .iter()
+            .position(|w| w.partial_cmp(&V::Scalar::ZERO) != Some(Ordering::Greater))
+        {
             return Err(CurveError::BadWeight { index });
         }
         if let Some(index) = weights.iter().position(|w| !w.is_finite()) {

@@ -34,7 +34,7 @@ use super::easing::Easing;
 use super::hermite::{CubicHermite, horner};
 use super::monotone;
 use super::rotation::{SlerpPath, slerp};
-use super::space::{Scalar as _, VectorSpace};
+use super::space::VectorSpace;
 
 /// How the segment from a key to the next is interpolated.
 ///
@@ -184,7 +184,8 @@ pub enum TrackError {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum SegKind {
-    /// Horner on `c` (constant, straight lines, Hermite, Catmull–Rom).
+    /// Horner on the coefficients (constant, straight lines, Hermite,
+    /// Catmull–Rom).
     Cubic,
     /// `T::interpolate(c[0], c[1], u)` (slerp).
     Interpolate,
@@ -192,14 +193,12 @@ enum SegKind {
     Ease,
 }
 
-/// A cached segment: `u = (t − t0)·inv_dt` on `[t0, t1)`.
+/// Where a segment starts and how fast its `u = (t − t0)·inv_dt` runs.
+/// Kept apart from the coefficients so searches touch 8 bytes a key.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Segment<T> {
-    c: [T; 4],
+struct Span {
     t0: f32,
-    t1: f32,
     inv_dt: f32,
-    kind: SegKind,
 }
 
 /// A keyframe track.
@@ -221,7 +220,16 @@ struct Segment<T> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Track<T: TrackValue> {
     keys: Vec<Key<T>>,
-    segments: Vec<Segment<T>>,
+    /// Per segment: power-basis coefficients in its `u ∈ [0, 1)`.
+    coeffs: Vec<[T; 4]>,
+    /// Per key: its time and its segment's `1/Δt` (0 for the last key).
+    spans: Vec<Span>,
+    /// Per segment, or empty when every segment is cubic (the common
+    /// case, then sampling never branches on the kind).
+    kinds: Vec<SegKind>,
+    /// First and last key: `(time, value)`, held outside the keys.
+    first: (f32, T),
+    last: (f32, T),
     /// `Some(1/Δt)` when keys are uniformly spaced.
     uniform: Option<f32>,
 }
@@ -252,11 +260,30 @@ impl<T: TrackValue> Track<T> {
             keys[i].value = keys[i].value.align(prev);
         }
         fill_tangents(&mut keys);
-        let segments = keys.windows(2).map(|w| segment(&w[0], &w[1])).collect();
+        let (kinds, coeffs): (Vec<SegKind>, Vec<[T; 4]>) =
+            keys.windows(2).map(|w| segment(&w[0], &w[1])).unzip();
+        let kinds = if kinds.iter().all(|&k| k == SegKind::Cubic) {
+            Vec::new()
+        } else {
+            kinds
+        };
+        let spans = (0..keys.len())
+            .map(|i| Span {
+                t0: keys[i].time,
+                inv_dt: keys
+                    .get(i + 1)
+                    .map_or(0.0, |b| 1.0 / (b.time - keys[i].time)),
+            })
+            .collect();
         let uniform = uniform_step(&keys);
+        let (a, b) = (&keys[0], &keys[keys.len() - 1]);
         Ok(Self {
+            first: (a.time, a.value),
+            last: (b.time, b.value),
             keys,
-            segments,
+            coeffs,
+            spans,
+            kinds,
             uniform,
         })
     }
@@ -317,55 +344,73 @@ impl<T: TrackValue> Track<T> {
         TrackCursor {
             track: self,
             index: 0,
-            seg: self.segments.first().copied(),
+            // An empty window: the first sample seeks.
+            t0: f32::INFINITY,
+            t1: f32::NEG_INFINITY,
+            inv_dt: 0.0,
+            c: [T::ZERO; 4],
+            kind: SegKind::Cubic,
         }
     }
 
     /// The segment containing `t`, or the held value outside the keys.
     #[inline]
     fn locate(&self, t: f32) -> Result<usize, T> {
-        let n = self.segments.len();
-        if n == 0 || t.is_nan() || t < self.keys[0].time {
-            // Before the start, NaN, or a single key: the first value.
-            return Err(self.keys[0].value);
-        }
-        if t >= self.keys[n].time {
-            return Err(self.keys[n].value);
-        }
-        Ok(match self.uniform {
-            Some(inv) => {
-                let i = ((t - self.keys[0].time) * inv).to_index().min(n - 1);
-                // Key times are only nearly uniform: step at most one over.
-                if t < self.segments[i].t0 {
-                    i - 1
-                } else if t >= self.segments[i].t1 && i + 1 < n {
-                    i + 1
-                } else {
-                    i
+        // Comparisons are written so that NaN fails them all: NaN holds
+        // the first value.
+        if let Some(inv) = self.uniform {
+            let x = (t - self.first.0) * inv;
+            if x >= 0.0 && t < self.last.0 {
+                let n = self.coeffs.len();
+                // x ∈ [0, n]: an i32 conversion is exact and cheaper than
+                // the saturating f32 → usize one.
+                let mut i = (x as i32 as usize).min(n - 1);
+                // Key times are only nearly uniform: at most one step off.
+                // (i > 0 and i + 1 < n hold by t ≥ start and t < end.)
+                if t < self.spans[i].t0 {
+                    i -= 1;
+                } else if t >= self.spans[i + 1].t0 {
+                    i += 1;
                 }
+                return Ok(i);
             }
-            None => self.segments.partition_point(|s| s.t0 <= t) - 1,
+        } else if t >= self.first.0 && t < self.last.0 {
+            return Ok(self.spans.partition_point(|s| s.t0 <= t) - 1);
+        }
+        Err(if t >= self.last.0 {
+            self.last.1
+        } else {
+            self.first.1
         })
+    }
+
+    fn kind(&self, i: usize) -> SegKind {
+        self.kinds.get(i).copied().unwrap_or(SegKind::Cubic)
     }
 
     #[inline]
     fn eval(&self, i: usize, t: f32) -> T {
-        eval_segment(&self.segments[i], &self.keys[i], t)
+        let s = self.spans[i];
+        let u = (t - s.t0) * s.inv_dt;
+        if self.kinds.is_empty() {
+            horner(&self.coeffs[i], u).finish()
+        } else {
+            self.eval_kind(self.kind(i), &self.coeffs[i], i, u)
+        }
     }
-}
 
-#[inline(always)]
-fn eval_segment<T: TrackValue>(s: &Segment<T>, key: &Key<T>, t: f32) -> T {
-    let u = (t - s.t0) * s.inv_dt;
-    match s.kind {
-        SegKind::Cubic => horner(&s.c, u).finish(),
-        SegKind::Interpolate => T::interpolate(s.c[0], s.c[1], u),
-        SegKind::Ease => {
-            let e = match key.interp {
-                Interp::Ease(e) => e.eval(u),
-                _ => u,
-            };
-            s.c[0].lerp_to(s.c[1], e).finish()
+    /// A segment that may not be cubic.
+    fn eval_kind(&self, kind: SegKind, c: &[T; 4], i: usize, u: f32) -> T {
+        match kind {
+            SegKind::Cubic => horner(c, u).finish(),
+            SegKind::Interpolate => T::interpolate(c[0], c[1], u),
+            SegKind::Ease => {
+                let e = match self.keys[i].interp {
+                    Interp::Ease(e) => e.eval(u),
+                    _ => u,
+                };
+                c[0].lerp_to(c[1], e).finish()
+            }
         }
     }
 }
@@ -413,10 +458,10 @@ fn fill_tangents<T: TrackValue>(keys: &mut [Key<T>]) {
     }
 }
 
-fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> Segment<T> {
+fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> (SegKind, [T; 4]) {
     let dt = b.time - a.time;
     let zero = T::ZERO;
-    let (kind, c) = match a.interp {
+    match a.interp {
         Interp::Constant => (SegKind::Cubic, [a.value, zero, zero, zero]),
         Interp::Linear if T::LINEAR_IS_LERP => {
             (SegKind::Cubic, [a.value, b.value - a.value, zero, zero])
@@ -431,13 +476,6 @@ fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> Segment<T> {
                 CubicHermite::new(a.value, b.value, m0, m1).coefficients(),
             )
         }
-    };
-    Segment {
-        c,
-        t0: a.time,
-        t1: b.time,
-        inv_dt: 1.0 / dt,
-        kind,
     }
 }
 
@@ -462,38 +500,47 @@ fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> Segment<T> {
 pub struct TrackCursor<'a, T: TrackValue> {
     track: &'a Track<T>,
     index: usize,
-    seg: Option<Segment<T>>,
+    /// The current segment, copied: `[t0, t1)`, its rate and coefficients.
+    t0: f32,
+    t1: f32,
+    inv_dt: f32,
+    c: [T; 4],
+    kind: SegKind,
 }
 
 impl<T: TrackValue> TrackCursor<'_, T> {
     /// The value at time `t`.
     #[inline]
     pub fn sample(&mut self, t: f32) -> T {
-        if let Some(s) = &self.seg
-            && t >= s.t0
-            && t < s.t1
-        {
-            return eval_segment(s, &self.track.keys[self.index], t);
+        if t >= self.t0 && t < self.t1 {
+            let u = (t - self.t0) * self.inv_dt;
+            if self.kind == SegKind::Cubic {
+                return horner(&self.c, u).finish();
+            }
+            return self.track.eval_kind(self.kind, &self.c, self.index, u);
         }
         self.seek(t)
     }
 
     fn seek(&mut self, t: f32) -> T {
         let track = self.track;
-        let segs = &track.segments;
-        let n = segs.len();
-        let forward = self.seg.is_some_and(|s| t >= s.t1);
-        let i = if forward && track.uniform.is_none() && t < track.end() {
-            // Playback: usually the next segment; otherwise gallop ahead
-            // (1, 2, 4, … segments) and bisect the last gap, O(log gap).
-            let from = self.index + 1;
-            let (mut lo, mut step) = (from, 1);
-            while lo + step < n && segs[lo + step].t0 <= t {
+        let spans = &track.spans;
+        let n = track.coeffs.len();
+        let forward = t >= self.t1 && self.t1 >= track.first.0 && t < track.last.0;
+        let next = self.index + 1;
+        let i = if forward && t < spans[next + 1].t0 {
+            // Playback's usual case: the very next segment.
+            next
+        } else if forward && track.uniform.is_none() {
+            // Skipping ahead: gallop (1, 2, 4, … segments) and bisect the
+            // last gap, O(log gap).
+            let (mut lo, mut step) = (next, 1);
+            while lo + step < n && spans[lo + step].t0 <= t {
                 lo += step;
                 step *= 2;
             }
             let hi = (lo + step).min(n);
-            lo + segs[lo..hi].partition_point(|s| s.t0 <= t) - 1
+            lo + spans[lo..hi].partition_point(|s| s.t0 <= t) - 1
         } else {
             match track.locate(t) {
                 Err(v) => return v,
@@ -501,7 +548,11 @@ impl<T: TrackValue> TrackCursor<'_, T> {
             }
         };
         self.index = i;
-        self.seg = Some(segs[i]);
+        self.t0 = spans[i].t0;
+        self.t1 = spans[i + 1].t0;
+        self.inv_dt = spans[i].inv_dt;
+        self.c = track.coeffs[i];
+        self.kind = track.kind(i);
         track.eval(i, t)
     }
 }
