@@ -9,8 +9,9 @@
 //!   key, as a display samples a 30 fps clip; our `TrackCursor`);
 //! - `random`: the same times shuffled (our `Track::sample`);
 //! - `sweep`: 4096 increasing times whatever the key count (on 10,000 keys
-//!   that skips 2.4 keys a sample: no cursor can reuse a segment there). Bevy's curves take uniform
-//! keys only, so it is measured on uniform keys. `splines` only samples
+//!   that skips 2.4 keys a sample: no cursor can reuse a segment there).
+//!
+//! Bevy's curves take uniform keys only, so it is measured on uniform keys. `splines` only samples
 //! Catmull–Rom between its second and second-to-last key, so every library
 //! samples that range. The three agree on the values (checked at setup).
 //!
