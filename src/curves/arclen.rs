@@ -14,7 +14,8 @@
 //! **Accuracy.** For `s` in `[0, length]`, `|s(param_at(s)) − s| ≤
 //! accuracy` (absolute, in the curve's units) at every checked point; the
 //! property tests measure it between the checks too and find it below
-//! `accuracy` (in f64 curves a request of 1e-9 gives about 1e-10; an f32
+//! `accuracy` (measured on an S-shaped cubic: requests of 1e-3, 1e-6 and
+//! 1e-9 reach 2.4e-4, 2.3e-7 and 2.3e-10 with 40, 194 and 1284 intervals; an f32
 //! curve's own rounding, about 1e-7 of its length, is the floor). A curve
 //! whose speed vanishes (a cusp) is still handled: there the inverse falls
 //! back to the secant slope, and the table refines down to 2⁻⁴⁰ of the
@@ -108,7 +109,7 @@ impl<C: Curve> Builder<'_, C> {
             let e = err(left, m, vm)
                 .max(err(q1, 0.5 * (a + m), self.speed(0.5 * (a + m))))
                 .max(err(q3, 0.5 * (m + b), self.speed(0.5 * (m + b))));
-            quad_ok && e <= self.accuracy * 0.5
+            quad_ok && e <= self.accuracy * 0.25
         };
         if ok {
             let s = self.ss.last().copied().unwrap_or(0.0) + left + right;

@@ -28,8 +28,10 @@
 //! so the end tangent is the chord to the neighbour, `P₁ − P₀` in the
 //! uniform case, and the curve starts moving straight at its neighbour.
 //!
-//! The parameter runs over `[0, n − 1]`, segment `i` on `[i, i + 1]`, for
-//! every parameterisation: `α` shapes segments, it does not retime them.
+//! The curve's parameter is the knot parameter, `t₀ = 0` at the first
+//! point and `tᵢ` at `Pᵢ` ([`CatmullRom::knot`]): `[0, n − 1]` when uniform,
+//! `[0, Σ|ΔP|^½]` when centripetal. In it the spline is C1 (a per-segment
+//! `[0, 1]` parameter would only be G1 at the points where spans differ).
 
 use super::hermite::{CubicHermite, horner};
 use super::space::{Scalar, VectorSpace};
@@ -72,9 +74,12 @@ impl Parameterization {
 /// use motion_doodle::curves::{CatmullRom, Curve, Parameterization};
 /// let pts = [Vec2::ZERO, Vec2::new(1.0, 1.0), Vec2::new(2.0, 0.0), Vec2::new(8.0, 1.0)];
 /// let c = CatmullRom::new(&pts, Parameterization::Centripetal)?;
-/// assert_eq!(c.domain(), (0.0, 3.0));
-/// assert!((c.eval(1.0) - pts[1]).length() < 1e-6);
-/// assert!((c.eval(1.5) - c.eval_pyramid(1.5)).length() < 1e-5);
+/// assert_eq!(c.domain().0, 0.0);
+/// assert!((c.eval(c.knot(1)) - pts[1]).length() < 1e-6);
+/// let mid = 0.5 * (c.knot(1) + c.knot(2));
+/// assert!((c.eval(mid) - c.eval_pyramid(mid)).length() < 1e-5);
+/// let uniform = CatmullRom::new(&pts, Parameterization::Uniform)?;
+/// assert_eq!(uniform.domain(), (0.0, 3.0));
 /// # Ok::<(), motion_doodle::curves::CurveError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -117,7 +122,13 @@ impl<V: VectorSpace> CatmullRom<V> {
         &self.points
     }
 
-    /// Segment `i` as a Hermite cubic on `u ∈ [0, 1]` (clamped index).
+    /// The parameter at point `i` (clamped index).
+    pub fn knot(&self, i: usize) -> V::Scalar {
+        self.knots[i.min(self.points.len() - 1) + 1]
+    }
+
+    /// Segment `i` as a Hermite cubic on its own `u ∈ [0, 1]` (clamped
+    /// index; tangents per unit of `u`).
     pub fn segment(&self, i: usize) -> CubicHermite<V> {
         let i = i.min(self.segments.len() - 1);
         let [a0, a1, a2, a3] = self.segments[i];
@@ -128,7 +139,7 @@ impl<V: VectorSpace> CatmullRom<V> {
     /// Barry & Goldman's pyramid at `t` (the reference form; `eval` gives
     /// the same curve through the Hermite form, to rounding).
     pub fn eval_pyramid(&self, t: V::Scalar) -> V {
-        let (i, u) = self.locate(t);
+        let (i, u, _) = self.locate(t);
         let ext = extended_window(&self.points, i);
         let k = &self.knots[i..i + 4];
         let s = k[1] + (k[2] - k[1]) * u;
@@ -144,31 +155,35 @@ impl<V: VectorSpace> CatmullRom<V> {
         lerp(b1, b2, k[1], k[2])
     }
 
-    /// `(segment index, u ∈ [0, 1])` for a parameter, clamped to the domain.
+    /// `(segment, u ∈ [0, 1], du/dt)` for a parameter, clamped to the
+    /// domain.
     #[inline]
-    fn locate(&self, t: V::Scalar) -> (usize, V::Scalar) {
-        let last = self.segments.len() - 1;
-        let t = clamp_param(t, V::Scalar::ZERO, V::Scalar::from_usize(last + 1));
-        let i = t.to_index().min(last);
-        (i, t - V::Scalar::from_usize(i))
+    fn locate(&self, t: V::Scalar) -> (usize, V::Scalar, V::Scalar) {
+        let segs = self.segments.len();
+        let k = &self.knots;
+        let t = clamp_param(t, k[1], k[segs + 1]);
+        let i = k[2..segs + 1].partition_point(|&x| x <= t);
+        let inv = V::Scalar::ONE / (k[i + 2] - k[i + 1]);
+        (i, (t - k[i + 1]) * inv, inv)
     }
 }
 
 impl<V: VectorSpace> Curve for CatmullRom<V> {
     type Point = V;
     fn domain(&self) -> (V::Scalar, V::Scalar) {
-        (V::Scalar::ZERO, V::Scalar::from_usize(self.segments.len()))
+        (self.knots[1], self.knots[self.points.len()])
     }
     #[inline]
     fn eval(&self, t: V::Scalar) -> V {
-        let (i, u) = self.locate(t);
+        let (i, u, _) = self.locate(t);
         horner(&self.segments[i], u)
     }
+    /// `dC/dt = dC/du · du/dt`.
     fn deriv(&self, t: V::Scalar) -> V {
-        let (i, u) = self.locate(t);
+        let (i, u, inv) = self.locate(t);
         let [_, a1, a2, a3] = self.segments[i];
         let two = V::Scalar::ONE + V::Scalar::ONE;
-        a1 + (a2 * two + a3 * (two + V::Scalar::ONE) * u) * u
+        (a1 + (a2 * two + a3 * (two + V::Scalar::ONE) * u) * u) * inv
     }
 }
 
@@ -208,9 +223,10 @@ fn knots<V: VectorSpace>(ext: &[V], alpha: f64) -> Vec<V::Scalar> {
         .collect();
     let max = spans.iter().cloned().fold(0.0, f64::max);
     let floor = if max > 0.0 { max * 1e-6 } else { 1.0 };
+    // P₀ at 0, so P₋₁ is at minus the first span.
+    let mut t = -spans[0].max(floor);
     let mut k = Vec::with_capacity(ext.len());
-    let mut t = 0.0;
-    k.push(V::Scalar::ZERO);
+    k.push(V::Scalar::from_f64(t));
     for s in spans {
         t += s.max(floor);
         k.push(V::Scalar::from_f64(t));

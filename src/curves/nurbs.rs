@@ -13,7 +13,7 @@
 //! how it is computed: one de Boor pass in homogeneous space, one divide.
 //! Conics are exact: the quarter circle with points `(1,0), (1,1), (0,1)`,
 //! weights `(1, √2/2, 1)` and knots `(0,0,0,1,1,1)` lies on the unit circle
-//! (we measure 1.2e-7 relative in f32, 2.3e-16 in f64).
+//! (we measure at most 1.8e-7 relative in f32, 2.2e-16 in f64).
 
 use std::cmp::Ordering;
 use std::ops::{Add, Mul, Sub};

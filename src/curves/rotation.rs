@@ -28,6 +28,7 @@ use std::f64::consts::PI;
 use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
 
 use super::CurveError;
+use super::track::{Interp, Key, Track, TrackError};
 
 /// Which of the two arcs between `p₀` and `p₁` (and `p₀` and `−p₁`) to take.
 ///
@@ -310,4 +311,48 @@ pub fn planar_quat_keys(
         out.push((t, Quat::from_rotation_z(a)));
     }
     Ok(out)
+}
+
+/// A quaternion track (rotation about +z) from an unwrapped planar angle
+/// track, for export: each segment of `angles` is cut into equal-time
+/// pieces, enough that the angle varies by at most `max_step` (clamped to
+/// `[0.001, MAX_KEY_STEP]`; NaN means [`MAX_KEY_STEP`]) along each piece
+/// (its variation is measured at 16 points a segment), and the pieces are
+/// `Linear` (slerp, shortest way — which, below 180°, is the intended way).
+///
+/// ```
+/// use std::f32::consts::TAU;
+/// use motion_doodle::curves::{Interp, Track};
+/// use motion_doodle::curves::rotation::{planar_track_to_quat, MAX_KEY_STEP};
+/// let flip = Track::from_values(&[0.0, 1.0], &[0.0, TAU], Interp::Hermite)?;
+/// let q = planar_track_to_quat(&flip, MAX_KEY_STEP)?;
+/// assert!(q.keys().len() >= 4);
+/// assert!(q.keys().windows(2).all(|w| w[0].value.angle_between(w[1].value) <= MAX_KEY_STEP + 1e-4));
+/// # Ok::<(), motion_doodle::curves::TrackError>(())
+/// ```
+pub fn planar_track_to_quat(angles: &Track<f32>, max_step: f32) -> Result<Track<Quat>, TrackError> {
+    let max_step = if max_step.is_nan() {
+        MAX_KEY_STEP
+    } else {
+        max_step.clamp(1e-3, MAX_KEY_STEP)
+    };
+    let keys = angles.keys();
+    let key = |t: f32| Key::new(t, Quat::from_rotation_z(angles.sample(t)), Interp::Linear);
+    let mut out = Vec::with_capacity(keys.len());
+    for w in keys.windows(2) {
+        let (t0, t1) = (w[0].time, w[1].time);
+        const PROBES: usize = 16;
+        let at = |k: usize| angles.sample(t0 + (t1 - t0) * k as f32 / PROBES as f32);
+        let variation: f32 = (0..PROBES).map(|k| (at(k + 1) - at(k)).abs()).sum();
+        let pieces = (variation / max_step).ceil().max(1.0) as usize;
+        out.push(key(t0));
+        for k in 1..pieces {
+            let t = t0 + (t1 - t0) * k as f32 / pieces as f32;
+            if t > out.last().map_or(t0, |k: &Key<Quat>| k.time) && t < t1 {
+                out.push(key(t));
+            }
+        }
+    }
+    out.push(key(angles.end()));
+    Track::new(out)
 }

@@ -146,7 +146,13 @@ impl TrackValue for Quat {
         slerp(a, b, u, SlerpPath::Shortest)
     }
     fn align(self, prev: Option<Self>) -> Self {
-        let q = self.finish();
+        // Leave already-unit keys bit for bit (renormalising moves them by
+        // an ulp, and a load → save round trip must be exact).
+        let q = if (self.length_squared() - 1.0).abs() <= 1e-6 {
+            self
+        } else {
+            self.finish()
+        };
         match prev {
             Some(p) if p.dot(q) < 0.0 => -q,
             _ => q,
