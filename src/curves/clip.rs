@@ -101,6 +101,14 @@ impl ClipFormat {
 }
 
 /// Why a clip could not be read or written.
+///
+/// ```
+/// use motion_doodle::curves::{Clip, ClipError};
+/// let err = Clip::from_ron_str("(version: 2, duration: 1.0, tracks: {})").unwrap_err();
+/// assert!(matches!(err, ClipError::Version { found: 2 }));
+/// let err = Clip::from_json_str("{\n  \"version\": 1,\n  oops").unwrap_err();
+/// assert!(matches!(err, ClipError::Parse { line: 3, .. }));
+/// ```
 #[derive(Debug, Error)]
 pub enum ClipError {
     /// The text is not a valid clip; `line` and `column` are 1-based where

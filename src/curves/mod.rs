@@ -79,6 +79,12 @@ pub trait Curve {
 pub type Param<C> = <<C as Curve>::Point as VectorSpace>::Scalar;
 
 /// Why a curve could not be built.
+///
+/// ```
+/// use motion_doodle::curves::{CatmullRom, CurveError, Parameterization};
+/// let err = CatmullRom::<f32>::new(&[1.0], Parameterization::Uniform).unwrap_err();
+/// assert_eq!(err, CurveError::TooFewPoints { needed: 2, got: 1 });
+/// ```
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum CurveError {
     /// Fewer control points than the curve type needs.

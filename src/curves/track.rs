@@ -161,6 +161,13 @@ impl TrackValue for Quat {
 }
 
 /// Why a track could not be built.
+///
+/// ```
+/// use motion_doodle::curves::{Interp, Track, TrackError};
+/// let err = Track::from_values(&[1.0, 1.0], &[0.0_f32, 1.0], Interp::Linear).unwrap_err();
+/// assert_eq!(err, TrackError::NotIncreasing { index: 1 });
+/// assert_eq!(err.to_string(), "key 1 is not after key 0");
+/// ```
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TrackError {
     /// No keys.
