@@ -13,13 +13,19 @@
 //!     version: 1,
 //!     duration: 1.0,
 //!     tracks: {
-//!         "near_knee": Scalar((keys: [
-//!             (time: 0.0, value: 0.0, interp: Hermite, tangent: Some(0.0)),
-//!             (time: 0.5, value: 1.2, interp: Ease("quad-in-out")),
-//!             (time: 1.0, value: 0.0, interp: Linear),
-//!         ])),
-//!         "root_rotation": Quat((keys: [(time: 0.0, value: (0.0, 0.0, 0.0, 1.0), interp: Linear)])),
-//!         "root_translation": Vec2((keys: [(time: 0.0, value: (0.0, 0.0), interp: Linear)])),
+//!         "near_knee": Scalar((
+//!             keys: [
+//!                 (time: 0.0, value: 0.0, interp: Hermite, tangent: Some(2.4)),
+//!                 (time: 0.5, value: 1.2, interp: Ease("quad-in-out"), tangent: Some(0.0)),
+//!                 (time: 1.0, value: 0.0, interp: Linear),
+//!             ],
+//!         )),
+//!         "root_translation": Vec2((
+//!             keys: [
+//!                 (time: 0.0, value: (0.0, 0.0), interp: Linear),
+//!                 (time: 1.0, value: (120.0, 0.0), interp: Linear),
+//!             ],
+//!         )),
 //!     },
 //! )
 //! ```
