@@ -44,10 +44,12 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Some(Command::Play { .. }) => not_built("doodle play", "the app"),
         Some(Command::Info { file }) => info(&file),
         Some(Command::Parse { file, json }) => parse(&file, json),
-        Some(Command::Export { file, .. }) => {
-            Sketch::load(&file)?;
-            not_built("doodle export", "the synthesizer and export")
-        }
+        Some(Command::Export {
+            file,
+            output,
+            fps,
+            cubic: _,
+        }) => export(&file, &output, fps),
         Some(Command::Render { file, .. }) => {
             Sketch::load(&file)?;
             not_built("doodle render", "the renderer")
@@ -252,4 +254,49 @@ fn table(path: &Path, h: f32, facing: Facing, motions: &[Motion]) -> String {
         );
     }
     out
+}
+
+/// The sketch's animation: its character and the clip synthesized from its
+/// motions (edits applied), as every output sees it.
+pub struct Animation {
+    pub character: motion_doodle::character::Character,
+    pub clip: motion_doodle::curves::Clip,
+}
+
+pub fn animate(path: &Path, sketch: &Sketch) -> Result<Animation, Failure> {
+    let character = character(path, sketch)?;
+    let reading = read(path, sketch, character.height, character.facing);
+    let settings = motion_doodle::synth::Settings::for_sketch(sketch, &character);
+    let clip = motion_doodle::synth::synthesize(&character, settings, &reading.motions).clip();
+    Ok(Animation { character, clip })
+}
+
+fn export(path: &Path, output: &Path, fps: f64) -> Result<(), Failure> {
+    use motion_doodle::export::{self, Format};
+    let Some(format) = Format::of(output) else {
+        let images = [".png", ".gif", ".mp4"];
+        let name = output.to_string_lossy().to_lowercase();
+        let hint = if images.iter().any(|e| name.ends_with(e)) || name.ends_with('/') {
+            "; use doodle render for images"
+        } else {
+            ""
+        };
+        return Err(Failure::bad_input(format!(
+            "{}: doodle export writes {}{hint}",
+            output.display(),
+            Format::NAMES
+        )));
+    };
+    if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
+        return Err(Failure::bad_input(format!("--fps {fps}: frames per second must be above 0 and at most 1000")));
+    }
+    let sketch = Sketch::load(path)?;
+    let anim = animate(path, &sketch)?;
+    let text = match format {
+        Format::ClipRon => anim.clip.to_ron().map_err(Failure::other)?,
+        Format::ClipJson => anim.clip.to_json().map_err(Failure::other)?,
+        Format::Csv => export::write_csv(&export::bake(&anim.clip, &anim.character.skeleton, fps)),
+    };
+    motion_doodle::atomic::write(output, text.as_bytes())
+        .map_err(|e| Failure::other(format!("{}: cannot write: {e}", output.display())))
 }

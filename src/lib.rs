@@ -22,6 +22,8 @@
 pub mod atomic;
 pub mod character;
 pub mod curves;
+pub mod export;
 pub mod segment;
 pub mod sketch;
+pub mod synth;
 pub mod testkit;

@@ -565,7 +565,11 @@ fn merge(regions: Vec<Region>) -> Vec<Region> {
     out
 }
 
-/// The centre of a gesture's first loop.
+/// The centre of a gesture's first loop: its x, and its height above the
+/// gesture's baseline.
 pub(crate) fn loop_centre(pts: &[Point], g: &Gesture) -> Option<Vec2> {
-    g.loop_window.map(|(i, j)| features::centroid(pts, i, j))
+    g.loop_window.map(|(i, j)| {
+        let c = features::centroid(pts, i, j);
+        Vec2::new(c.x, features::above(pts[g.a].pos, pts[g.b].pos, c))
+    })
 }

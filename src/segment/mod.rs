@@ -134,7 +134,8 @@ pub struct Motion {
     /// Where and when the doodle is highest: (sketch time, x).
     #[serde(skip)]
     pub apex: (f64, f32),
-    /// The centre of a flip's loop, canvas px.
+    /// The centre of a flip's loop: its x, and its height above the
+    /// gesture's baseline (px).
     #[serde(skip)]
     pub loop_centre: Option<Vec2>,
     /// A stomp's dip below the baseline, px.

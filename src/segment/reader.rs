@@ -258,7 +258,13 @@ impl Reader {
                         break;
                     }
                     self.reading.tokens.extend(tokens::of(pts, &g, h, &p));
-                    self.reading.motions.push(motion(pts, &g));
+                    let mut m = motion(pts, &g);
+                    // A motion starts no earlier than the last one ended
+                    // (a pause's end falls between resampled points).
+                    if let Some(prev) = self.reading.motions.last() {
+                        m.start_at(prev.t1);
+                    }
+                    self.reading.motions.push(m);
                     cur.restart(g.b, g.base);
                     cur.track(h, &p);
                 }
@@ -314,6 +320,17 @@ fn context<'a>(
 }
 
 impl Motion {
+    /// Moves the start to `t` if it lies before it.
+    fn start_at(&mut self, t: f64) {
+        if self.t0 >= t {
+            return;
+        }
+        self.t0 = t.min(self.t1);
+        let keep: Vec<(f64, f32)> = self.progress.iter().copied().filter(|p| p.0 > self.t0).collect();
+        let s0 = self.progress.iter().rev().find(|p| p.0 <= self.t0).map_or(0.0, |p| p.1);
+        self.progress = std::iter::once((self.t0, s0)).chain(keep).collect();
+    }
+
     fn pause(x: f32, t0: f64, t1: f64) -> Motion {
         Motion {
             kind: MotionKind::Pause,

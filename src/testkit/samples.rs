@@ -193,3 +193,41 @@ pub fn doodle_samples() -> Vec<Sample> {
         ),
     ]
 }
+
+/// A generated sketch for the synthesizer's and renderer's tests: a drawn
+/// character of random H (100 to 240) and facing, and a doodle from its
+/// feet of the one gesture given, or of 1 to 8 random ones, on a canvas
+/// 3000 px wide.
+pub fn generated(seed: u64, single: Option<(MotionKind, Direction)>) -> Sketch {
+    let mut rng = Rng::new(seed);
+    let facing = if rng.chance(0.5) {
+        Facing::Right
+    } else {
+        Facing::Left
+    };
+    let h = rng.range(100.0, 240.0);
+    let x = if facing == Facing::Right { 300.0 } else { 2700.0 };
+    let figure = CharacterSpec::new(h)
+        .facing(facing)
+        .seed(seed)
+        .at(Vec2::new(x, 600.0))
+        .draw();
+    let mut sketch = Sketch {
+        character: figure.strokes,
+        ..Sketch::default()
+    };
+    sketch.canvas.width = 3000.0;
+    let seq = match single {
+        Some(g) => vec![g],
+        None => doodle::random_sequence(1 + rng.below(8), &mut rng),
+    };
+    let variety = Variety {
+        h: (figure.truth.height, figure.truth.height),
+        ..Variety::default()
+    };
+    let t0 = sketch.next_stroke_time();
+    let start = Vec2::new(x + facing.sign() * 5.0, 600.0);
+    let spec = doodle::spec_for(&seq, facing, start, t0, &variety, &mut rng);
+    sketch.motion = doodle::draw(&spec, &mut rng).strokes;
+    sketch
+}

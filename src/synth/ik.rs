@@ -1,0 +1,73 @@
+//! Two-link inverse kinematics in the plane: where the knee goes so that
+//! the ankle reaches its target.
+//!
+//! With the hip at H, the target at A at distance d, and link lengths l₁
+//! (thigh) and l₂ (shin), the law of cosines gives the angle at the hip
+//! between HA and the thigh, α = acos((l₁² + d² − l₂²) / 2 l₁ d). The knee
+//! sits on one of the two sides of HA; a leg bends its knee forward, the way
+//! the character faces. A target out of reach is approached along HA with
+//! the leg straight.
+
+use glam::Vec2;
+
+/// The solved leg: knee and ankle positions, and whether the ankle reached
+/// its target.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Leg {
+    pub knee: Vec2,
+    pub ankle: Vec2,
+    pub reached: bool,
+}
+
+/// Solves for the knee; `forward` is the unit x direction the knee should
+/// point (the facing).
+pub fn solve(hip: Vec2, target: Vec2, l1: f32, l2: f32, forward: f32) -> Leg {
+    let to = target - hip;
+    let d_raw = to.length();
+    let dir = if d_raw > 1e-6 { to / d_raw } else { Vec2::Y };
+    let (lo, hi) = ((l1 - l2).abs() + 1e-4, l1 + l2 - 1e-4);
+    let d = d_raw.clamp(lo, hi.max(lo));
+    let cos = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
+    let alpha = cos.acos();
+    let ankle = hip + dir * d;
+    let knee_a = hip + l1 * Vec2::from_angle(alpha).rotate(dir);
+    let knee_b = hip + l1 * Vec2::from_angle(-alpha).rotate(dir);
+    let knee = if (knee_a.x - knee_b.x) * forward >= 0.0 {
+        knee_a
+    } else {
+        knee_b
+    };
+    Leg {
+        knee,
+        ankle,
+        reached: (d - d_raw).abs() < 1e-3,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reaches_and_keeps_lengths_and_bends_forward() {
+        let hip = Vec2::new(0.0, 0.0);
+        let target = Vec2::new(10.0, 60.0);
+        let leg = solve(hip, target, 40.0, 38.0, 1.0);
+        assert!(leg.reached);
+        assert!(leg.ankle.distance(target) < 1e-3);
+        assert!((leg.knee.distance(hip) - 40.0).abs() < 1e-3);
+        assert!((leg.knee.distance(leg.ankle) - 38.0).abs() < 1e-3);
+        // The knee is ahead of the line from hip to ankle.
+        let mid = (hip + target) / 2.0;
+        assert!(leg.knee.x > mid.x);
+        let back = solve(hip, target, 40.0, 38.0, -1.0);
+        assert!(back.knee.x < mid.x);
+    }
+
+    #[test]
+    fn out_of_reach_goes_straight_toward_the_target() {
+        let leg = solve(Vec2::ZERO, Vec2::new(0.0, 500.0), 40.0, 38.0, 1.0);
+        assert!(!leg.reached);
+        assert!((leg.ankle.y - 78.0).abs() < 0.01);
+    }
+}
