@@ -176,7 +176,18 @@ impl Synth {
             self.hold_last();
         }
         let plan = Plan::new(&self.rig, motion, self.state, start, end);
-        let n = (((end - start) * s.rate).ceil() as usize).max(1);
+        // Keys on the clip's own grid of 1 / rate (so frames at the rate, or
+        // at any divisor of it, fall on keys), plus the motion's ends.
+        let rate = s.rate.max(1.0);
+        let first = (start * rate).floor() as i64 + 1;
+        let last = (end * rate).ceil() as i64 - 1;
+        let mut times = vec![start];
+        times.extend(
+            (first..=last)
+                .map(|k| k as f32 / rate)
+                .filter(|&t| t > start + 1e-4 && t < end - 1e-4),
+        );
+        times.push(end);
         let interp = if motion.kind == MotionKind::Pause {
             Interp::Constant
         } else {
@@ -185,9 +196,9 @@ impl Synth {
         // A pose that is not finite (a degenerate skeleton) keeps the last
         // good one: the clip must always be valid.
         let mut last = self.rig.pose(&plan.body(start));
-        let samples: Vec<(f32, crate::character::Pose)> = (0..=n)
-            .map(|k| {
-                let t = start + (end - start) * k as f32 / n as f32;
+        let samples: Vec<(f32, crate::character::Pose)> = times
+            .into_iter()
+            .map(|t| {
                 let pose = self.rig.pose(&plan.body(t));
                 if pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite()) {
                     last = pose;

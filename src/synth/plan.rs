@@ -4,7 +4,7 @@
 
 use super::body::{Body, FootGoal, Rig};
 use super::library::{Gait, Library, Upper};
-use crate::character::Side;
+use crate::character::{Joint, Side};
 use crate::curves::{TimingCurve, TimingFn};
 use crate::segment::Motion;
 use crate::sketch::MotionKind;
@@ -68,6 +68,13 @@ fn smooth(x: f32) -> f32 {
     let x = x.clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
 }
+
+/// The heel lift, degrees, at which the stance foot of a long step pushes
+/// off rather than rise further on its toe.
+const RELEASE_HEEL: f32 = 55.0;
+
+/// The part of a flip's flight after which the legs unfold for landing.
+const UNFOLD: f32 = 0.8;
 
 /// How long a new motion takes to blend from the last one's upper body.
 const BLEND: f32 = 0.12;
@@ -148,7 +155,7 @@ impl<'a> Plan<'a> {
         let Foot::Planted { toe, .. } = self.start.feet[idx(self.start.lead)] else {
             return 0.0;
         };
-        let ankle = self.rig.ankle_for(toe, 75f32.to_radians());
+        let ankle = self.rig.ankle_for(toe, RELEASE_HEEL.to_radians());
         let reach = (self.rig.thigh + self.rig.shin) * 0.999;
         (0..=100)
             .map(|i| i as f32 / 100.0)
@@ -280,7 +287,6 @@ impl<'a> Plan<'a> {
         let heel = self.heel(t);
         let from = self.start_ankle(self.swing);
         let to_x = if in_place { from.x } else { self.x1 };
-        let ground_ankle = rig.ground - rig.ankle_h;
         // The toe rises with the drawn height, at most to the knee; a stomp
         // lifts high early and strikes down late.
         let drawn = if self.motion.height > 0.0 {
@@ -296,9 +302,10 @@ impl<'a> Plan<'a> {
             (PI * s).sin()
         };
         let x = from.x + (to_x - from.x) * smooth(s);
-        // Down to the ground at the end: its height above the ground blends
-        // from where it took off (a raised heel) to the ground.
-        let base_y = from.y + (ground_ankle - from.y) * smooth(s);
+        // Down to the ground at the end (on its toe, for a raised heel): its
+        // height blends from where it took off to where it lands.
+        let land_y = rig.ankle_for(rig.toe_for(to_x, heel), heel).y;
+        let base_y = from.y + (land_y - from.y) * smooth(s);
         let swing_goal = if s >= 1.0 {
             FootGoal::Planted {
                 toe: rig.toe_for(to_x, heel),
@@ -315,15 +322,17 @@ impl<'a> Plan<'a> {
         if u >= self.release {
             // A long step: the stance foot pushes off and lifts.
             let stance = self.start.lead;
+            let heel = RELEASE_HEEL.to_radians();
             let ankle = match self.start.feet[idx(stance)] {
-                Foot::Planted { toe, .. } => rig.ankle_for(toe, 75f32.to_radians()),
+                Foot::Planted { toe, .. } => rig.ankle_for(toe, heel),
                 Foot::Air { ankle } => ankle,
             };
+            // Straight up off the toe first, then after the body.
             let since = (u - self.release) / (1.0 - self.release).max(1e-3);
             let up = 0.25 * rig.h * (since * 3.0).min(1.0);
             feet[idx(stance)] = FootGoal::Free {
-                ankle: ankle + Vec2::new(self.dir * 0.1 * rig.h * since, -up),
-                pitch: 40f32.to_radians(),
+                ankle: ankle + Vec2::new(self.dir * 0.1 * rig.h * since * since, -up),
+                pitch: heel,
             };
         }
         Body {
@@ -460,7 +469,8 @@ impl<'a> Plan<'a> {
                     0.0
                 };
                 let lift = Vec2::new(split, -rise) - tuck * (PI * w).sin();
-                feet[idx(side)] = free(from.lerp(to, w) + lift);
+                // Along at no speed at the ends: off and down without sliding.
+                feet[idx(side)] = free(from.lerp(to, smooth(w)) + lift);
             }
             Vec2::new(lo.x + (td.x - lo.x) * w, stand - rise)
         } else {
@@ -496,10 +506,32 @@ impl<'a> Plan<'a> {
         let w = (u - a) / (b - a);
         let body = self.flip_body(w);
         // Where the centre of mass is, then the pelvis that puts it there.
-        Body {
+        let placed = Body {
             pelvis: self.com_path(w) - self.com_of(&body),
             ..body
+        };
+        if w <= UNFOLD {
+            return placed;
         }
+        // Coming down: the feet leave the tuck for the landing spot and
+        // reach it moving straight down, so they touch without sliding.
+        let from = self.flip_body(UNFOLD);
+        let from = Body {
+            pelvis: self.com_path(UNFOLD) - self.com_of(&from),
+            ..from
+        };
+        let posed = self.rig.skeleton.forward(&self.rig.pose(&from));
+        let k = smooth((w - UNFOLD) / (1.0 - UNFOLD));
+        let mut feet = placed.feet;
+        for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
+            let ankle = posed.joint(if side == Side::Near { Joint::NearAnkle } else { Joint::FarAnkle });
+            let to = self.touchdown(side);
+            feet[i] = FootGoal::Free {
+                ankle: Vec2::new(ankle.x + (to.x - ankle.x) * k, ankle.y + (to.y - ankle.y) * k),
+                pitch: 0.0,
+            };
+        }
+        Body { feet, ..placed }
     }
 
     /// The flip's body at flight time w, the pelvis at the origin.
@@ -517,7 +549,7 @@ impl<'a> Plan<'a> {
             self.rig.fwd
         };
         let turn = self.start.turn + sense * TAU * loops * smooth(w);
-        let tuck = (PI * w).sin().max(0.0).powf(0.6);
+        let tuck = smooth((PI * w).sin().max(0.0) * 1.6);
         let folded = FootGoal::Tucked {
             hip: g.tuck_hip * tuck,
             knee: g.tuck_knee * tuck,
