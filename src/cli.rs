@@ -288,7 +288,9 @@ fn export(path: &Path, output: &Path, fps: f64) -> Result<(), Failure> {
         )));
     };
     if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
-        return Err(Failure::bad_input(format!("--fps {fps}: frames per second must be above 0 and at most 1000")));
+        return Err(Failure::bad_input(format!(
+            "--fps {fps}: frames per second must be above 0 and at most 1000"
+        )));
     }
     let sketch = Sketch::load(path)?;
     let anim = animate(path, &sketch)?;

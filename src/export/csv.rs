@@ -32,7 +32,11 @@ impl Baked {
 
 /// Bakes the clip at `fps` frames per second.
 pub fn bake(clip: &Clip, skeleton: &Skeleton, fps: f64) -> Baked {
-    let fps = if fps.is_finite() && fps > 0.0 { fps } else { 30.0 };
+    let fps = if fps.is_finite() && fps > 0.0 {
+        fps
+    } else {
+        30.0
+    };
     let last = (clip.duration as f64 * fps + 1e-9).floor() as usize;
     let mut sampler = Sampler::new(clip);
     let frames = (0..=last)

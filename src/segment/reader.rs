@@ -326,8 +326,18 @@ impl Motion {
             return;
         }
         self.t0 = t.min(self.t1);
-        let keep: Vec<(f64, f32)> = self.progress.iter().copied().filter(|p| p.0 > self.t0).collect();
-        let s0 = self.progress.iter().rev().find(|p| p.0 <= self.t0).map_or(0.0, |p| p.1);
+        let keep: Vec<(f64, f32)> = self
+            .progress
+            .iter()
+            .copied()
+            .filter(|p| p.0 > self.t0)
+            .collect();
+        let s0 = self
+            .progress
+            .iter()
+            .rev()
+            .find(|p| p.0 <= self.t0)
+            .map_or(0.0, |p| p.1);
         self.progress = std::iter::once((self.t0, s0)).chain(keep).collect();
     }
 

@@ -106,7 +106,10 @@ impl Rig {
         for side in [Side::Near, Side::Far] {
             // The arm on the swinging leg's side swings back.
             let sign = if side == body.swing { -1.0 } else { 1.0 };
-            pose.set_angle(Bone::of(crate::sketch::Link::UpperArm, side), fwd * sign * u.swing);
+            pose.set_angle(
+                Bone::of(crate::sketch::Link::UpperArm, side),
+                fwd * sign * u.swing,
+            );
             pose.set_angle(Bone::of(crate::sketch::Link::LowerArm, side), fwd * u.elbow);
         }
         let hip = body.pelvis + turn(self.hip, torso);
@@ -125,15 +128,26 @@ impl Rig {
             Bone::of(Link::LowerLeg, side),
             Bone::of(Link::Foot, side),
         );
-        let (r_thigh, r_shin, r_foot) = (sk.rest_angle(b_thigh), sk.rest_angle(b_shin), sk.rest_angle(b_foot));
+        let (r_thigh, r_shin, r_foot) = (
+            sk.rest_angle(b_thigh),
+            sk.rest_angle(b_shin),
+            sk.rest_angle(b_foot),
+        );
         let (thigh_d, shin_d, foot_d) = match goal {
             FootGoal::Tucked { hip: flex, knee } => {
                 let thigh_d = root + self.fwd * flex;
-                (thigh_d, thigh_d - self.fwd * knee, thigh_d - self.fwd * knee)
+                (
+                    thigh_d,
+                    thigh_d - self.fwd * knee,
+                    thigh_d - self.fwd * knee,
+                )
             }
             FootGoal::Free { ankle, pitch } => {
                 let leg = ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
-                let (tw, sw) = (screen_angle(leg.knee - hip), screen_angle(leg.ankle - leg.knee));
+                let (tw, sw) = (
+                    screen_angle(leg.knee - hip),
+                    screen_angle(leg.ankle - leg.knee),
+                );
                 (tw - r_thigh, sw - r_shin, -self.fwd * pitch)
             }
             FootGoal::Planted { toe, heel } => {
@@ -147,7 +161,10 @@ impl Rig {
                     ankle = self.ankle_for(toe, lift);
                 }
                 let leg = ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
-                let (tw, sw) = (screen_angle(leg.knee - hip), screen_angle(leg.ankle - leg.knee));
+                let (tw, sw) = (
+                    screen_angle(leg.knee - hip),
+                    screen_angle(leg.ankle - leg.knee),
+                );
                 (tw - r_thigh, sw - r_shin, -self.fwd * lift)
             }
         };

@@ -133,7 +133,8 @@ impl Library {
     }
 
     pub fn parse(text: &str) -> Result<Library, LibraryError> {
-        let file: LibraryFile = ron::from_str(text).map_err(|e| LibraryError::Parse(e.to_string()))?;
+        let file: LibraryFile =
+            ron::from_str(text).map_err(|e| LibraryError::Parse(e.to_string()))?;
         let mut gaits = BTreeMap::new();
         for kind in MotionKind::ALL {
             let k = file.kinds.get(&kind).ok_or(LibraryError::Missing(kind))?;
@@ -164,8 +165,12 @@ impl Library {
                 tuck_knee: k.tuck_knee.to_radians(),
                 split: k.split,
             };
-            if kind.is_airborne() && !(gait.takeoff > 0.0 && gait.landing > 0.0 && gait.takeoff + gait.landing < 0.9) {
-                return Err(bad("take-off and landing must be above 0 and leave time to fly".into()));
+            if kind.is_airborne()
+                && !(gait.takeoff > 0.0 && gait.landing > 0.0 && gait.takeoff + gait.landing < 0.9)
+            {
+                return Err(bad(
+                    "take-off and landing must be above 0 and leave time to fly".into(),
+                ));
             }
             gaits.insert(kind, gait);
         }

@@ -221,12 +221,15 @@ impl Synth {
     pub fn clip(&self) -> Clip {
         let duration = self.state.t;
         let mut clip = Clip::new(duration);
-        let track = |keys: &[Key<f32>]| AnyTrack::Scalar(Track::new(keys.to_vec()).expect("keys are in time order"));
+        let track = |keys: &[Key<f32>]| {
+            AnyTrack::Scalar(Track::new(keys.to_vec()).expect("keys are in time order"))
+        };
         clip.tracks.insert(
             tracks::ROOT_POSITION.into(),
             AnyTrack::Vec2(Track::new(self.position.keys.clone()).expect("keys are in time order")),
         );
-        clip.tracks.insert(tracks::ROOT_ANGLE.into(), track(&self.angle.keys));
+        clip.tracks
+            .insert(tracks::ROOT_ANGLE.into(), track(&self.angle.keys));
         let rotation: Vec<Key<Quat>> = self
             .angle
             .keys
@@ -270,7 +273,12 @@ impl Synth {
     /// Appends the samples of one motion as keys: angles unwrapped against
     /// the previous key, tangents by finite differences within the motion.
     /// The first sample is skipped when a key stands at its time already.
-    fn push_samples(&mut self, samples: &[(f32, crate::character::Pose)], interp: Interp, skip_first: bool) {
+    fn push_samples(
+        &mut self,
+        samples: &[(f32, crate::character::Pose)],
+        interp: Interp,
+        skip_first: bool,
+    ) {
         let skip = usize::from(
             skip_first
                 && self

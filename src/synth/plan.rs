@@ -73,7 +73,9 @@ fn smooth(x: f32) -> f32 {
 /// off rather than rise further on its toe.
 const RELEASE_HEEL: f32 = 55.0;
 
-/// The part of a flip's flight after which the legs unfold for landing.
+/// The parts of a flip's flight in which the legs fold into the tuck and
+/// after which they unfold for landing.
+const FOLD: f32 = 0.15;
 const UNFOLD: f32 = 0.8;
 
 /// How long a new motion takes to blend from the last one's upper body.
@@ -107,7 +109,11 @@ impl<'a> Plan<'a> {
     pub fn new(rig: &'a Rig, motion: &'a Motion, start: State, t0: f32, t1: f32) -> Plan<'a> {
         let gait = Library::builtin().gait(motion.kind);
         let timing = TimingCurve::from_samples(
-            &motion.progress.iter().map(|&(t, s)| (t, s as f64)).collect::<Vec<_>>(),
+            &motion
+                .progress
+                .iter()
+                .map(|&(t, s)| (t, s as f64))
+                .collect::<Vec<_>>(),
             2,
         )
         .ok();
@@ -123,9 +129,10 @@ impl<'a> Plan<'a> {
         // from the landing foot than the leg reaches.
         let stance_ankle = start.feet[idx(start.lead)].ankle(rig).x;
         let mid = 0.5 * (stance_ankle + x1);
-        let reach = 0.9 * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * 0.85)
-            .max(0.0)
-            .sqrt();
+        let reach = 0.9
+            * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * 0.85)
+                .max(0.0)
+                .sqrt();
         let off = (mid - x1).clamp(-reach, reach);
         let mut plan = Plan {
             rig,
@@ -184,7 +191,11 @@ impl<'a> Plan<'a> {
             Some(tc) => tc.s(u as f64) as f32,
             None => smooth(u),
         };
-        if s.is_finite() { s.clamp(0.0, 1.0) } else { smooth(u) }
+        if s.is_finite() {
+            s.clamp(0.0, 1.0)
+        } else {
+            smooth(u)
+        }
     }
 
     /// The upper body at u, blended in from where the last motion left it.
@@ -294,7 +305,9 @@ impl<'a> Plan<'a> {
         } else {
             0.15 * rig.h
         };
-        let lift = (self.gait.lift * drawn).min(rig.knee_h - rig.ankle_h).max(0.0);
+        let lift = (self.gait.lift * drawn)
+            .min(rig.knee_h - rig.ankle_h)
+            .max(0.0);
         let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
         let arc = if stomping {
             (PI * s.clamp(0.0, 1.0).powf(0.6)).sin()
@@ -358,7 +371,10 @@ impl<'a> Plan<'a> {
             if let FootGoal::Free { ankle, .. } = f {
                 // A foot left in the air comes down as the shuffle starts.
                 let down = rig.toe_for(ankle.x, 0.0);
-                *f = FootGoal::Planted { toe: down, heel: 0.0 };
+                *f = FootGoal::Planted {
+                    toe: down,
+                    heel: 0.0,
+                };
             }
             if let FootGoal::Planted { toe, heel } = f {
                 toe.x += shift;
@@ -369,7 +385,10 @@ impl<'a> Plan<'a> {
             }
         }
         Body {
-            pelvis: Vec2::new(self.start.pelvis.x + shift, self.stand_y() + upper.bob * rig.h),
+            pelvis: Vec2::new(
+                self.start.pelvis.x + shift,
+                self.stand_y() + upper.bob * rig.h,
+            ),
             turn: self.start.turn,
             upper,
             swing: self.swing,
@@ -510,24 +529,40 @@ impl<'a> Plan<'a> {
             pelvis: self.com_path(w) - self.com_of(&body),
             ..body
         };
-        if w <= UNFOLD {
+        if (FOLD..=UNFOLD).contains(&w) {
             return placed;
         }
-        // Coming down: the feet leave the tuck for the landing spot and
-        // reach it moving straight down, so they touch without sliding.
-        let from = self.flip_body(UNFOLD);
-        let from = Body {
-            pelvis: self.com_path(UNFOLD) - self.com_of(&from),
-            ..from
+        // Leaving the ground the feet go from where they pushed off to the
+        // tuck, and coming down from the tuck to the landing spot, starting
+        // and ending at rest: they leave and touch without sliding.
+        let leaving = w < FOLD;
+        let (at, k) = if leaving {
+            (FOLD, 1.0 - smooth(w / FOLD))
+        } else {
+            (UNFOLD, smooth((w - UNFOLD) / (1.0 - UNFOLD)))
         };
-        let posed = self.rig.skeleton.forward(&self.rig.pose(&from));
-        let k = smooth((w - UNFOLD) / (1.0 - UNFOLD));
+        let ground = |s: Side| {
+            if leaving {
+                self.pushoff(s)
+            } else {
+                self.touchdown(s)
+            }
+        };
+        let tucked = self.flip_body(at);
+        let tucked = Body {
+            pelvis: self.com_path(at) - self.com_of(&tucked),
+            ..tucked
+        };
+        let posed = self.rig.skeleton.forward(&self.rig.pose(&tucked));
         let mut feet = placed.feet;
         for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
-            let ankle = posed.joint(if side == Side::Near { Joint::NearAnkle } else { Joint::FarAnkle });
-            let to = self.touchdown(side);
+            let ankle = posed.joint(if side == Side::Near {
+                Joint::NearAnkle
+            } else {
+                Joint::FarAnkle
+            });
             feet[i] = FootGoal::Free {
-                ankle: Vec2::new(ankle.x + (to.x - ankle.x) * k, ankle.y + (to.y - ankle.y) * k),
+                ankle: ankle.lerp(ground(side), k),
                 pitch: 0.0,
             };
         }
@@ -588,10 +623,26 @@ impl<'a> Plan<'a> {
             Some(c) => (c.x, c.y),
             None => (0.5 * (c0.x + c1.x), self.motion.height * 0.7),
         };
-        // Both coordinates pass through the loop's centre at mid-flight.
+        // Through the loop's centre at the moment of flight whose chord
+        // point is nearest it (so the bump is mostly upward), kept away
+        // from the ends so take-off and landing stay gentle.
         let centre = Vec2::new(xc, rig.ground - hc);
         let chord = |w: f32| c0.lerp(c1, w);
-        let k = (centre - chord(0.5)) / 0.25;
-        chord(w) + k * (w * (1.0 - w))
+        let d = c1 - c0;
+        let wc = if d.length_squared() > 1.0 {
+            ((centre - c0).dot(d) / d.length_squared()).clamp(0.3, 0.7)
+        } else {
+            0.5
+        };
+        let miss = centre - chord(wc);
+        // Upward, a ballistic parabola; sideways, a bump that starts and
+        // ends at rest, so the feet leave and reach the ground without
+        // sliding. A loop drawn lower than the body stands cannot be
+        // reached from the ground: the centre of mass never sinks below
+        // the line from take-off to landing (the feet would go through
+        // the floor).
+        let up = (miss.y / (wc * (1.0 - wc))).min(0.0) * w * (1.0 - w);
+        let side = miss.x * ((PI * w).sin() / (PI * wc).sin()).powi(2);
+        chord(w) + Vec2::new(side, up)
     }
 }

@@ -206,7 +206,11 @@ pub fn generated(seed: u64, single: Option<(MotionKind, Direction)>) -> Sketch {
         Facing::Left
     };
     let h = rng.range(100.0, 240.0);
-    let x = if facing == Facing::Right { 300.0 } else { 2700.0 };
+    let x = if facing == Facing::Right {
+        300.0
+    } else {
+        2700.0
+    };
     let figure = CharacterSpec::new(h)
         .facing(facing)
         .seed(seed)

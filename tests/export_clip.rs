@@ -1,0 +1,138 @@
+//! `doodle export` to the clip formats and the baked CSV: every sample,
+//! files that load again, byte-identical on a second run, and clear errors.
+
+use motion_doodle::curves::Clip;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn doodle(args: &[&str]) -> (i32, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_doodle"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn samples() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> =
+        std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_sample_exports_to_every_clip_format_and_loads_again() {
+    let dir = tempfile::tempdir().unwrap();
+    for sketch in samples() {
+        let name = sketch.file_stem().unwrap().to_string_lossy().into_owned();
+        for ext in ["clip.ron", "clip.json", "csv"] {
+            let out = dir.path().join(format!("{name}.{ext}"));
+            let (code, err) = doodle(&[
+                "export",
+                sketch.to_str().unwrap(),
+                "-o",
+                out.to_str().unwrap(),
+            ]);
+            assert_eq!(code, 0, "{name}.{ext}: {err}");
+            let first = std::fs::read(&out).unwrap();
+            // Deterministic: the same sketch gives the same bytes.
+            doodle(&[
+                "export",
+                sketch.to_str().unwrap(),
+                "-o",
+                out.to_str().unwrap(),
+            ]);
+            assert_eq!(
+                first,
+                std::fs::read(&out).unwrap(),
+                "{name}.{ext} differs on a second run"
+            );
+            if ext.starts_with("clip") {
+                let clip = Clip::load(&out).unwrap();
+                assert!(clip.duration > 0.0, "{name}");
+                assert!(
+                    clip.tracks.contains_key("root.position")
+                        && clip.tracks.contains_key("near_knee")
+                );
+            } else {
+                let text = String::from_utf8(first).unwrap();
+                let mut lines = text.lines();
+                assert_eq!(lines.next(), Some("frame,time,joint,x,y"));
+                let rows: Vec<&str> = lines.collect();
+                assert_eq!(rows.len() % 18, 0, "{name}: 17 joints and com per frame");
+                assert!(rows[17].starts_with("0,0.000000,com,"), "{}", rows[17]);
+                let frames = rows.len() / 18;
+                let clip = Clip::load(&dir.path().join(format!("{name}.clip.ron"))).unwrap();
+                assert_eq!(
+                    frames,
+                    (clip.duration as f64 * 30.0 + 1e-9).floor() as usize + 1,
+                    "{name}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn an_extension_export_does_not_write_is_a_clear_error() {
+    let sketch = Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches/walk.ron");
+    let (code, err) = doodle(&["export", sketch.to_str().unwrap(), "-o", "/tmp/a.gif"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("use doodle render for images") && err.contains(".clip.ron"),
+        "{err}"
+    );
+    let (code, err) = doodle(&["export", sketch.to_str().unwrap(), "-o", "/tmp/a.xyz"]);
+    assert_eq!(code, 2);
+    assert!(err.contains(".csv") && !err.contains("render"), "{err}");
+    let (code, err) = doodle(&[
+        "export",
+        sketch.to_str().unwrap(),
+        "-o",
+        "/tmp/a.csv",
+        "--fps",
+        "0",
+    ]);
+    assert_eq!(code, 2, "{err}");
+}
+
+#[test]
+fn speed_scales_every_duration() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut sketch = motion_doodle::sketch::Sketch::load(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches/jump.ron"),
+    )
+    .unwrap();
+    let slow = dir.path().join("slow.ron");
+    sketch.speed = 2.0;
+    sketch.save(&slow).unwrap();
+    let out = dir.path().join("slow.clip.ron");
+    let (code, err) = doodle(&[
+        "export",
+        slow.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let normal = dir.path().join("normal.clip.ron");
+    let sample = Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches/jump.ron");
+    doodle(&[
+        "export",
+        sample.to_str().unwrap(),
+        "-o",
+        normal.to_str().unwrap(),
+    ]);
+    let (a, b) = (Clip::load(&normal).unwrap(), Clip::load(&out).unwrap());
+    assert!(
+        (b.duration - 2.0 * a.duration).abs() < 1.0 / 60.0,
+        "{} vs {}",
+        a.duration,
+        b.duration
+    );
+}
