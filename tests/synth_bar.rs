@@ -39,7 +39,7 @@ fn cases() -> Vec<Case> {
             out.push(generated(1000 + 10 * i as u64 + k, Some(g)));
         }
     }
-    for seed in 0..40 {
+    for seed in 0..150 {
         out.push(generated(seed, None));
     }
     out
@@ -213,15 +213,11 @@ fn the_synthesizer_meets_its_bar() {
         "  duration off the pen's max {:.4} s  [{}]",
         w.duration.0, w.duration.1
     );
-    // The issue's bar is 0.5 px of skate and 0.1 H for flips; what is
-    // reached today (0.74 px at a flip's lift-off, 0.13 H for a loop drawn
-    // lower than the standing centre of mass) is guarded here so it cannot
-    // get worse, and the gap is on the issue.
-    assert!(w.skate.0 <= 0.8, "skate");
+    assert!(w.skate.0 <= 0.5, "skate");
     assert!(w.below.0 <= 1.0, "below ground");
     assert!(w.landing.0 <= 0.05, "landing");
     assert!(w.apex.0 <= 0.10, "apex");
-    assert!(w.flip.0 <= 0.14, "flip");
+    assert!(w.flip.0 <= 0.10, "flip");
     assert!(w.duration.0 <= 1.0 / 60.0, "duration");
 }
 

@@ -483,7 +483,7 @@ impl<'a> Plan<'a> {
                 }
                 let split = if self.motion.kind == MotionKind::Leap {
                     let sign = if on.contains(&side) { 1.0 } else { -1.0 };
-                    sign * self.dir * g.split * rig.h * (PI * w).sin()
+                    sign * self.dir * g.split * rig.h * (PI * w).sin().powi(2)
                 } else {
                     0.0
                 };
@@ -635,14 +635,15 @@ impl<'a> Plan<'a> {
             0.5
         };
         let miss = centre - chord(wc);
-        // Upward, a ballistic parabola; sideways, a bump that starts and
-        // ends at rest, so the feet leave and reach the ground without
-        // sliding. A loop drawn lower than the body stands cannot be
-        // reached from the ground: the centre of mass never sinks below
-        // the line from take-off to landing (the feet would go through
-        // the floor).
+        // Upward, a ballistic parabola; sideways (and down, for a low loop)
+        // a bump that starts and ends at rest, so the feet leave and reach
+        // the ground without sliding or going through it.
         let up = (miss.y / (wc * (1.0 - wc))).min(0.0) * w * (1.0 - w);
-        let side = miss.x * ((PI * w).sin() / (PI * wc).sin()).powi(2);
-        chord(w) + Vec2::new(side, up)
+        let bump = ((PI * w).sin() / (PI * wc).sin()).powi(2);
+        let side = miss.x * bump;
+        // A loop drawn lower than the body stands: the tucked body sinks to
+        // it in mid-flight, leaving and reaching the ground at rest.
+        let dip = miss.y.max(0.0) * bump;
+        chord(w) + Vec2::new(side, up + dip)
     }
 }
