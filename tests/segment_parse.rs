@@ -165,3 +165,31 @@ fn strokes_read_as_one_doodle_with_pauses_and_walks_between() {
     assert!((a.x0 - 300.0).abs() < 1.0 && (b.x1 - 500.0).abs() < 1.0 && a.x1 == b.x0);
     assert!((a.t0 - 1.5).abs() < 1e-9 && (b.t1 - 2.0).abs() < 1e-9);
 }
+
+#[test]
+fn later_motions_follow_an_edited_distance_and_duration() {
+    let sketch = Sketch::load(concat!(env!("CARGO_MANIFEST_DIR"), "/sketches/walk.ron")).unwrap();
+    let read = read_sketch(&sketch, 160.0, Facing::Right);
+    let mut motions = read.motions.clone();
+    let first = &read.motions[0];
+    let edits = [Edit {
+        at: first.t0,
+        distance: Some(first.distance + 40.0),
+        duration: Some(first.duration() + 0.5),
+        ..Edit::default()
+    }];
+    apply_edits(&mut motions, &edits);
+    assert!((motions[0].x1 - (first.x1 + 40.0)).abs() < 1e-3);
+    for (m, r) in motions.iter().zip(&read.motions).skip(1) {
+        assert!(
+            (m.x1 - r.x1 - 40.0).abs() < 1e-3,
+            "later landings move with the edit"
+        );
+        assert!(
+            (m.t0 - r.t0 - 0.5).abs() < 1e-9,
+            "later motions start later"
+        );
+    }
+    let last = motions[0].progress.last().unwrap();
+    assert!((last.0 - motions[0].t1).abs() < 1e-9);
+}

@@ -258,3 +258,25 @@ fn synthesis_is_deterministic_and_live_appends_agree() {
         }
     }
 }
+
+#[test]
+fn an_edited_distance_moves_this_landing_and_the_later_ones() {
+    let mut sketch =
+        Sketch::load(concat!(env!("CARGO_MANIFEST_DIR"), "/sketches/walk.ron")).unwrap();
+    let before = run(&sketch);
+    let first = before.motions[0].clone();
+    sketch.edits = vec![motion_doodle::sketch::Edit {
+        at: first.t0,
+        distance: Some(first.distance + 40.0),
+        ..Default::default()
+    }];
+    let after = run(&sketch);
+    let h = after.character.height;
+    for (m, span) in after.motions.iter().zip(&after.spans) {
+        let end = frame_at(span.end).min(after.baked.frames.len() - 1);
+        let d =
+            [Joint::NearAnkle, Joint::FarAnkle].map(|j| (after.baked.joint(end, j).x - m.x1).abs());
+        assert!(d[0].min(d[1]) <= 0.05 * h, "landing {:?} for {}", d, m.x1);
+    }
+    assert!((after.motions[1].x1 - before.motions[1].x1 - 40.0).abs() < 1e-3);
+}

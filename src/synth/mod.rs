@@ -329,26 +329,24 @@ fn unwrap_from(keys: &Keys<f32>, raw: Vec<f32>, _skip: usize) -> Vec<f32> {
 }
 
 /// Appends keys for `values` at `times` from index `skip`, each with its
-/// tangent by central differences within these samples (one-sided at the
-/// ends): a key's tangent never depends on a later motion.
+/// tangent auto-clamped within these samples (Fritsch–Carlson: no
+/// overshoot between keys; one-sided at the ends), so a key's tangent never
+/// depends on a later motion.
 fn append<T>(keys: &mut Vec<Key<T>>, times: &[f32], values: &[T], interp: Interp, skip: usize)
 where
     T: crate::curves::TrackValue,
 {
-    let n = values.len();
-    for i in skip..n {
-        let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
-        let dt = times[b] - times[a];
-        let tangent = if dt > 1e-6 && interp != Interp::Constant {
-            (values[b] - values[a]) * (1.0 / dt)
-        } else {
-            T::ZERO
-        };
+    let tangents = crate::curves::monotone::tangents(times, values);
+    for i in skip..values.len() {
         keys.push(Key {
             time: times[i],
             value: values[i],
             interp,
-            tangent: Some(tangent),
+            tangent: Some(if interp == Interp::Constant {
+                T::ZERO
+            } else {
+                tangents[i]
+            }),
         });
     }
 }
