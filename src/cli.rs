@@ -273,6 +273,11 @@ pub fn animate(path: &Path, sketch: &Sketch) -> Result<Animation, Failure> {
 
 fn export(path: &Path, output: &Path, fps: f64) -> Result<(), Failure> {
     use motion_doodle::export::{self, Format};
+    let lower = output.to_string_lossy().to_lowercase();
+    if [".glb", ".gltf", ".bvh"].iter().any(|e| lower.ends_with(e)) {
+        Sketch::load(path)?;
+        return not_built("glTF and BVH export", "the export issue");
+    }
     let Some(format) = Format::of(output) else {
         let images = [".png", ".gif", ".mp4"];
         let name = output.to_string_lossy().to_lowercase();
