@@ -19,6 +19,7 @@
 
 pub mod atomic;
 pub mod curves;
+pub mod render;
 pub mod segment;
 pub mod sketch;
 pub mod testkit;

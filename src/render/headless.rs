@@ -1,0 +1,367 @@
+//! Rendering without a window: a device of its own, an offscreen target,
+//! pixels read back as an [`image::RgbaImage`].
+//!
+//! The device comes from Vulkan, else GL (`WGPU_BACKEND` overrides), and
+//! any adapter will do, a software one included: Mesa's lavapipe is what CI
+//! renders on. No adapter at all is [`RenderError::NoAdapter`], whose
+//! message says which driver to install.
+
+use super::gpu::{Frame, RenderError, Renderer, supported_sample_count};
+use image::RgbaImage;
+use std::sync::{Arc, Mutex};
+
+/// The offscreen colour format: plain 8-bit RGBA, blended in sRGB space
+/// like most 2D drawing, so a palette colour reads back exactly.
+pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// What to open.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OffscreenOptions {
+    pub width: u32,
+    pub height: u32,
+    /// Samples per pixel; `None`: 4 where the adapter supports it, else 1.
+    pub sample_count: Option<u32>,
+}
+
+/// An offscreen target with its own device and renderer.
+pub struct Offscreen {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    info: wgpu::AdapterInfo,
+    renderer: Renderer,
+    width: u32,
+    height: u32,
+    /// The multisampled target, when drawing with more than one sample.
+    msaa: Option<wgpu::TextureView>,
+    /// The single-sample picture that is copied out.
+    resolve: wgpu::Texture,
+    resolve_view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    /// Bytes per row in `readback`: 4 × width rounded up to 256.
+    padded_row: u32,
+    /// wgpu reports validation errors to a handler that panics by
+    /// default; this one keeps the message for [`RenderError::Gpu`].
+    errors: Arc<Mutex<Option<String>>>,
+}
+
+impl Offscreen {
+    /// A `width` × `height` target, 4× MSAA where supported.
+    pub fn new(width: u32, height: u32) -> Result<Self, RenderError> {
+        Self::with_options(OffscreenOptions {
+            width,
+            height,
+            sample_count: None,
+        })
+    }
+
+    pub fn with_options(options: OffscreenOptions) -> Result<Self, RenderError> {
+        let (adapter, device, queue) = open()?;
+        let info = adapter.get_info();
+        let sample_count = match options.sample_count {
+            Some(n) if n > 1 && supported_sample_count(&adapter, FORMAT) < n => 1,
+            Some(n) => n,
+            None => supported_sample_count(&adapter, FORMAT),
+        };
+        let errors = Arc::new(Mutex::new(None));
+        let sink = errors.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut slot) = sink.lock() {
+                slot.get_or_insert_with(|| e.to_string());
+            }
+        }));
+        let renderer = Renderer::new(&device, &queue, FORMAT, sample_count)?;
+        let max = device.limits().max_texture_dimension_2d;
+        check_size(options.width, options.height, max)?;
+        let targets = Targets::new(&device, options.width, options.height, sample_count);
+        let offscreen = Offscreen {
+            device,
+            queue,
+            info,
+            renderer,
+            width: options.width,
+            height: options.height,
+            msaa: targets.msaa,
+            resolve: targets.resolve,
+            resolve_view: targets.resolve_view,
+            readback: targets.readback,
+            padded_row: targets.padded_row,
+            errors,
+        };
+        offscreen.take_error()?;
+        Ok(offscreen)
+    }
+
+    /// The renderer, to upload meshes and set the palette.
+    pub fn renderer(&mut self) -> &mut Renderer {
+        &mut self.renderer
+    }
+
+    /// Which adapter draws (name, backend, whether it is a CPU device).
+    pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
+        &self.info
+    }
+
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    pub fn sample_count(&self) -> u32 {
+        self.renderer.sample_count()
+    }
+
+    /// A new picture size; meshes stay uploaded.
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
+        check_size(width, height, self.device.limits().max_texture_dimension_2d)?;
+        let t = Targets::new(&self.device, width, height, self.sample_count());
+        (self.width, self.height) = (width, height);
+        self.msaa = t.msaa;
+        self.resolve = t.resolve;
+        self.resolve_view = t.resolve_view;
+        self.readback = t.readback;
+        self.padded_row = t.padded_row;
+        Ok(())
+    }
+
+    /// Draws `frame` and waits for the GPU to finish.
+    pub fn draw(&mut self, frame: &Frame) -> Result<(), RenderError> {
+        let encoder = self.encode(frame)?;
+        self.queue.submit([encoder.finish()]);
+        self.wait()?;
+        self.take_error()
+    }
+
+    /// Draws `frame` and reads the picture back. With a transparent
+    /// background the pixels come back straight (not premultiplied), as
+    /// PNG wants them.
+    pub fn render(&mut self, frame: &Frame) -> Result<RgbaImage, RenderError> {
+        let mut encoder = self.encode(frame)?;
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.resolve,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+        self.queue.submit([encoder.finish()]);
+        let pixels = self.read_back()?;
+        self.take_error()?;
+        let mut image = RgbaImage::from_raw(self.width, self.height, pixels)
+            .ok_or_else(|| RenderError::Readback("the picture has the wrong size".into()))?;
+        if frame.background == super::gpu::Background::Transparent {
+            unpremultiply(&mut image);
+        }
+        Ok(image)
+    }
+
+    fn encode(&mut self, frame: &Frame) -> Result<wgpu::CommandEncoder, RenderError> {
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("doodle offscreen"),
+            });
+        match &self.msaa {
+            Some(msaa) => {
+                self.renderer
+                    .draw(&mut encoder, msaa, Some(&self.resolve_view), frame)?
+            }
+            None => self
+                .renderer
+                .draw(&mut encoder, &self.resolve_view, None, frame)?,
+        }
+        Ok(encoder)
+    }
+
+    fn wait(&self) -> Result<(), RenderError> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| RenderError::Gpu(e.to_string()))
+    }
+
+    /// Maps the readback buffer and drops the row padding.
+    fn read_back(&self) -> Result<Vec<u8>, RenderError> {
+        let slice = self.readback.slice(..);
+        let (send, receive) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |result| {
+            let _ = send.send(result);
+        });
+        self.wait()?;
+        receive
+            .recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let row = self.width as usize * 4;
+        let mut pixels = Vec::with_capacity(row * self.height as usize);
+        {
+            let view = slice
+                .get_mapped_range()
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            for chunk in view.chunks(self.padded_row as usize).take(self.height as usize) {
+                pixels.extend_from_slice(&chunk[..row]);
+            }
+        }
+        self.readback.unmap();
+        Ok(pixels)
+    }
+
+    fn take_error(&self) -> Result<(), RenderError> {
+        match self.errors.lock().ok().and_then(|mut e| e.take()) {
+            Some(message) => Err(RenderError::Gpu(message)),
+            None => Ok(()),
+        }
+    }
+}
+
+fn check_size(width: u32, height: u32, max: u32) -> Result<(), RenderError> {
+    if width == 0 || height == 0 || width > max || height > max {
+        return Err(RenderError::Size { width, height, max });
+    }
+    Ok(())
+}
+
+/// 4 × width bytes rounded up to wgpu's 256-byte copy row alignment.
+pub fn padded_row_bytes(width: u32) -> u32 {
+    let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    (width * 4).div_ceil(align) * align
+}
+
+struct Targets {
+    msaa: Option<wgpu::TextureView>,
+    resolve: wgpu::Texture,
+    resolve_view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+}
+
+impl Targets {
+    fn new(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Self {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |samples, usage, label| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format: FORMAT,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let msaa = (samples > 1).then(|| {
+            texture(
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+                "doodle offscreen samples",
+            )
+            .create_view(&Default::default())
+        });
+        let resolve = texture(
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            "doodle offscreen picture",
+        );
+        let resolve_view = resolve.create_view(&Default::default());
+        let padded_row = padded_row_bytes(width);
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("doodle readback"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        Targets {
+            msaa,
+            resolve,
+            resolve_view,
+            readback,
+            padded_row,
+        }
+    }
+}
+
+/// Premultiplied → straight alpha.
+fn unpremultiply(image: &mut RgbaImage) {
+    for p in image.pixels_mut() {
+        let a = u32::from(p[3]);
+        if a > 0 && a < 255 {
+            for c in &mut p.0[..3] {
+                *c = ((u32::from(*c) * 255 + a / 2) / a).min(255) as u8;
+            }
+        }
+    }
+}
+
+/// Any adapter: Vulkan or GL (or `WGPU_BACKEND`), a hardware one first,
+/// then a fallback (software) one, then whatever is listed.
+fn open() -> Result<(wgpu::Adapter, wgpu::Device, wgpu::Queue), RenderError> {
+    let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL);
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    desc.backends = backends;
+    let instance = wgpu::Instance::new(desc);
+    let request = |fallback| {
+        pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: fallback,
+            compatible_surface: None,
+            ..Default::default()
+        }))
+        .ok()
+    };
+    let adapter = request(false)
+        .or_else(|| request(true))
+        .or_else(|| {
+            pollster::block_on(instance.enumerate_adapters(backends))
+                .into_iter()
+                .next()
+        })
+        .ok_or_else(|| RenderError::NoAdapter {
+            tried: format!("{backends:?}"),
+        })?;
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("doodle headless"),
+        required_features: wgpu::Features::empty(),
+        // Big pictures need the adapter's own texture size limit.
+        required_limits: adapter.limits(),
+        ..Default::default()
+    }))
+    .map_err(|e| RenderError::Device(e.to_string()))?;
+    Ok((adapter, device, queue))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_pad_to_256_bytes() {
+        assert_eq!(padded_row_bytes(64), 256);
+        assert_eq!(padded_row_bytes(65), 512);
+        assert_eq!(padded_row_bytes(1280), 5120);
+        assert_eq!(padded_row_bytes(1), 256);
+    }
+
+    #[test]
+    fn unpremultiply_restores_colour() {
+        let mut img = RgbaImage::from_pixel(1, 1, image::Rgba([64, 32, 0, 128]));
+        unpremultiply(&mut img);
+        assert_eq!(img.get_pixel(0, 0).0, [128, 64, 0, 128]);
+    }
+}
