@@ -24,14 +24,32 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let mesh = Mesh::from_rig(&arm, &options)?;
     let mut off = Offscreen::new(880, 280)?;
-    println!("adapter: {:?}, {} samples", off.adapter_info(), off.sample_count());
+    println!(
+        "adapter: {:?}, {} samples",
+        off.adapter_info(),
+        off.sample_count()
+    );
     let handle = off.renderer().upload_mesh(&mesh)?;
     let bend = 135f32.to_radians();
     let dqs = Pose::from_turns(&arm, Rigid2::IDENTITY, &[0.0, bend])?;
-    let lbs = Pose::from_turns(&arm, Rigid2::from_translation(Vec2::new(220.0, 0.0)), &[0.0, bend])?;
+    let lbs = Pose::from_turns(
+        &arm,
+        Rigid2::from_translation(Vec2::new(220.0, 0.0)),
+        &[0.0, bend],
+    )?;
     let figures = [
-        Figure { mesh: handle, pose: &dqs, alpha: 1.0, skinning: Skinning::Dqs },
-        Figure { mesh: handle, pose: &lbs, alpha: 1.0, skinning: Skinning::Lbs },
+        Figure {
+            mesh: handle,
+            pose: &dqs,
+            alpha: 1.0,
+            skinning: Skinning::Dqs,
+        },
+        Figure {
+            mesh: handle,
+            pose: &lbs,
+            alpha: 1.0,
+            skinning: Skinning::Lbs,
+        },
     ];
     let frame = Frame {
         view: View::fit(440.0, 140.0),
@@ -48,22 +66,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The walk: a trail drawn so far, four ghosts each side.
     let ground = 220.0;
     let rig = stick_figure(60.0, ground);
-    let figure = off.renderer().upload_mesh(&Mesh::from_rig(&rig, &MeshOptions::default())?)?;
+    let figure = off
+        .renderer()
+        .upload_mesh(&Mesh::from_rig(&rig, &MeshOptions::default())?)?;
     let doodle = Stroke::new(
         (0..=200)
             .map(|i| {
                 let x = 60.0 + i as f32 * 1.3;
-                let y = ground - 1.0 - 25.0 * (std::f32::consts::PI * (x - 60.0) / 65.0).sin().abs();
+                let y =
+                    ground - 1.0 - 25.0 * (std::f32::consts::PI * (x - 60.0) / 65.0).sin().abs();
                 Sample::new(x, y, i as f64 / 100.0)
             })
             .collect(),
     );
-    let trail = off.renderer().upload_mesh(&Mesh::trail(&[doodle], 0.0, &MeshOptions::default())?)?;
+    let trail =
+        off.renderer()
+            .upload_mesh(&Mesh::trail(&[doodle], 0.0, &MeshOptions::default())?)?;
     let pose_at = |t: f32| {
-        walk_pose(&rig, t * std::f32::consts::TAU / 1.3, Rigid2::from_translation(Vec2::new(130.0 * t, 0.0)))
+        walk_pose(
+            &rig,
+            t * std::f32::consts::TAU / 1.3,
+            Rigid2::from_translation(Vec2::new(130.0 * t, 0.0)),
+        )
     };
     let now = 1.2;
-    let before: Vec<Pose> = (1..=3).rev().map(|k| pose_at(now - 0.12 * k as f32)).collect();
+    let before: Vec<Pose> = (1..=3)
+        .rev()
+        .map(|k| pose_at(now - 0.12 * k as f32))
+        .collect();
     let after: Vec<Pose> = (1..=3).map(|k| pose_at(now + 0.12 * k as f32)).collect();
     let current = pose_at(now);
     let figures = onion_skin(figure, &before, &current, &after, Skinning::Dqs, 0.35);
@@ -72,7 +102,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         view: View::fit(480.0, 260.0),
         background: Background::Paper,
         ground: Some(ground),
-        trail: Some(TrailDraw { mesh: trail, until: now }),
+        trail: Some(TrailDraw {
+            mesh: trail,
+            until: now,
+        }),
         figures: &figures,
     };
     let image = off.render(&frame)?;

@@ -198,7 +198,10 @@ impl GpuMesh {
         // Checked here so that a hand-made mesh cannot make the GPU read out
         // of bounds (wgpu would reject the draw, by panicking by default).
         let bad_index = mesh.indices.iter().any(|&i| i >= n);
-        let bad_bone = mesh.vertices.iter().any(|v| v.bones.iter().any(|&b| b >= bones));
+        let bad_bone = mesh
+            .vertices
+            .iter()
+            .any(|v| v.bones.iter().any(|&b| b >= bones));
         let len = mesh.indices.len() as u32;
         let bad_range = |r: &Range<u32>| r.start > r.end || r.end > len;
         if bad_index || bad_bone || bad_range(&mesh.far) || bad_range(&mesh.front) {
@@ -298,12 +301,7 @@ impl Renderer {
                     false,
                     size_of::<Globals>() as u64,
                 ),
-                uniform(
-                    1,
-                    wgpu::ShaderStages::VERTEX_FRAGMENT,
-                    true,
-                    DRAW_SIZE,
-                ),
+                uniform(1, wgpu::ShaderStages::VERTEX_FRAGMENT, true, DRAW_SIZE),
             ],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -363,7 +361,10 @@ impl Renderer {
         let align = u64::from(device.limits().min_uniform_buffer_offset_alignment.max(1));
         let stride = DRAW_SIZE.div_ceil(align) * align;
         let slots = Self::make_slots(device, &layout, &globals, stride, 8);
-        let ground = GpuMesh::new(device, &Mesh::ground(super::MeshOptions::default().ground_width))?;
+        let ground = GpuMesh::new(
+            device,
+            &Mesh::ground(super::MeshOptions::default().ground_width),
+        )?;
         Ok(Renderer {
             device: device.clone(),
             queue: queue.clone(),
@@ -497,7 +498,9 @@ impl Renderer {
                 let start = staging.len();
                 staging.extend_from_slice(bytemuck::cast_slice(&params));
                 for m in transforms.take(MAX_BONES) {
-                    staging.extend_from_slice(bytemuck::cast_slice(&DualQuat::from_rigid2(&m).to_gpu()));
+                    staging.extend_from_slice(bytemuck::cast_slice(
+                        &DualQuat::from_rigid2(&m).to_gpu(),
+                    ));
                 }
                 staging.resize(start + self.stride as usize, 0);
                 calls.push(Call {
@@ -507,12 +510,22 @@ impl Renderer {
             };
             if let Some(y) = frame.ground.filter(|y| y.is_finite()) {
                 let at = Rigid2::from_translation(glam::Vec2::new(0.0, y));
-                push(None, &mut std::iter::once(at), Skinning::Dqs, f32::INFINITY, 1.0);
+                push(
+                    None,
+                    &mut std::iter::once(at),
+                    Skinning::Dqs,
+                    f32::INFINITY,
+                    1.0,
+                );
             }
             if let Some(trail) = frame.trail {
                 self.mesh(trail.mesh)?;
                 // NaN shows nothing (NaN comparisons fail the other way).
-                let until = if trail.until.is_nan() { f32::NEG_INFINITY } else { trail.until };
+                let until = if trail.until.is_nan() {
+                    f32::NEG_INFINITY
+                } else {
+                    trail.until
+                };
                 push(
                     Some(trail.mesh),
                     &mut std::iter::once(Rigid2::IDENTITY),
@@ -533,7 +546,11 @@ impl Renderer {
                 if !figure.pose.bones[..needed].iter().all(Rigid2::is_finite) {
                     return Err(RenderError::PoseNotFinite);
                 }
-                let alpha = if figure.alpha.is_nan() { 0.0 } else { figure.alpha };
+                let alpha = if figure.alpha.is_nan() {
+                    0.0
+                } else {
+                    figure.alpha
+                };
                 push(
                     Some(figure.mesh),
                     &mut figure.pose.skinning_transforms(&mesh.rest_inverse),
@@ -551,7 +568,13 @@ impl Renderer {
         }
         if calls.len() > self.slots.capacity {
             let capacity = calls.len().next_power_of_two();
-            self.slots = Self::make_slots(&self.device, &self.layout, &self.globals, self.stride, capacity);
+            self.slots = Self::make_slots(
+                &self.device,
+                &self.layout,
+                &self.globals,
+                self.stride,
+                capacity,
+            );
         }
         if !staging.is_empty() {
             self.queue.write_buffer(&self.slots.buffer, 0, &staging);
@@ -566,7 +589,8 @@ impl Renderer {
             misc: [step, 0.0, 0.0, 0.0],
             palette,
         };
-        self.queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
+        self.queue
+            .write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
         self.calls = calls;
         self.staging = staging;
         Ok(())
@@ -654,14 +678,18 @@ impl Renderer {
         if self.calls.is_empty() {
             return Ok(());
         }
-        if let Some(clip) = frame.view.transform((size.width, size.height)).clip {
-            pass.set_scissor_rect(clip.x, clip.y, clip.width, clip.height);
-        }
+        // The viewport clips the picture to the canvas in Fit (view.rs).
+        let [x, y, w, h] = frame.view.transform((size.width, size.height)).viewport;
+        pass.set_viewport(x, y, w, h, 0.0, 1.0);
         pass.set_pipeline(&self.pipeline);
         for call in &self.calls {
             let mesh = match call.mesh {
                 None => &self.ground,
-                Some(handle) => self.meshes.get(handle.0).and_then(Option::as_ref).ok_or(RenderError::UnknownMesh(handle))?,
+                Some(handle) => self
+                    .meshes
+                    .get(handle.0)
+                    .and_then(Option::as_ref)
+                    .ok_or(RenderError::UnknownMesh(handle))?,
             };
             let Some((vertices, indices)) = &mesh.buffers else {
                 continue;
@@ -696,7 +724,12 @@ impl Renderer {
 /// 4 where the adapter can multisample `format` (and the depth buffer) 4×,
 /// else 1: a software adapter may not.
 pub fn supported_sample_count(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> u32 {
-    let ok = |f| adapter.get_texture_format_features(f).flags.sample_count_supported(4);
+    let ok = |f| {
+        adapter
+            .get_texture_format_features(f)
+            .flags
+            .sample_count_supported(4)
+    };
     if ok(format) && ok(DEPTH_FORMAT) { 4 } else { 1 }
 }
 
@@ -724,7 +757,14 @@ mod tests {
     #[test]
     fn onion_fades_away_from_now() {
         let poses: Vec<Pose> = (0..5).map(|_| Pose::default()).collect();
-        let figs = onion_skin(MeshHandle(0), &poses[0..2], &poses[2], &poses[3..5], Skinning::Dqs, 0.4);
+        let figs = onion_skin(
+            MeshHandle(0),
+            &poses[0..2],
+            &poses[2],
+            &poses[3..5],
+            Skinning::Dqs,
+            0.4,
+        );
         let alphas: Vec<f32> = figs.iter().map(|f| f.alpha).collect();
         // before: far (0.2) then near (0.4); after: far then near; then now.
         assert_eq!(alphas, vec![0.2, 0.4, 0.2, 0.4, 1.0]);
@@ -734,7 +774,10 @@ mod tests {
 
     #[test]
     fn srgb_conversion_ends_are_fixed() {
-        assert_eq!(to_shader_colour([0, 255, 255, 128], true)[..3], [0.0, 1.0, 1.0]);
+        assert_eq!(
+            to_shader_colour([0, 255, 255, 128], true)[..3],
+            [0.0, 1.0, 1.0]
+        );
         assert!((to_shader_colour([128, 0, 0, 255], true)[0] - 0.2158).abs() < 1e-3);
         assert_eq!(to_shader_colour([51, 0, 0, 255], false)[0], 0.2);
     }

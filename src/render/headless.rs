@@ -96,6 +96,15 @@ impl Offscreen {
         &mut self.renderer
     }
 
+    /// The device, for work beside the renderer's (and benchmarks).
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
     /// Which adapter draws (name, backend, whether it is a CPU device).
     pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
         &self.info
@@ -210,7 +219,10 @@ impl Offscreen {
             let view = slice
                 .get_mapped_range()
                 .map_err(|e| RenderError::Readback(e.to_string()))?;
-            for chunk in view.chunks(self.padded_row as usize).take(self.height as usize) {
+            for chunk in view
+                .chunks(self.padded_row as usize)
+                .take(self.height as usize)
+            {
                 pixels.extend_from_slice(&chunk[..row]);
             }
         }
@@ -309,10 +321,36 @@ fn unpremultiply(image: &mut RgbaImage) {
     }
 }
 
-/// Any adapter: Vulkan or GL (or `WGPU_BACKEND`), a hardware one first,
-/// then a fallback (software) one, then whatever is listed.
+/// Any adapter: Vulkan first, then GL (or the `WGPU_BACKEND` list), a
+/// hardware one before a fallback (software) one. Each backend gets its own
+/// instance, so GL (and its display probing) is only started when Vulkan
+/// has nothing.
 fn open() -> Result<(wgpu::Adapter, wgpu::Device, wgpu::Queue), RenderError> {
-    let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL);
+    let tries = match wgpu::Backends::from_env() {
+        Some(chosen) => vec![chosen],
+        None => vec![wgpu::Backends::VULKAN, wgpu::Backends::GL],
+    };
+    let tried = tries
+        .iter()
+        .map(|b| format!("{b:?}"))
+        .collect::<Vec<_>>()
+        .join(", then ");
+    let adapter = tries
+        .into_iter()
+        .find_map(adapter_on)
+        .ok_or(RenderError::NoAdapter { tried })?;
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("doodle headless"),
+        required_features: wgpu::Features::empty(),
+        // Big pictures need the adapter's own texture size limit.
+        required_limits: adapter.limits(),
+        ..Default::default()
+    }))
+    .map_err(|e| RenderError::Device(e.to_string()))?;
+    Ok((adapter, device, queue))
+}
+
+fn adapter_on(backends: wgpu::Backends) -> Option<wgpu::Adapter> {
     let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
     desc.backends = backends;
     let instance = wgpu::Instance::new(desc);
@@ -325,25 +363,11 @@ fn open() -> Result<(wgpu::Adapter, wgpu::Device, wgpu::Queue), RenderError> {
         }))
         .ok()
     };
-    let adapter = request(false)
-        .or_else(|| request(true))
-        .or_else(|| {
-            pollster::block_on(instance.enumerate_adapters(backends))
-                .into_iter()
-                .next()
-        })
-        .ok_or_else(|| RenderError::NoAdapter {
-            tried: format!("{backends:?}"),
-        })?;
-    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-        label: Some("doodle headless"),
-        required_features: wgpu::Features::empty(),
-        // Big pictures need the adapter's own texture size limit.
-        required_limits: adapter.limits(),
-        ..Default::default()
-    }))
-    .map_err(|e| RenderError::Device(e.to_string()))?;
-    Ok((adapter, device, queue))
+    request(false).or_else(|| request(true)).or_else(|| {
+        pollster::block_on(instance.enumerate_adapters(backends))
+            .into_iter()
+            .next()
+    })
 }
 
 #[cfg(test)]

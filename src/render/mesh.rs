@@ -177,7 +177,11 @@ impl Mesh {
     /// [`Shade::Trail`], each vertex's `along` the sample time minus
     /// `origin` (seconds), so a draw can show only the part drawn by a
     /// given time. Non-finite samples are skipped.
-    pub fn trail(strokes: &[Stroke], origin: f64, options: &MeshOptions) -> Result<Mesh, MeshError> {
+    pub fn trail(
+        strokes: &[Stroke],
+        origin: f64,
+        options: &MeshOptions,
+    ) -> Result<Mesh, MeshError> {
         let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
         let mut tessellator = StrokeTessellator::new();
         for (i, stroke) in strokes.iter().enumerate() {
@@ -266,23 +270,25 @@ fn finish(
 /// trail's time; unused for the character). `None` without a finite
 /// point. A single point still makes a (round) dot.
 fn polyline(points: impl Iterator<Item = (Vec2, f32)>, with_time: bool) -> Option<Path> {
+    let mut finite: Vec<(Vec2, f32)> = points
+        .filter(|(p, t)| p.is_finite() && t.is_finite())
+        .collect();
+    let (first, t0) = *finite.first()?;
+    if finite.iter().all(|(p, _)| *p == first) {
+        // lyon draws nothing for a path of one point: a hundredth of a
+        // pixel makes it a round dot.
+        finite.truncate(1);
+        finite.push((first + Vec2::new(0.01, 0.0), t0));
+    }
     let mut builder = Path::builder_with_attributes(usize::from(with_time));
-    let mut started = false;
-    for (p, t) in points {
-        if !p.is_finite() || !t.is_finite() {
-            continue;
-        }
+    for (i, (p, t)) in finite.into_iter().enumerate() {
         let attrs = [t];
         let attrs: &[f32] = if with_time { &attrs } else { &[] };
-        if started {
-            builder.line_to(point(p.x, p.y), attrs);
-        } else {
+        if i == 0 {
             builder.begin(point(p.x, p.y), attrs);
-            started = true;
+        } else {
+            builder.line_to(point(p.x, p.y), attrs);
         }
-    }
-    if !started {
-        return None;
     }
     builder.end(false);
     Some(builder.build())
@@ -313,7 +319,11 @@ fn tessellate<C: StrokeVertexConstructor<Vertex>>(
         .with_line_join(LineJoin::Round)
         .with_tolerance(tolerance);
     tessellator
-        .tessellate_path(path, &stroke_options, &mut BuffersBuilder::new(buffers, ctor))
+        .tessellate_path(
+            path,
+            &stroke_options,
+            &mut BuffersBuilder::new(buffers, ctor),
+        )
         .map_err(|e| MeshError::Tessellation {
             stroke,
             message: format!("{e:?}"),
@@ -499,19 +509,17 @@ mod tests {
             let sum = v.weights[0] + v.weights[1];
             assert!((sum - 1.0).abs() < 1e-5);
             let x = v.position[0];
-            let share_lower = if v.bones[1] == 1 {
-                v.weights[1]
-            } else if v.bones[0] == 1 && v.bones[1] == 0 {
-                v.weights[0]
-            } else if v.bones[0] == 1 {
-                1.0
-            } else {
-                0.0
-            };
+            let share_lower: f32 = (0..2)
+                .filter(|&k| v.bones[k] == 1)
+                .map(|k| v.weights[k])
+                .sum();
             if x < 140.0 - 6.0 {
                 assert!(share_lower < 1e-6, "x {x}: lower arm has {share_lower}");
             } else if x > 140.0 + 6.0 {
-                assert!(share_lower > 1.0 - 1e-6, "x {x}: lower arm has {share_lower}");
+                assert!(
+                    share_lower > 1.0 - 1e-6,
+                    "x {x}: lower arm has {share_lower}"
+                );
             } else if (x - 140.0).abs() < 0.5 {
                 assert!((share_lower - 0.5).abs() < 0.2, "x {x}: {share_lower}");
             }
@@ -559,7 +567,11 @@ mod tests {
         };
         let mesh = Mesh::from_rig(&rig, &options).unwrap();
         assert!(!mesh.indices.is_empty(), "the dot is drawn");
-        assert!(mesh.indices.iter().all(|&i| (i as usize) < mesh.vertices.len()));
+        assert!(
+            mesh.indices
+                .iter()
+                .all(|&i| (i as usize) < mesh.vertices.len())
+        );
         rig.strokes[0].bone = 7;
         assert!(matches!(
             Mesh::from_rig(&rig, &options),
@@ -581,9 +593,11 @@ mod tests {
             assert!((v.along - expect).abs() < 0.02, "{v:?}");
         }
         assert_eq!(mesh.bone_count(), 1);
-        assert!(Mesh::trail(&[], 0.0, &MeshOptions::default())
-            .unwrap()
-            .indices
-            .is_empty());
+        assert!(
+            Mesh::trail(&[], 0.0, &MeshOptions::default())
+                .unwrap()
+                .indices
+                .is_empty()
+        );
     }
 }

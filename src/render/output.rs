@@ -38,7 +38,10 @@ pub enum OutputError {
 pub fn write_png(path: &Path, image: &RgbaImage) -> Result<(), OutputError> {
     let mut bytes = Vec::new();
     image
-        .write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )
         .map_err(|e| OutputError::Png {
             path: path.to_owned(),
             message: e.to_string(),
@@ -83,7 +86,8 @@ pub fn gif_palette(palette: &Palette) -> Vec<[u8; 3]> {
         for b in &colours[i + 1..] {
             for step in 1..8 {
                 let t = step as f32 / 8.0;
-                let mix = |x: u8, y: u8| (f32::from(x) * (1.0 - t) + f32::from(y) * t).round() as u8;
+                let mix =
+                    |x: u8, y: u8| (f32::from(x) * (1.0 - t) + f32::from(y) * t).round() as u8;
                 out.push([mix(a[0], b[0]), mix(a[1], b[1]), mix(a[2], b[2])]);
             }
         }
@@ -114,7 +118,9 @@ impl NearestTable {
                             })
                             .sum()
                     };
-                    let best = (0..palette.len()).min_by_key(|&i| d(&palette[i])).unwrap_or(0);
+                    let best = (0..palette.len())
+                        .min_by_key(|&i| d(&palette[i]))
+                        .unwrap_or(0);
                     cells.push(best as u8);
                 }
             }
@@ -123,7 +129,9 @@ impl NearestTable {
     }
 
     fn index(&self, rgb: [u8; 3]) -> u8 {
-        let cell = (usize::from(rgb[0] >> 3) << 10) | (usize::from(rgb[1] >> 3) << 5) | usize::from(rgb[2] >> 3);
+        let cell = (usize::from(rgb[0] >> 3) << 10)
+            | (usize::from(rgb[1] >> 3) << 5)
+            | usize::from(rgb[2] >> 3);
         self.cells[cell]
     }
 }
@@ -166,7 +174,9 @@ impl GifWriter {
             message: e.to_string(),
         };
         let mut encoder = gif::Encoder::new(Vec::new(), w, h, &flat).map_err(gif_error)?;
-        encoder.set_repeat(gif::Repeat::Infinite).map_err(gif_error)?;
+        encoder
+            .set_repeat(gif::Repeat::Infinite)
+            .map_err(gif_error)?;
         let p = palette.paper;
         Ok(GifWriter {
             path: path.to_owned(),
@@ -196,9 +206,14 @@ impl GifWriter {
                 [r, g, b]
             } else {
                 let over = |c: u8, paper: u8| {
-                    ((u32::from(c) * u32::from(a) + u32::from(paper) * (255 - u32::from(a)) + 127) / 255) as u8
+                    ((u32::from(c) * u32::from(a) + u32::from(paper) * (255 - u32::from(a)) + 127)
+                        / 255) as u8
                 };
-                [over(r, self.paper[0]), over(g, self.paper[1]), over(b, self.paper[2])]
+                [
+                    over(r, self.paper[0]),
+                    over(g, self.paper[1]),
+                    over(b, self.paper[2]),
+                ]
             };
             self.table.index(rgb)
         }));
@@ -209,10 +224,12 @@ impl GifWriter {
             buffer: std::borrow::Cow::Borrowed(&self.indexed),
             ..gif::Frame::default()
         };
-        self.encoder.write_frame(&frame).map_err(|e| OutputError::Gif {
-            path: self.path.clone(),
-            message: e.to_string(),
-        })?;
+        self.encoder
+            .write_frame(&frame)
+            .map_err(|e| OutputError::Gif {
+                path: self.path.clone(),
+                message: e.to_string(),
+            })?;
         self.frames += 1;
         Ok(())
     }
@@ -220,10 +237,13 @@ impl GifWriter {
     /// Ends the GIF and writes the file.
     pub fn finish(self) -> Result<(), OutputError> {
         let path = self.path;
-        let bytes = self.encoder.into_inner().map_err(|source| OutputError::Io {
-            path: path.clone(),
-            source,
-        })?;
+        let bytes = self
+            .encoder
+            .into_inner()
+            .map_err(|source| OutputError::Io {
+                path: path.clone(),
+                source,
+            })?;
         crate::atomic::write(&path, &bytes).map_err(|source| OutputError::Io { path, source })
     }
 }
@@ -236,7 +256,10 @@ mod tests {
     fn thirty_fps_averages_a_third_of_a_hundredth() {
         let delays: Vec<u16> = (0..6).map(|k| gif_delay(k, 30.0)).collect();
         assert_eq!(delays, vec![3, 4, 3, 3, 4, 3]);
-        assert_eq!((0..30).map(|k| u32::from(gif_delay(k, 30.0))).sum::<u32>(), 100);
+        assert_eq!(
+            (0..30).map(|k| u32::from(gif_delay(k, 30.0))).sum::<u32>(),
+            100
+        );
         assert_eq!(gif_delay(0, 25.0), 4);
         assert_eq!(gif_delay(7, 10.0), 10);
     }

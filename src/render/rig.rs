@@ -397,18 +397,30 @@ mod tests {
         let skin: Vec<Rigid2> = bent
             .skinning_transforms(&[rig.bones[0].rest.inverse(), rig.bones[1].rest.inverse()])
             .collect();
-        assert!(close(skin[1].apply(Vec2::new(180.0, 100.0)), Vec2::new(140.0, 140.0)));
-        assert!(close(skin[0].apply(Vec2::new(140.0, 100.0)), Vec2::new(140.0, 100.0)));
+        assert!(close(
+            skin[1].apply(Vec2::new(180.0, 100.0)),
+            Vec2::new(140.0, 140.0)
+        ));
+        assert!(close(
+            skin[0].apply(Vec2::new(140.0, 100.0)),
+            Vec2::new(140.0, 100.0)
+        ));
     }
 
     #[test]
     fn bad_rigs_are_errors() {
         let mut rig = arm();
         rig.bones[1].parent = Some(1);
-        assert!(matches!(rig.validate(), Err(RigError::ParentNotBefore { .. })));
+        assert!(matches!(
+            rig.validate(),
+            Err(RigError::ParentNotBefore { .. })
+        ));
         let mut rig = arm();
         rig.bones[0].rest.angle = f32::NAN;
-        assert!(matches!(rig.validate(), Err(RigError::RestNotFinite { .. })));
+        assert!(matches!(
+            rig.validate(),
+            Err(RigError::RestNotFinite { .. })
+        ));
         assert_eq!(Rig::default().validate(), Err(RigError::NoBones));
         assert!(matches!(
             Pose::from_turns(&arm(), Rigid2::IDENTITY, &[0.0]),

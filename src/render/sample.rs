@@ -108,7 +108,10 @@ pub fn stick_figure(x: f32, ground: f32) -> Rig {
     }
     // A detail: a nose on the head.
     strokes.push(RigStroke {
-        points: vec![head_centre + Vec2::new(radius, -1.0), head_centre + Vec2::new(radius + 4.0, 2.0)],
+        points: vec![
+            head_centre + Vec2::new(radius, -1.0),
+            head_centre + Vec2::new(radius + 4.0, 2.0),
+        ],
         bone: 1,
         side: Side::Center,
         kind: StrokeKind::Detail,

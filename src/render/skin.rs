@@ -189,7 +189,10 @@ mod tests {
         let dqs = skin_point(Skinning::Dqs, &[upper, lower], [0, 1], [0.5, 0.5], p);
         let lbs = skin_point(Skinning::Lbs, &[upper, lower], [0, 1], [0.5, 0.5], p);
         assert!((dqs.length() - 10.0).abs() < 1e-3, "DQS keeps the radius");
-        assert!(lbs.length() < 5.5, "LBS pulls it in toward the joint: {lbs:?}");
+        assert!(
+            lbs.length() < 5.5,
+            "LBS pulls it in toward the joint: {lbs:?}"
+        );
     }
 
     #[test]

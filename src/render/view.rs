@@ -10,8 +10,13 @@
 //! Follow:  o = (W/2, H/2) − s c                the point c at the centre
 //! ```
 //!
-//! and then to normalised device coordinates (y up):
-//! `ndc.x = 2 px.x / W − 1`, `ndc.y = 1 − 2 px.y / H`.
+//! and then to normalised device coordinates (y up) over the *viewport*
+//! (vx, vy, vw, vh): `ndc.x = 2 (px.x − vx)/vw − 1`,
+//! `ndc.y = 1 − 2 (px.y − vy)/vh`. For Fit the viewport is the canvas's
+//! rectangle, so the GPU's clipping keeps everything (a ground line that
+//! runs on, a figure walking off) out of the bars. A scissor rectangle
+//! would do it too, but wgpu's GL backend resolves multisampled targets
+//! through the scissor, which leaves the bars unresolved.
 
 use glam::Vec2;
 
@@ -49,10 +54,14 @@ impl View {
         // NaN and tiny canvases become 1 px, so the scale stays finite.
         let canvas = Vec2::new(sanitise(self.canvas.x), sanitise(self.canvas.y));
         let scale = (target.x / canvas.x).min(target.y / canvas.y);
-        let (offset, clip) = match self.camera {
+        let (offset, viewport) = match self.camera {
             Camera::Fit => {
                 let offset = (target - canvas * scale) * 0.5;
-                (offset, Some(pixel_rect(offset, canvas * scale, size)))
+                // wgpu rejects a viewport past the target by a rounding
+                // error: keep it inside.
+                let origin = offset.clamp(Vec2::ZERO, target - 1.0);
+                let extent = (canvas * scale).min(target - origin).max(Vec2::ONE);
+                (offset, [origin.x, origin.y, extent.x, extent.y])
             }
             Camera::Follow { centre } => {
                 let centre = if centre.is_finite() {
@@ -60,14 +69,17 @@ impl View {
                 } else {
                     canvas * 0.5
                 };
-                (target * 0.5 - centre * scale, None)
+                (
+                    target * 0.5 - centre * scale,
+                    [0.0, 0.0, target.x, target.y],
+                )
             }
         };
         ViewTransform {
             scale,
             offset,
             target,
-            clip,
+            viewport,
         }
     }
 }
@@ -80,31 +92,6 @@ fn sanitise(side: f32) -> f32 {
     }
 }
 
-/// A rectangle of whole target pixels: x, y, width, height.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct PixelRect {
-    pub x: u32,
-    pub y: u32,
-    pub width: u32,
-    pub height: u32,
-}
-
-/// The pixels covered by `origin .. origin + extent`, rounded to the
-/// nearest pixel edges and kept inside the target (at least 1×1).
-fn pixel_rect(origin: Vec2, extent: Vec2, size: (u32, u32)) -> PixelRect {
-    let (w, h) = (size.0.max(1), size.1.max(1));
-    let x0 = (origin.x.round().max(0.0) as u32).min(w - 1);
-    let y0 = (origin.y.round().max(0.0) as u32).min(h - 1);
-    let x1 = ((origin.x + extent.x).round().max(0.0) as u32).clamp(x0 + 1, w);
-    let y1 = ((origin.y + extent.y).round().max(0.0) as u32).clamp(y0 + 1, h);
-    PixelRect {
-        x: x0,
-        y: y0,
-        width: x1 - x0,
-        height: y1 - y0,
-    }
-}
-
 /// Canvas px → target px → NDC, for one target size.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewTransform {
@@ -114,8 +101,9 @@ pub struct ViewTransform {
     pub offset: Vec2,
     /// The target size in px.
     pub target: Vec2,
-    /// Where drawing is allowed (the canvas, for [`Camera::Fit`]).
-    pub clip: Option<PixelRect>,
+    /// The GPU viewport in target px, `[x, y, width, height]`: the
+    /// canvas's rectangle for [`Camera::Fit`], the whole target otherwise.
+    pub viewport: [f32; 4],
 }
 
 impl ViewTransform {
@@ -129,13 +117,14 @@ impl ViewTransform {
         (px - self.offset) / self.scale
     }
 
-    /// `(sx, sy, tx, ty)` with `ndc = (x sx + tx, y sy + ty)`: the shader's
-    /// `globals.view`.
+    /// `(sx, sy, tx, ty)` with `ndc = (x sx + tx, y sy + ty)` over the
+    /// viewport: the shader's `globals.view`.
     pub fn ndc_coefficients(&self) -> [f32; 4] {
-        let sx = 2.0 * self.scale / self.target.x;
-        let sy = -2.0 * self.scale / self.target.y;
-        let tx = 2.0 * self.offset.x / self.target.x - 1.0;
-        let ty = 1.0 - 2.0 * self.offset.y / self.target.y;
+        let [vx, vy, vw, vh] = self.viewport;
+        let sx = 2.0 * self.scale / vw;
+        let sy = -2.0 * self.scale / vh;
+        let tx = 2.0 * (self.offset.x - vx) / vw - 1.0;
+        let ty = 1.0 - 2.0 * (self.offset.y - vy) / vh;
         [sx, sy, tx, ty]
     }
 }
@@ -150,28 +139,26 @@ mod tests {
         let t = View::fit(800.0, 600.0).transform((1600, 600));
         assert_eq!(t.scale, 1.0);
         assert_eq!(t.to_target(Vec2::ZERO), Vec2::new(400.0, 0.0));
-        assert_eq!(
-            t.clip,
-            Some(PixelRect {
-                x: 400,
-                y: 0,
-                width: 800,
-                height: 600
-            })
-        );
+        assert_eq!(t.viewport, [400.0, 0.0, 800.0, 600.0]);
         let [sx, sy, tx, ty] = t.ndc_coefficients();
-        // The canvas corners land on NDC (−0.5, 1) and (0.5, −1).
-        assert_eq!((0.0 * sx + tx, 0.0 * sy + ty), (-0.5, 1.0));
-        assert_eq!((800.0 * sx + tx, 600.0 * sy + ty), (0.5, -1.0));
+        // The canvas corners are the viewport's corners.
+        assert_eq!((0.0 * sx + tx, 0.0 * sy + ty), (-1.0, 1.0));
+        assert_eq!((800.0 * sx + tx, 600.0 * sy + ty), (1.0, -1.0));
     }
 
     #[test]
     fn fit_letterboxes_a_tall_target() {
         let t = View::fit(800.0, 600.0).transform((400, 400));
         assert_eq!(t.scale, 0.5);
-        assert_eq!(t.to_target(Vec2::new(800.0, 600.0)), Vec2::new(400.0, 350.0));
-        assert_eq!(t.clip.unwrap().y, 50);
-        assert_eq!(t.to_canvas(t.to_target(Vec2::new(12.0, 34.0))), Vec2::new(12.0, 34.0));
+        assert_eq!(
+            t.to_target(Vec2::new(800.0, 600.0)),
+            Vec2::new(400.0, 350.0)
+        );
+        assert_eq!(t.viewport, [0.0, 50.0, 400.0, 300.0]);
+        assert_eq!(
+            t.to_canvas(t.to_target(Vec2::new(12.0, 34.0))),
+            Vec2::new(12.0, 34.0)
+        );
     }
 
     #[test]
@@ -183,8 +170,29 @@ mod tests {
             },
         };
         let t = view.transform((400, 300));
-        assert_eq!(t.to_target(Vec2::new(700.0, 100.0)), Vec2::new(200.0, 150.0));
-        assert_eq!(t.clip, None);
+        assert_eq!(
+            t.to_target(Vec2::new(700.0, 100.0)),
+            Vec2::new(200.0, 150.0)
+        );
+        assert_eq!(t.viewport, [0.0, 0.0, 400.0, 300.0]);
+        let [sx, sy, tx, ty] = t.ndc_coefficients();
+        assert!((700.0 * sx + tx).abs() < 1e-6 && (100.0 * sy + ty).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_viewport_stays_inside_the_target() {
+        for (w, h) in [(1, 1), (333, 97), (1280, 721), (7, 3000)] {
+            for canvas in [(800.0, 600.0), (1.0, 1000.0), (3.3, 7.7)] {
+                let t = View::fit(canvas.0, canvas.1).transform((w, h));
+                let [x, y, vw, vh] = t.viewport;
+                assert!(x >= 0.0 && y >= 0.0 && vw >= 1.0 && vh >= 1.0);
+                assert!(
+                    x + vw <= w as f32 && y + vh <= h as f32,
+                    "{w}x{h} {canvas:?}: {:?}",
+                    t.viewport
+                );
+            }
+        }
     }
 
     #[test]
@@ -193,5 +201,6 @@ mod tests {
         let t = view.transform((0, 0));
         assert!(t.scale.is_finite() && t.offset.is_finite());
         assert!(t.ndc_coefficients().iter().all(|c| c.is_finite()));
+        assert!(t.viewport.iter().all(|c| c.is_finite()));
     }
 }
