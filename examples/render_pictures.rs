@@ -58,10 +58,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         trail: None,
         figures: &figures,
     };
-    let image = off.render(&frame)?;
-    let path = docs.join("skinning-dqs-vs-lbs.png");
-    output::write_png(&path, &image)?;
-    println!("{}", path.display());
+    save(&mut off, &frame, &docs.join("skinning-dqs-vs-lbs.png"))?;
 
     // The walk: a trail drawn so far, four ghosts each side.
     let ground = 220.0;
@@ -108,9 +105,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }),
         figures: &figures,
     };
-    let image = off.render(&frame)?;
-    let path = docs.join("render-walk-onion.png");
-    output::write_png(&path, &image)?;
+    save(&mut off, &frame, &docs.join("render-walk-onion.png"))
+}
+
+fn save(
+    off: &mut Offscreen,
+    frame: &Frame,
+    path: &std::path::Path,
+) -> Result<(), Box<dyn std::error::Error>> {
+    output::write_png(path, &off.render(frame)?)?;
     println!("{}", path.display());
     Ok(())
 }

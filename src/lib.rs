@@ -14,6 +14,8 @@
 //!
 //! - [`sketch`]: what was drawn, with timing; the file format.
 //! - [`curves`]: keyframes, interpolation, rotations and timing curves.
+//! - [`render`]: the character skinned on wgpu, the ground, the trail and
+//!   onion skin; headless pictures (PNG, GIF, frame folders).
 //! - [`testkit`]: hand-like doodles and characters with their truth, for
 //!   tests, benchmarks and the sample sketches.
 

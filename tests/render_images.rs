@@ -120,17 +120,19 @@ fn assert_box_near(img: &RgbaImage, expect: (Vec2, Vec2), what: &str) {
     }
 }
 
-fn stick() -> (Rig, Mesh) {
+/// The stick figure standing at x = 120 on the ground, its mesh, and the
+/// mesh uploaded to `off`.
+fn stick(off: &mut Offscreen) -> (Rig, Mesh, MeshHandle) {
     let rig = stick_figure(120.0, GROUND);
     let mesh = Mesh::from_rig(&rig, &MeshOptions::default()).unwrap();
-    (rig, mesh)
+    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    (rig, mesh, handle)
 }
 
 #[test]
 fn the_figure_lands_where_the_pose_says() {
     let Some(mut off) = gpu(320, 240) else { return };
-    let (rig, mesh) = stick();
-    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    let (rig, mesh, handle) = stick(&mut off);
     let pose = walk_pose(&rig, 0.8, Rigid2::from_translation(Vec2::new(40.0, -10.0)));
     let figures = [figure(handle, &pose)];
     let view = View::fit(320.0, 240.0);
@@ -160,8 +162,7 @@ fn the_figure_lands_where_the_pose_says() {
 #[test]
 fn a_positive_turn_is_clockwise_on_screen() {
     let Some(mut off) = gpu(320, 240) else { return };
-    let (rig, mesh) = stick();
-    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    let (rig, _, handle) = stick(&mut off);
     // Turn the near upper arm +90° about the shoulder: it hung down and
     // forward (+x); clockwise on a y-down screen it now points back (−x).
     let mut turns = vec![0.0; rig.bones.len()];
@@ -189,8 +190,7 @@ fn a_positive_turn_is_clockwise_on_screen() {
 #[test]
 fn poses_differ_and_a_pose_repeats_exactly() {
     let Some(mut off) = gpu(160, 120) else { return };
-    let (rig, mesh) = stick();
-    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    let (rig, _, handle) = stick(&mut off);
     let view = View::fit(320.0, 240.0);
     let a = walk_pose(&rig, 0.0, Rigid2::IDENTITY);
     let b = walk_pose(&rig, 1.5, Rigid2::IDENTITY);
@@ -211,8 +211,7 @@ fn poses_differ_and_a_pose_repeats_exactly() {
 #[test]
 fn the_far_side_is_lighter_and_behind() {
     let Some(mut off) = gpu(320, 240) else { return };
-    let (rig, mesh) = stick();
-    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    let (rig, _, handle) = stick(&mut off);
     let palette = Palette::default();
     let view = View::fit(320.0, 240.0);
     let lum = |p: [u8; 4]| 0.3 * f32::from(p[0]) + 0.59 * f32::from(p[1]) + 0.11 * f32::from(p[2]);
@@ -391,8 +390,7 @@ fn the_trail_shows_what_was_drawn_by_then() {
 #[test]
 fn ghosts_are_fainter_and_transparent_is_clear() {
     let Some(mut off) = gpu(320, 240) else { return };
-    let (rig, mesh) = stick();
-    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    let (rig, _, handle) = stick(&mut off);
     let now = Pose::rest(&rig);
     let before = [Pose::from_turns(
         &rig,
@@ -441,8 +439,7 @@ fn ghosts_are_fainter_and_transparent_is_clear() {
 #[test]
 fn bad_frames_are_errors_not_panics() {
     let Some(mut off) = gpu(64, 64) else { return };
-    let (rig, mesh) = stick();
-    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    let (rig, mesh, handle) = stick(&mut off);
     let view = View::fit(320.0, 240.0);
     let short = Pose {
         bones: vec![Rigid2::IDENTITY; 3],
@@ -484,8 +481,7 @@ fn bad_frames_are_errors_not_panics() {
 #[test]
 fn matches_the_reference_picture() {
     let Some(mut off) = gpu(240, 180) else { return };
-    let (rig, mesh) = stick();
-    let handle = off.renderer().upload_mesh(&mesh).unwrap();
+    let (rig, _, handle) = stick(&mut off);
     let trail = off
         .renderer()
         .upload_mesh(&Mesh::trail(&[doodle()], 3.0, &MeshOptions::default()).unwrap())

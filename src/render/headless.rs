@@ -332,7 +332,11 @@ fn open() -> Result<(wgpu::Adapter, wgpu::Device, wgpu::Queue), RenderError> {
     };
     let tried = tries
         .iter()
-        .map(|b| format!("{b:?}"))
+        .map(|&b| match b {
+            wgpu::Backends::VULKAN => "Vulkan".to_string(),
+            wgpu::Backends::GL => "GL".to_string(),
+            other => format!("{other:?}"),
+        })
         .collect::<Vec<_>>()
         .join(", then ");
     let adapter = tries
