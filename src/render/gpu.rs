@@ -53,7 +53,7 @@ impl Default for Palette {
 }
 
 impl Palette {
-    /// The colour of each [`Shade`], by its index.
+    /// The colour of each [`Shade`](super::Shade), by its index.
     pub fn by_shade(&self) -> [[u8; 4]; 4] {
         [self.ink, self.far, self.trail, self.ground]
     }
@@ -157,6 +157,8 @@ pub enum RenderError {
     PoseTooShort { needed: usize, got: usize },
     #[error("a pose holds a bone transform that is not finite")]
     PoseNotFinite,
+    #[error("a frame of {got} draws; this device holds at most {max}")]
+    TooManyDraws { got: usize, max: usize },
     #[error("a mesh binds {0} bones; the renderer takes at most {MAX_BONES}")]
     TooManyBones(usize),
     #[error("sample count {0} is not one of 1, 2, 4, 8, 16")]
@@ -484,6 +486,14 @@ impl Renderer {
         let count = usize::from(frame.ground.is_some_and(f32::is_finite))
             + usize::from(frame.trail.is_some())
             + frame.figures.len();
+        // One slot a draw, in one buffer the device must be able to make.
+        let limits = self.device.limits();
+        let max = (limits.max_buffer_size.min(1 << 30) / self.stride) as usize;
+        if count > max {
+            self.calls = calls;
+            self.staging = staging;
+            return Err(RenderError::TooManyDraws { got: count, max });
+        }
         // Depths 1 − (2k+1)·step (far layer) and one step less (front).
         let step = 1.0 / (2 * count + 2) as f32;
         let result = (|| {
