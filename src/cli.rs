@@ -50,10 +50,37 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             fps,
             cubic: _,
         }) => export(&file, &output, fps),
-        Some(Command::Render { file, .. }) => {
-            Sketch::load(&file)?;
-            not_built("doodle render", "the renderer")
-        }
+        Some(Command::Render {
+            file,
+            output,
+            at,
+            size,
+            fps,
+            replay,
+            follow,
+            onion,
+            transparent,
+            skinning,
+        }) => render(
+            &file,
+            &output,
+            &RenderOptions {
+                at,
+                size,
+                fps,
+                replay,
+                look: motion_doodle::render::film::Look {
+                    skinning: match skinning {
+                        crate::Skinning::Dqs => motion_doodle::render::Skinning::Dqs,
+                        crate::Skinning::Lbs => motion_doodle::render::Skinning::Lbs,
+                    },
+                    follow,
+                    onion: onion.unwrap_or(0),
+                    transparent,
+                    ..Default::default()
+                },
+            },
+        ),
     }
 }
 
@@ -306,4 +333,145 @@ fn export(path: &Path, output: &Path, fps: f64) -> Result<(), Failure> {
     };
     motion_doodle::atomic::write(output, text.as_bytes())
         .map_err(|e| Failure::other(format!("{}: cannot write: {e}", output.display())))
+}
+
+/// What `doodle render` was asked for.
+struct RenderOptions {
+    at: Option<f64>,
+    size: Option<(u32, u32)>,
+    fps: f64,
+    replay: bool,
+    look: motion_doodle::render::film::Look,
+}
+
+/// What a render's output names.
+enum Picture {
+    Png,
+    Gif,
+    Mp4,
+    Folder,
+}
+
+fn picture_of(output: &Path) -> Option<Picture> {
+    let name = output.to_string_lossy().to_lowercase();
+    if name.ends_with('/') || output.is_dir() {
+        Some(Picture::Folder)
+    } else if name.ends_with(".png") {
+        Some(Picture::Png)
+    } else if name.ends_with(".gif") {
+        Some(Picture::Gif)
+    } else if name.ends_with(".mp4") {
+        Some(Picture::Mp4)
+    } else {
+        None
+    }
+}
+
+fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> {
+    use motion_doodle::render::{film::Film, headless::Offscreen, output as out};
+    let Some(picture) = picture_of(output) else {
+        let hint = if motion_doodle::export::Format::of(output).is_some() {
+            "; use doodle export for keyframes"
+        } else {
+            ""
+        };
+        return Err(Failure::bad_input(format!(
+            "{}: doodle render writes .png, .gif, .mp4 or a folder of frames (a name ending in /){hint}",
+            output.display()
+        )));
+    };
+    if !(o.fps.is_finite() && o.fps > 0.0 && o.fps <= 240.0) {
+        return Err(Failure::bad_input(format!(
+            "--fps {}: frames per second must be above 0 and at most 240",
+            o.fps
+        )));
+    }
+    let sketch = Sketch::load(path)?;
+    let anim = animate(path, &sketch)?;
+    let (w, h) = o.size.unwrap_or((
+        sketch.canvas.width.round().clamp(1.0, 16384.0) as u32,
+        sketch.canvas.height.round().clamp(1.0, 16384.0) as u32,
+    ));
+    let mut screen = Offscreen::new(w, h).map_err(Failure::other)?;
+    let film = Film::new(screen.renderer(), &sketch, &anim.character, anim.clip)
+        .map_err(Failure::other)?;
+    let duration = film.clip().duration;
+    let written = |e: out::OutputError| Failure::other(e);
+    let mut shot = |t: f32| {
+        let until = if o.replay { t } else { f32::INFINITY };
+        film.frame(t, until, &o.look, |frame| screen.render(frame))
+            .map_err(Failure::other)
+    };
+    let times = || {
+        let n = (duration as f64 * o.fps + 1e-9).floor() as usize;
+        (0..=n).map(move |k| (k as f64 / o.fps) as f32)
+    };
+    match picture {
+        Picture::Png => {
+            let t = o.at.map_or(duration / 2.0, |t| t as f32);
+            if !t.is_finite() {
+                return Err(Failure::bad_input(format!("--at {t}: not a time")));
+            }
+            out::write_png(output, &shot(t)?).map_err(written)
+        }
+        Picture::Folder => {
+            std::fs::create_dir_all(output)
+                .map_err(|e| Failure::other(format!("{}: {e}", output.display())))?;
+            for (k, t) in times().enumerate() {
+                out::write_frame(output, k, &shot(t)?).map_err(written)?;
+            }
+            Ok(())
+        }
+        Picture::Gif => {
+            let palette = motion_doodle::render::Palette::default();
+            let mut gif = out::GifWriter::new(output, w, h, o.fps, &palette).map_err(written)?;
+            for t in times() {
+                gif.push(&shot(t)?).map_err(written)?;
+            }
+            gif.finish().map_err(written)
+        }
+        Picture::Mp4 => {
+            let ffmpeg = std::process::Command::new("ffmpeg")
+                .arg("-version")
+                .output();
+            if !ffmpeg.is_ok_and(|r| r.status.success()) {
+                return Err(Failure::other(format!(
+                    "{}: writing .mp4 needs ffmpeg, which is not installed (apt-get install ffmpeg); .gif and frame folders need nothing",
+                    output.display()
+                )));
+            }
+            let dir = std::env::temp_dir().join(format!("doodle-frames-{}", std::process::id()));
+            std::fs::create_dir_all(&dir)
+                .map_err(|e| Failure::other(format!("{}: {e}", dir.display())))?;
+            for (k, t) in times().enumerate() {
+                out::write_frame(&dir, k, &shot(t)?).map_err(written)?;
+            }
+            let tmp = output.with_extension("tmp.mp4");
+            let status = std::process::Command::new("ffmpeg")
+                .args(["-loglevel", "error", "-y", "-framerate"])
+                .arg(o.fps.to_string())
+                .arg("-i")
+                .arg(dir.join("frame-%05d.png"))
+                .args([
+                    "-pix_fmt",
+                    "yuv420p",
+                    "-vf",
+                    "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                ])
+                .arg(&tmp)
+                .status();
+            let _ = std::fs::remove_dir_all(&dir);
+            match status {
+                Ok(s) if s.success() => std::fs::rename(&tmp, output)
+                    .map_err(|e| Failure::other(format!("{}: {e}", output.display()))),
+                _ => {
+                    let _ = std::fs::remove_file(&tmp);
+                    Err(Failure::other(format!(
+                        "{}: ffmpeg could not encode the frames",
+                        output.display()
+                    )))
+                }
+            }
+        }
+    }
 }

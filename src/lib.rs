@@ -16,6 +16,8 @@
 //! - [`character`]: seven drawn links become a skeleton; the built-in
 //!   character.
 //! - [`curves`]: keyframes, interpolation, rotations and timing curves.
+//! - [`render`]: the character skinned on wgpu, the ground, the trail and
+//!   onion skin; headless pictures (PNG, GIF, frame folders).
 //! - [`testkit`]: hand-like doodles and characters with their truth, for
 //!   tests, benchmarks and the sample sketches.
 
@@ -23,6 +25,7 @@ pub mod atomic;
 pub mod character;
 pub mod curves;
 pub mod export;
+pub mod render;
 pub mod segment;
 pub mod sketch;
 pub mod synth;
