@@ -406,6 +406,16 @@ fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> 
         let n = (duration as f64 * o.fps + 1e-9).floor() as usize;
         (0..=n).map(move |k| (k as f64 / o.fps) as f32)
     };
+    // Every frame of the clip in turn, with a progress bar on a terminal.
+    let mut each_frame = |sink: &mut dyn FnMut(usize, &image::RgbaImage) -> Result<(), Failure>| {
+        let bar = progress(times().count());
+        for (k, t) in times().enumerate() {
+            sink(k, &shot(t)?)?;
+            bar.inc(1);
+        }
+        bar.finish_and_clear();
+        Ok::<(), Failure>(())
+    };
     match picture {
         Picture::Png => {
             let t = o.at.map_or(duration / 2.0, |t| t as f32);
@@ -417,17 +427,12 @@ fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> 
         Picture::Folder => {
             std::fs::create_dir_all(output)
                 .map_err(|e| Failure::other(format!("{}: {e}", output.display())))?;
-            for (k, t) in times().enumerate() {
-                out::write_frame(output, k, &shot(t)?).map_err(written)?;
-            }
-            Ok(())
+            each_frame(&mut |k, img| out::write_frame(output, k, img).map(drop).map_err(written))
         }
         Picture::Gif => {
             let palette = motion_doodle::render::Palette::default();
             let mut gif = out::GifWriter::new(output, w, h, o.fps, &palette).map_err(written)?;
-            for t in times() {
-                gif.push(&shot(t)?).map_err(written)?;
-            }
+            each_frame(&mut |_, img| gif.push(img).map_err(written))?;
             gif.finish().map_err(written)
         }
         Picture::Mp4 => {
@@ -443,9 +448,7 @@ fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> 
             let dir = std::env::temp_dir().join(format!("doodle-frames-{}", std::process::id()));
             std::fs::create_dir_all(&dir)
                 .map_err(|e| Failure::other(format!("{}: {e}", dir.display())))?;
-            for (k, t) in times().enumerate() {
-                out::write_frame(&dir, k, &shot(t)?).map_err(written)?;
-            }
+            each_frame(&mut |k, img| out::write_frame(&dir, k, img).map(drop).map_err(written))?;
             let tmp = output.with_extension("tmp.mp4");
             let status = std::process::Command::new("ffmpeg")
                 .args(["-loglevel", "error", "-y", "-framerate"])
@@ -474,4 +477,18 @@ fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> 
             }
         }
     }
+}
+
+/// A progress bar on the terminal for renders of many frames (indicatif
+/// draws nothing when stderr is not a terminal, as in tests and pipes).
+fn progress(frames: usize) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(frames as u64);
+    if frames < 30 {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames, {eta} left")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar
 }
