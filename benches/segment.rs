@@ -2,39 +2,20 @@
 //! of one sample fed to the reader while the pen moves.
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use glam::Vec2;
 use motion_doodle::segment::{Reader, read_strokes};
-use motion_doodle::sketch::{Facing, Sample, Stroke};
-use motion_doodle::testkit::Rng;
-use motion_doodle::testkit::doodle::{self, Variety};
+use motion_doodle::sketch::{Facing, Stroke};
+use motion_doodle::testkit::doodle;
 use std::hint::black_box;
 
 /// A doodle of mixed gestures, one stroke, cut at 60 s.
 fn minute_doodle() -> (Stroke, f32) {
-    let mut rng = Rng::new(2024);
-    let seq = doodle::random_sequence(400, &mut rng);
-    let variety = Variety {
-        h: (160.0, 160.0),
-        speed: (2.0, 3.0),
-        ..Variety::default()
-    };
-    let spec = doodle::spec_for(
-        &seq,
-        Facing::Right,
-        Vec2::new(200.0, 600.0),
-        0.0,
-        &variety,
-        &mut rng,
+    let stroke = doodle::minute_doodle();
+    assert!(
+        stroke.points.len() >= 7000,
+        "{} samples",
+        stroke.points.len()
     );
-    let drawn = doodle::draw(&spec, &mut rng);
-    let points: Vec<Sample> = drawn.strokes[0]
-        .points
-        .iter()
-        .copied()
-        .take_while(|s| s.t <= 60.0)
-        .collect();
-    assert!(points.len() >= 7000, "{} samples", points.len());
-    (Stroke::new(points), spec.h)
+    (stroke, 160.0)
 }
 
 fn bench(c: &mut Criterion) {

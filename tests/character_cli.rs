@@ -7,19 +7,9 @@ use motion_doodle::character::Joint;
 use motion_doodle::sketch::{Link, Sketch};
 use motion_doodle::testkit::{CharacterSpec, Details, Malformation};
 use serde_json::Value;
-use std::process::Command;
 
-fn doodle(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_doodle"))
-        .args(args)
-        .output()
-        .expect("doodle runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::doodle;
 
 fn saved(dir: &tempfile::TempDir, name: &str, sketch: &Sketch) -> String {
     let path = dir.path().join(name);

@@ -3,17 +3,13 @@
 
 use motion_doodle::curves::Clip;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
+mod common;
+
+/// `doodle` with its exit code and stderr.
 fn doodle(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_doodle"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let (code, _, err) = common::doodle(args);
+    (code, err)
 }
 
 fn samples() -> Vec<PathBuf> {

@@ -10,23 +10,15 @@ use motion_doodle::render::{DualQuat, Mesh, MeshOptions, Palette, Skinning, View
 use motion_doodle::segment::read_sketch;
 use motion_doodle::sketch::Sketch;
 use motion_doodle::synth::{Settings, pose_at, synthesize};
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
+mod common;
+use common::sample;
+
+/// `doodle` with its exit code and stderr.
 fn doodle(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_doodle"))
-        .args(args)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert!(!err.contains("panicked"), "{err}");
-    (out.status.code().unwrap_or(-1), err)
-}
-
-fn sample(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("sketches")
-        .join(format!("{name}.ron"))
+    let (code, _, err) = common::doodle(args);
+    (code, err)
 }
 
 fn gpu_skipped() -> bool {

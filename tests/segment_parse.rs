@@ -3,19 +3,9 @@
 use motion_doodle::segment::{apply_edits, read_sketch, read_strokes};
 use motion_doodle::sketch::{Direction, Edit, Facing, MotionKind, Sample, Sketch, Stroke};
 use motion_doodle::testkit::samples;
-use std::process::Command;
 
-fn doodle(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_doodle"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::doodle;
 
 #[test]
 fn every_sample_reads_as_drawn() {

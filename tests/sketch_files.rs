@@ -4,19 +4,9 @@
 
 use motion_doodle::sketch::Sketch;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn doodle(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_doodle"))
-        .args(args)
-        .output()
-        .expect("doodle runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::doodle;
 
 fn samples() -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches");

@@ -259,6 +259,17 @@ impl<'a> Plan<'a> {
         self.start.heel + (self.gait.heel - self.start.heel) * blend
     }
 
+    /// The body not turning (all but a flip's flight).
+    fn upright(&self, pelvis: Vec2, upper: Upper, feet: [FootGoal; 2]) -> Body {
+        Body {
+            pelvis,
+            turn: self.start.turn,
+            upper,
+            swing: self.swing,
+            feet,
+        }
+    }
+
     /// A foot as it started (a planted one's heel following the blend).
     fn planted(&self, side: Side, t: f32) -> FootGoal {
         match self.start.feet[idx(side)] {
@@ -275,13 +286,11 @@ impl<'a> Plan<'a> {
     }
 
     fn hold(&self) -> Body {
-        Body {
-            pelvis: self.start.pelvis,
-            turn: self.start.turn,
-            upper: self.start.upper,
-            swing: self.swing,
-            feet: self.start.feet.map(|f| f.goal()),
-        }
+        self.upright(
+            self.start.pelvis,
+            self.start.upper,
+            self.start.feet.map(|f| f.goal()),
+        )
     }
 
     /// A step on the ground: the stance foot stays planted, the swing foot
@@ -348,13 +357,7 @@ impl<'a> Plan<'a> {
                 pitch: heel,
             };
         }
-        Body {
-            pelvis,
-            turn: self.start.turn,
-            upper,
-            swing: self.swing,
-            feet,
-        }
+        self.upright(pelvis, upper, feet)
     }
 
     /// Both feet slide along the ground with the pelvis (backward: the
@@ -384,16 +387,11 @@ impl<'a> Plan<'a> {
                 }
             }
         }
-        Body {
-            pelvis: Vec2::new(
-                self.start.pelvis.x + shift,
-                self.stand_y() + upper.bob * rig.h,
-            ),
-            turn: self.start.turn,
-            upper,
-            swing: self.swing,
-            feet,
-        }
+        let pelvis = Vec2::new(
+            self.start.pelvis.x + shift,
+            self.stand_y() + upper.bob * rig.h,
+        );
+        self.upright(pelvis, upper, feet)
     }
 
     /// Which feet push off and land: both for a jump, the lead for a hop,
@@ -505,13 +503,7 @@ impl<'a> Plan<'a> {
             }
             Vec2::new(td.x, td.y + g.absorb * rig.h * (PI * v).sin())
         };
-        Body {
-            pelvis,
-            turn: self.start.turn,
-            upper,
-            swing: self.swing,
-            feet,
-        }
+        self.upright(pelvis, upper, feet)
     }
 
     /// A jump that turns a whole turn per loop about the centre of mass,

@@ -503,3 +503,31 @@ pub fn corpus_case(seed: u64, single: bool) -> (DoodleSpec, Doodle) {
     let drawn = draw(&spec, &mut rng);
     (spec, drawn)
 }
+
+/// A minute of doodling for the benchmarks: mixed gestures in one stroke
+/// for the built-in character's H, cut at 60 s (about 7,200 samples).
+pub fn minute_doodle() -> Stroke {
+    let mut rng = Rng::new(2024);
+    let seq = random_sequence(400, &mut rng);
+    let variety = Variety {
+        h: (160.0, 160.0),
+        speed: (2.0, 3.0),
+        ..Variety::default()
+    };
+    let spec = spec_for(
+        &seq,
+        Facing::Right,
+        Vec2::new(200.0, 600.0),
+        0.0,
+        &variety,
+        &mut rng,
+    );
+    let drawn = draw(&spec, &mut rng);
+    let points = drawn.strokes[0]
+        .points
+        .iter()
+        .copied()
+        .take_while(|s| s.t <= 60.0)
+        .collect();
+    Stroke::new(points)
+}
