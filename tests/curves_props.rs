@@ -293,8 +293,12 @@ proptest! {
         // C1 at interior keys: the stored tangent is both sides' slope.
         for (i, key) in track.keys().iter().enumerate().skip(1).take(times.len().saturating_sub(2)) {
             let h = 1e-3 * (times[i] - times[i - 1]).min(times[i + 1] - times[i]);
-            let left = (track.sample(times[i]) - track.sample(times[i] - h)) / h;
-            let right = (track.sample(times[i] + h) - track.sample(times[i])) / h;
+            // Second-order one-sided differences: a first-order one is off
+            // by half the curvature times h, which a tight cubic makes large.
+            let v = |t: f32| track.sample(t);
+            let ti = times[i];
+            let left = (3.0 * v(ti) - 4.0 * v(ti - h) + v(ti - 2.0 * h)) / (2.0 * h);
+            let right = (-3.0 * v(ti) + 4.0 * v(ti + h) - v(ti + 2.0 * h)) / (2.0 * h);
             let m = key.tangent.unwrap();
             let tol = 0.05 * (1.0 + m.abs()) + 2e-3 * values[i].abs() / h.max(1e-6);
             prop_assert!((left - m).abs() < tol && (right - m).abs() < tol, "{} {} {}", left, m, right);
