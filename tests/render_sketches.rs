@@ -11,6 +11,7 @@ use motion_doodle::segment::read_sketch;
 use motion_doodle::sketch::Sketch;
 use motion_doodle::synth::{Settings, pose_at, synthesize};
 use std::path::Path;
+use std::process::Command;
 
 mod common;
 use common::sample;
@@ -48,7 +49,48 @@ fn every_sample_renders_to_png() {
         assert_eq!(code, 0, "{}: {err}", path.display());
         let img = image::open(&out).unwrap().to_rgba8();
         assert_eq!(img.dimensions(), (640, 360));
+        // And the whole clip as a small GIF.
+        let gif = out.with_extension("gif");
+        let (code, err) = doodle(&[
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            gif.to_str().unwrap(),
+            "--size",
+            "320x180",
+            "--fps",
+            "10",
+        ]);
+        assert_eq!(code, 0, "{}: {err}", gif.display());
+        let frames = gif::DecodeOptions::new()
+            .read_info(std::fs::File::open(&gif).unwrap())
+            .unwrap()
+            .into_iter()
+            .count();
+        assert!(frames >= 2, "{}: {frames} frames", gif.display());
     }
+}
+
+#[test]
+fn mp4_without_ffmpeg_is_a_clear_error() {
+    let has_ffmpeg = Command::new("ffmpeg")
+        .arg("-version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if has_ffmpeg || gpu_skipped() {
+        return;
+    }
+    let (code, err) = doodle(&[
+        "render",
+        sample("walk").to_str().unwrap(),
+        "-o",
+        "/tmp/walk.mp4",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("needs ffmpeg") && err.contains("apt-get install ffmpeg"),
+        "{err}"
+    );
 }
 
 #[test]
