@@ -115,8 +115,32 @@ fn character(path: &Path, sketch: &Sketch) -> Result<Character, Failure> {
 }
 
 fn info(path: &Path) -> Result<(), Failure> {
+    if motion_doodle::curves::ClipFormat::from_path(path).is_some() {
+        return clip_info(path);
+    }
     let sketch = Sketch::load(path)?;
     emit(&describe(path, &sketch))
+}
+
+/// A clip file (`.clip.ron`, `.clip.json`): its duration and tracks.
+fn clip_info(path: &Path) -> Result<(), Failure> {
+    use motion_doodle::curves::{AnyTrack, Clip};
+    let clip = Clip::load(path).map_err(Failure::bad_input)?;
+    let mut out = format!(
+        "{}: a clip (keyframes), format version 1\n  duration   {:.3} s\n  tracks     {}\n",
+        path.display(),
+        clip.duration,
+        clip.tracks.len()
+    );
+    for (name, track) in &clip.tracks {
+        let (kind, keys) = match track {
+            AnyTrack::Scalar(t) => ("angle", t.keys().len()),
+            AnyTrack::Vec2(t) => ("position", t.keys().len()),
+            AnyTrack::Quat(t) => ("rotation", t.keys().len()),
+        };
+        let _ = writeln!(out, "    {name:<16} {kind:<9} {keys} keys");
+    }
+    emit(&out)
 }
 
 fn describe(path: &Path, s: &Sketch) -> String {
@@ -386,6 +410,12 @@ fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> 
             o.fps
         )));
     }
+    if matches!(picture, Picture::Mp4) && !has_ffmpeg() {
+        return Err(Failure::other(format!(
+            "{}: writing .mp4 needs ffmpeg, which is not installed (apt-get install ffmpeg); .gif and frame folders need nothing",
+            output.display()
+        )));
+    }
     let sketch = Sketch::load(path)?;
     let anim = animate(path, &sketch)?;
     let (w, h) = o.size.unwrap_or((
@@ -436,15 +466,6 @@ fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> 
             gif.finish().map_err(written)
         }
         Picture::Mp4 => {
-            let ffmpeg = std::process::Command::new("ffmpeg")
-                .arg("-version")
-                .output();
-            if !ffmpeg.is_ok_and(|r| r.status.success()) {
-                return Err(Failure::other(format!(
-                    "{}: writing .mp4 needs ffmpeg, which is not installed (apt-get install ffmpeg); .gif and frame folders need nothing",
-                    output.display()
-                )));
-            }
             let dir = std::env::temp_dir().join(format!("doodle-frames-{}", std::process::id()));
             std::fs::create_dir_all(&dir)
                 .map_err(|e| Failure::other(format!("{}: {e}", dir.display())))?;
@@ -491,4 +512,11 @@ fn progress(frames: usize) -> indicatif::ProgressBar {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     bar
+}
+
+fn has_ffmpeg() -> bool {
+    std::process::Command::new("ffmpeg")
+        .arg("-version")
+        .output()
+        .is_ok_and(|r| r.status.success())
 }

@@ -132,3 +132,26 @@ fn speed_scales_every_duration() {
         b.duration
     );
 }
+
+#[test]
+fn info_says_a_clip_file_is_a_clip() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("walk.clip.json");
+    let sketch = Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches/walk.ron");
+    doodle(&[
+        "export",
+        sketch.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let (code, text, err) = common::doodle(&["info", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("a clip") && text.contains("near_knee"),
+        "{text}"
+    );
+    std::fs::write(&out, "{ not json").unwrap();
+    let (code, _, err) = common::doodle(&["info", out.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("walk.clip.json"), "{err}");
+}

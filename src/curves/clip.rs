@@ -191,6 +191,7 @@ struct ClipOut<'a> {
 }
 
 #[derive(Deserialize)]
+#[serde(rename = "clip")]
 struct ClipIn {
     version: u32,
     duration: f32,
