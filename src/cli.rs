@@ -115,7 +115,8 @@ fn character(path: &Path, sketch: &Sketch) -> Result<Character, Failure> {
 }
 
 fn info(path: &Path) -> Result<(), Failure> {
-    if motion_doodle::curves::ClipFormat::from_path(path).is_some() {
+    use motion_doodle::export::Format;
+    if matches!(Format::of(path), Some(Format::ClipRon | Format::ClipJson)) {
         return clip_info(path);
     }
     let sketch = Sketch::load(path)?;
