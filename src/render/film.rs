@@ -7,7 +7,7 @@ use super::{
     Background, Camera, Figure, Frame, Mesh, MeshHandle, MeshOptions, Pose, RenderError, Renderer,
     Rig, RigBone, RigStroke, Rigid2, Side, Skinning, StrokeKind, TrailDraw, View,
 };
-use crate::character::{self, Bone, Character, Joint, Skeleton};
+use crate::character::{self, Bone, Character, Skeleton};
 use crate::curves::Clip;
 use crate::sketch::{Sketch, Stroke};
 use crate::synth::Sampler;
@@ -160,32 +160,23 @@ impl Film {
         look: &Look,
         draw: impl FnOnce(&Frame) -> R,
     ) -> R {
-        let mut sampler = Sampler::new(&self.clip);
         let n = look.onion as usize;
+        let mut sampler = Sampler::new(&self.clip);
+        let mut pose_at = |t: f32| self.pose(&mut sampler, t);
+        // Ghosts before, in time order, then the pose, then ghosts after (the
+        // sampler's cursor only moves forward, so ask in time order).
         let before: Vec<Pose> = (1..=n)
             .rev()
-            .map(|k| {
-                self.pose(
-                    &mut Sampler::new(&self.clip),
-                    t - k as f32 * look.onion_step,
-                )
-            })
+            .map(|k| pose_at(t - k as f32 * look.onion_step))
             .collect();
+        let current = pose_at(t);
         let after: Vec<Pose> = (1..=n)
-            .map(|k| {
-                self.pose(
-                    &mut Sampler::new(&self.clip),
-                    t + k as f32 * look.onion_step,
-                )
-            })
+            .map(|k| pose_at(t + k as f32 * look.onion_step))
             .collect();
-        let current = self.pose(&mut sampler, t);
         let figures: Vec<Figure> =
             super::gpu::onion_skin(self.figure, &before, &current, &after, look.skinning, 0.35);
-        let centre = self
-            .skeleton
-            .forward(&Sampler::new(&self.clip).pose(t))
-            .joint(Joint::Pelvis);
+        // The torso's frame starts at the pelvis.
+        let centre = current.bones[Bone::Torso as usize].translation;
         let view = View {
             canvas: self.canvas,
             camera: if look.follow {
