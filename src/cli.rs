@@ -2,9 +2,12 @@
 //! [`Failure`]: one message and an exit status (2 bad input, 1 otherwise).
 
 use crate::{Cli, Command};
-use motion_doodle::character::{Character, Summary};
-use motion_doodle::segment::{self, Motion, Reading};
+use motion_doodle::character::Character;
+use motion_doodle::export::{self, ExportOptions};
+use motion_doodle::render::job::{self, RenderJob};
+use motion_doodle::segment::{self, Motion};
 use motion_doodle::sketch::{Facing, LoadError, Sketch};
+use motion_doodle::synth::{self, Animation};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -48,8 +51,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             file,
             output,
             fps,
-            cubic: _,
-        }) => export(&file, &output, fps),
+            cubic,
+        }) => export(&file, &output, &ExportOptions { fps, cubic }),
         Some(Command::Render {
             file,
             output,
@@ -64,7 +67,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         }) => render(
             &file,
             &output,
-            &RenderOptions {
+            &RenderJob {
                 at,
                 size,
                 fps,
@@ -102,16 +105,6 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
         )),
     };
     Ok((side(w)?, side(h)?))
-}
-
-/// The sketch's character, or the refusal naming the file (exit 2).
-fn character(path: &Path, sketch: &Sketch) -> Result<Character, Failure> {
-    Character::from_sketch(sketch).map_err(|e| {
-        Failure::bad_input(format!(
-            "{}: the character cannot be read: {e}",
-            path.display()
-        ))
-    })
 }
 
 fn info(path: &Path) -> Result<(), Failure> {
@@ -218,42 +211,40 @@ fn describe(path: &Path, s: &Sketch) -> String {
     out
 }
 
-/// The character the doodle is read for: its height H, its facing, and the
-/// `character` block of `doodle parse --json`.
-fn character_of(path: &Path, sketch: &Sketch) -> Result<(f32, Facing, Summary), Failure> {
-    let c = character(path, sketch)?;
-    Ok((c.height, c.facing, c.summary()))
-}
-
-/// Reads the doodle and applies the file's edits; an edit whose motion no
-/// longer exists is reported on stderr, kept and not applied.
-fn read(path: &Path, sketch: &Sketch, h: f32, facing: Facing) -> Reading {
-    let mut reading = segment::read_sketch(sketch, h, facing);
-    let report = segment::apply_edits(&mut reading.motions, &sketch.edits);
-    for i in report.orphans {
+/// The sketch's animation (edits applied); an edit whose motion no longer
+/// exists is reported on stderr, kept and not applied.
+pub fn animate(path: &Path, sketch: &Sketch) -> Result<Animation, Failure> {
+    let anim = synth::animate(sketch).map_err(|e| {
+        Failure::bad_input(format!(
+            "{}: the character cannot be read: {e}",
+            path.display()
+        ))
+    })?;
+    for &i in &anim.orphans {
         eprintln!(
             "doodle: {}: edits[{i}] (at t = {} s): no motion starts there any more; kept, not applied",
             path.display(),
             sketch.edits[i].at
         );
     }
-    reading
+    Ok(anim)
 }
 
 fn parse(path: &Path, json: bool) -> Result<(), Failure> {
     let sketch = Sketch::load(path)?;
-    let (h, facing, character) = character_of(path, &sketch)?;
-    let reading = read(path, &sketch, h, facing);
+    let anim = animate(path, &sketch)?;
+    let reading = &anim.reading;
+    let (h, facing) = (anim.character.height, anim.character.facing);
     if json {
         /// The document of `docs/commands.md`, fields in its order.
         #[derive(serde::Serialize)]
         struct Doc<'a> {
-            character: Summary,
+            character: motion_doodle::character::Summary,
             motions: &'a [Motion],
             tokens: &'a [segment::Token],
         }
         let doc = Doc {
-            character,
+            character: anim.character.summary(),
             motions: &reading.motions,
             tokens: &reading.tokens,
         };
@@ -308,197 +299,35 @@ fn table(path: &Path, h: f32, facing: Facing, motions: &[Motion]) -> String {
     out
 }
 
-/// The sketch's animation: its character and the clip synthesized from its
-/// motions (edits applied), as every output sees it.
-pub struct Animation {
-    pub character: motion_doodle::character::Character,
-    pub clip: motion_doodle::curves::Clip,
-}
-
-pub fn animate(path: &Path, sketch: &Sketch) -> Result<Animation, Failure> {
-    let character = character(path, sketch)?;
-    let reading = read(path, sketch, character.height, character.facing);
-    let settings = motion_doodle::synth::Settings::for_sketch(sketch, &character);
-    let clip = motion_doodle::synth::synthesize(&character, settings, &reading.motions).clip();
-    Ok(Animation { character, clip })
-}
-
-fn export(path: &Path, output: &Path, fps: f64) -> Result<(), Failure> {
-    use motion_doodle::export::{self, Format};
-    let lower = output.to_string_lossy().to_lowercase();
-    if [".glb", ".gltf", ".bvh"].iter().any(|e| lower.ends_with(e)) {
-        Sketch::load(path)?;
-        return not_built("glTF and BVH export", "the export issue");
-    }
-    let Some(format) = Format::of(output) else {
-        let images = [".png", ".gif", ".mp4"];
-        let name = output.to_string_lossy().to_lowercase();
-        let hint = if images.iter().any(|e| name.ends_with(e)) || name.ends_with('/') {
-            "; use doodle render for images"
-        } else {
-            ""
-        };
-        return Err(Failure::bad_input(format!(
-            "{}: doodle export writes {}{hint}",
-            output.display(),
-            Format::NAMES
-        )));
-    };
-    if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
-        return Err(Failure::bad_input(format!(
-            "--fps {fps}: frames per second must be above 0 and at most 1000"
-        )));
-    }
+fn export(path: &Path, output: &Path, options: &ExportOptions) -> Result<(), Failure> {
+    // The request is checked before the sketch is read.
+    export::format_of(output).map_err(Failure::bad_input)?;
+    export::check_fps(options.fps).map_err(Failure::bad_input)?;
     let sketch = Sketch::load(path)?;
     let anim = animate(path, &sketch)?;
-    let text = match format {
-        Format::ClipRon => anim.clip.to_ron().map_err(Failure::other)?,
-        Format::ClipJson => anim.clip.to_json().map_err(Failure::other)?,
-        Format::Csv => export::write_csv(&export::bake(&anim.clip, &anim.character.skeleton, fps)),
+    export::write_file(output, &sketch, &anim, options).map_err(|e| Failure {
+        status: if e.is_bad_input() { 2 } else { 1 },
+        message: e.to_string(),
+    })
+}
+
+fn render(path: &Path, output: &Path, job: &RenderJob) -> Result<(), Failure> {
+    let failure = |e: job::JobError| Failure {
+        status: if e.is_bad_input() { 2 } else { 1 },
+        message: e.to_string(),
     };
-    motion_doodle::atomic::write(output, text.as_bytes())
-        .map_err(|e| Failure::other(format!("{}: cannot write: {e}", output.display())))
-}
-
-/// What `doodle render` was asked for.
-struct RenderOptions {
-    at: Option<f64>,
-    size: Option<(u32, u32)>,
-    fps: f64,
-    replay: bool,
-    look: motion_doodle::render::film::Look,
-}
-
-/// What a render's output names.
-enum Picture {
-    Png,
-    Gif,
-    Mp4,
-    Folder,
-}
-
-fn picture_of(output: &Path) -> Option<Picture> {
-    let name = output.to_string_lossy().to_lowercase();
-    if name.ends_with('/') || output.is_dir() {
-        Some(Picture::Folder)
-    } else if name.ends_with(".png") {
-        Some(Picture::Png)
-    } else if name.ends_with(".gif") {
-        Some(Picture::Gif)
-    } else if name.ends_with(".mp4") {
-        Some(Picture::Mp4)
-    } else {
-        None
-    }
-}
-
-fn render(path: &Path, output: &Path, o: &RenderOptions) -> Result<(), Failure> {
-    use motion_doodle::render::{film::Film, headless::Offscreen, output as out};
-    let Some(picture) = picture_of(output) else {
-        let hint = if motion_doodle::export::Format::of(output).is_some() {
-            "; use doodle export for keyframes"
-        } else {
-            ""
-        };
-        return Err(Failure::bad_input(format!(
-            "{}: doodle render writes .png, .gif, .mp4 or a folder of frames (a name ending in /){hint}",
-            output.display()
-        )));
-    };
-    if !(o.fps.is_finite() && o.fps > 0.0 && o.fps <= 240.0) {
-        return Err(Failure::bad_input(format!(
-            "--fps {}: frames per second must be above 0 and at most 240",
-            o.fps
-        )));
-    }
-    if matches!(picture, Picture::Mp4) && !has_ffmpeg() {
-        return Err(Failure::other(format!(
-            "{}: writing .mp4 needs ffmpeg, which is not installed (apt-get install ffmpeg); .gif and frame folders need nothing",
-            output.display()
-        )));
-    }
+    job::check(output, job).map_err(failure)?;
     let sketch = Sketch::load(path)?;
     let anim = animate(path, &sketch)?;
-    let (w, h) = o.size.unwrap_or((
-        sketch.canvas.width.round().clamp(1.0, 16384.0) as u32,
-        sketch.canvas.height.round().clamp(1.0, 16384.0) as u32,
-    ));
-    let mut screen = Offscreen::new(w, h).map_err(Failure::other)?;
-    let film = Film::new(screen.renderer(), &sketch, &anim.character, anim.clip)
-        .map_err(Failure::other)?;
-    let duration = film.clip().duration;
-    let written = |e: out::OutputError| Failure::other(e);
-    let mut shot = |t: f32| {
-        let until = if o.replay { t } else { f32::INFINITY };
-        film.frame(t, until, &o.look, |frame| screen.render(frame))
-            .map_err(Failure::other)
-    };
-    let times = || {
-        let n = (duration as f64 * o.fps + 1e-9).floor() as usize;
-        (0..=n).map(move |k| (k as f64 / o.fps) as f32)
-    };
-    // Every frame of the clip in turn, with a progress bar on a terminal.
-    let mut each_frame = |sink: &mut dyn FnMut(usize, &image::RgbaImage) -> Result<(), Failure>| {
-        let bar = progress(times().count());
-        for (k, t) in times().enumerate() {
-            sink(k, &shot(t)?)?;
-            bar.inc(1);
-        }
+    let mut bar: Option<indicatif::ProgressBar> = None;
+    let result = job::render_file(output, &sketch, &anim, job, &mut |done, all| {
+        bar.get_or_insert_with(|| progress(all))
+            .set_position(done as u64);
+    });
+    if let Some(bar) = bar {
         bar.finish_and_clear();
-        Ok::<(), Failure>(())
-    };
-    match picture {
-        Picture::Png => {
-            let t = o.at.map_or(duration / 2.0, |t| t as f32);
-            if !t.is_finite() {
-                return Err(Failure::bad_input(format!("--at {t}: not a time")));
-            }
-            out::write_png(output, &shot(t)?).map_err(written)
-        }
-        Picture::Folder => {
-            std::fs::create_dir_all(output)
-                .map_err(|e| Failure::other(format!("{}: {e}", output.display())))?;
-            each_frame(&mut |k, img| out::write_frame(output, k, img).map(drop).map_err(written))
-        }
-        Picture::Gif => {
-            let palette = motion_doodle::render::Palette::default();
-            let mut gif = out::GifWriter::new(output, w, h, o.fps, &palette).map_err(written)?;
-            each_frame(&mut |_, img| gif.push(img).map_err(written))?;
-            gif.finish().map_err(written)
-        }
-        Picture::Mp4 => {
-            let dir = std::env::temp_dir().join(format!("doodle-frames-{}", std::process::id()));
-            std::fs::create_dir_all(&dir)
-                .map_err(|e| Failure::other(format!("{}: {e}", dir.display())))?;
-            each_frame(&mut |k, img| out::write_frame(&dir, k, img).map(drop).map_err(written))?;
-            let tmp = output.with_extension("tmp.mp4");
-            let status = std::process::Command::new("ffmpeg")
-                .args(["-loglevel", "error", "-y", "-framerate"])
-                .arg(o.fps.to_string())
-                .arg("-i")
-                .arg(dir.join("frame-%05d.png"))
-                .args([
-                    "-pix_fmt",
-                    "yuv420p",
-                    "-vf",
-                    "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                ])
-                .arg(&tmp)
-                .status();
-            let _ = std::fs::remove_dir_all(&dir);
-            match status {
-                Ok(s) if s.success() => std::fs::rename(&tmp, output)
-                    .map_err(|e| Failure::other(format!("{}: {e}", output.display()))),
-                _ => {
-                    let _ = std::fs::remove_file(&tmp);
-                    Err(Failure::other(format!(
-                        "{}: ffmpeg could not encode the frames",
-                        output.display()
-                    )))
-                }
-            }
-        }
     }
+    result.map_err(failure)
 }
 
 /// A progress bar on the terminal for renders of many frames (indicatif
@@ -513,11 +342,4 @@ fn progress(frames: usize) -> indicatif::ProgressBar {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     bar
-}
-
-fn has_ffmpeg() -> bool {
-    std::process::Command::new("ffmpeg")
-        .arg("-version")
-        .output()
-        .is_ok_and(|r| r.status.success())
 }

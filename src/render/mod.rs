@@ -14,6 +14,7 @@
 pub mod film;
 pub mod gpu;
 pub mod headless;
+pub mod job;
 pub mod mesh;
 pub mod output;
 pub mod rig;

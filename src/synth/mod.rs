@@ -21,12 +21,14 @@
 //! Clip time is sketch time minus the doodle's first sample, times the
 //! file's `speed`.
 
+mod animate;
 mod body;
 pub mod ik;
 pub mod library;
 mod plan;
 mod sampler;
 
+pub use animate::{Animation, animate};
 pub use body::wrap;
 pub use sampler::{Sampler, pose_at};
 
