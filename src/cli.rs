@@ -305,7 +305,7 @@ fn export(path: &Path, output: &Path, options: &ExportOptions) -> Result<(), Fai
     export::check_fps(options.fps).map_err(Failure::bad_input)?;
     let sketch = Sketch::load(path)?;
     let anim = animate(path, &sketch)?;
-    export::write_file(output, &sketch, &anim, options).map_err(|e| Failure {
+    export::write_file(output, &anim, options).map_err(|e| Failure {
         status: if e.is_bad_input() { 2 } else { 1 },
         message: e.to_string(),
     })

@@ -280,3 +280,53 @@ fn an_edited_distance_moves_this_landing_and_the_later_ones() {
     }
     assert!((after.motions[1].x1 - before.motions[1].x1 - 40.0).abs() < 1e-3);
 }
+
+/// No joint spins between two keys: consecutive keys of every angle track
+/// are less than 90° apart (keys are 1/60 s apart, and a flip turns 2π over
+/// a whole flight), so no interpolation, Hermite or slerp, can take a
+/// wrong way round. Found by the glTF export's 120° rule: a flip's landing
+/// once dropped the whole turn between two keys.
+#[test]
+fn no_angle_track_jumps_between_consecutive_keys() {
+    use motion_doodle::curves::AnyTrack;
+    let mut worst = (0.0f32, String::new());
+    let mut bad = Vec::new();
+    for case in cases().iter().take(240) {
+        let mut case_worst = (0.0f32, String::new());
+        let character = Character::from_sketch(&case.sketch).expect("the character reads");
+        let mut motions = read_sketch(&case.sketch, character.height, character.facing).motions;
+        motion_doodle::segment::apply_edits(&mut motions, &case.sketch.edits);
+        let settings = Settings::for_sketch(&case.sketch, &character);
+        let clip = synthesize(&character, settings, &motions).clip();
+        for (name, track) in &clip.tracks {
+            let AnyTrack::Scalar(track) = track else {
+                continue;
+            };
+            for w in track.keys().windows(2) {
+                let step = (w[1].value - w[0].value).abs().to_degrees();
+                worse(&mut case_worst, step, || {
+                    format!("{}: {name} at t = {:.3} s", case.name, w[0].time)
+                });
+            }
+        }
+        if case_worst.0 > 45.0 {
+            bad.push(format!("{:.0}° {}", case_worst.0, case_worst.1));
+        }
+        worse(&mut worst, case_worst.0, || case_worst.1.clone());
+    }
+    println!(
+        "{} cases step more than 45°:\n  {}",
+        bad.len(),
+        bad.join("\n  ")
+    );
+    assert!(
+        worst.0 < 90.0,
+        "a key step of {:.1}° in {}",
+        worst.0,
+        worst.1
+    );
+    println!(
+        "largest angle step between keys: {:.1}° ({})",
+        worst.0, worst.1
+    );
+}

@@ -2,11 +2,14 @@
 //! (CSV), glTF 2.0 and BVH. [`write_file`] is what `doodle export` and the
 //! window's export menu both call.
 
+mod bvh;
 mod csv;
+pub mod gltf;
+pub mod hierarchy;
 
+pub use bvh::write_bvh;
 pub use csv::{Baked, bake, write_csv};
 
-use crate::sketch::Sketch;
 use crate::synth::Animation;
 use std::path::{Path, PathBuf};
 
@@ -75,6 +78,8 @@ pub enum ExportError {
         path: PathBuf,
         source: std::io::Error,
     },
+    #[error("the character's strokes cannot be made a mesh: {0}")]
+    Mesh(String),
     #[error("{}: cannot encode: {message}", path.display())]
     Encode { path: PathBuf, message: String },
 }
@@ -115,11 +120,9 @@ pub fn check_fps(fps: f64) -> Result<(), ExportError> {
     }
 }
 
-/// Writes `anim` (the animation of `sketch`) to `output` in the format its
-/// name asks for, atomically.
+/// Writes `anim` to `output` in the format its name asks for, atomically.
 pub fn write_file(
     output: &Path,
-    sketch: &Sketch,
     anim: &Animation,
     options: &ExportOptions,
 ) -> Result<(), ExportError> {
@@ -141,10 +144,9 @@ pub fn write_file(
             .map_err(|e| encode(e.to_string()))?
             .into(),
         Format::Csv => write_csv(&bake(&anim.clip, &anim.character.skeleton, options.fps)).into(),
-        Format::Glb | Format::Gltf | Format::Bvh => {
-            let _ = sketch;
-            return Err(encode("glTF and BVH export are not built yet".into()));
-        }
+        Format::Glb => gltf::document(anim, options)?.to_glb(),
+        Format::Gltf => gltf::document(anim, options)?.to_gltf().into(),
+        Format::Bvh => write_bvh(anim, options).into(),
     };
     crate::atomic::write(output, &bytes).map_err(|source| ExportError::Write {
         path: output.to_owned(),

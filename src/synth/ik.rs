@@ -30,13 +30,14 @@ pub fn solve(hip: Vec2, target: Vec2, l1: f32, l2: f32, forward: f32) -> Leg {
     let cos = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
     let alpha = cos.acos();
     let ankle = hip + dir * d;
-    let knee_a = hip + l1 * Vec2::from_angle(alpha).rotate(dir);
-    let knee_b = hip + l1 * Vec2::from_angle(-alpha).rotate(dir);
-    let knee = if (knee_a.x - knee_b.x) * forward >= 0.0 {
-        knee_a
-    } else {
-        knee_b
-    };
+    // The knee stays on one side of the line from hip to ankle, whatever
+    // that line's direction: turned from it by −α for a character facing
+    // +x (y down, so −α turns toward +x when the leg hangs down). Choosing
+    // "the candidate further forward" instead flips the knee through the
+    // line as a swinging leg passes horizontal: a broken-knee snap between
+    // two keys.
+    let side = if forward >= 0.0 { -1.0 } else { 1.0 };
+    let knee = hip + l1 * Vec2::from_angle(side * alpha).rotate(dir);
     Leg {
         knee,
         ankle,
@@ -62,6 +63,24 @@ mod tests {
         assert!(leg.knee.x > mid.x);
         let back = solve(hip, target, 40.0, 38.0, -1.0);
         assert!(back.knee.x < mid.x);
+    }
+
+    #[test]
+    fn the_knee_never_crosses_the_leg_line_as_the_leg_swings_round() {
+        // The ankle swept from behind, under, to in front of and above the
+        // hip: the knee stays on the same side of hip→ankle all the way.
+        let hip = Vec2::ZERO;
+        for facing in [1.0f32, -1.0] {
+            let mut last: Option<f32> = None;
+            for k in 0..=180 {
+                let a = (k as f32).to_radians() * 1.5 - 0.3;
+                let target = 60.0 * Vec2::new(-a.cos(), a.sin());
+                let leg = solve(hip, target, 40.0, 38.0, facing);
+                let side = (target - hip).perp_dot(leg.knee - hip).signum() * facing;
+                assert!(last.is_none_or(|s| s == side), "the knee flipped at {k}");
+                last = Some(side);
+            }
+        }
     }
 
     #[test]

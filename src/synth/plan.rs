@@ -511,8 +511,17 @@ impl<'a> Plan<'a> {
     fn flip(&self, u: f32, t: f32) -> Body {
         let g = self.gait;
         let (a, b) = (g.takeoff, 1.0 - g.landing);
-        if u < a || u > b {
+        if u < a {
             return self.flight(u, t);
+        }
+        if u > b {
+            // Landed: upright, with the whole turn kept (the clip's angles
+            // are unwrapped; dropping the turn here would spin the body
+            // back through 2π between two keys).
+            return Body {
+                turn: self.flip_turn(1.0),
+                ..self.flight(u, t)
+            };
         }
         let w = (u - a) / (b - a);
         let body = self.flip_body(w);
@@ -567,15 +576,7 @@ impl<'a> Plan<'a> {
         let (a, b) = (g.takeoff, 1.0 - g.landing);
         let u = a + (b - a) * w;
         let t = self.t0 + u * (self.t1 - self.t0);
-        let loops = self.motion.loops.max(1) as f32;
-        // Front flips turn the way the character faces (clockwise on screen
-        // for one facing right: a negative angle).
-        let sense = if self.motion.kind == MotionKind::FrontFlip {
-            -self.rig.fwd
-        } else {
-            self.rig.fwd
-        };
-        let turn = self.start.turn + sense * TAU * loops * smooth(w);
+        let turn = self.flip_turn(w);
         let tuck = smooth((PI * w).sin().max(0.0) * 1.6);
         let folded = FootGoal::Tucked {
             hip: g.tuck_hip * tuck,
@@ -588,6 +589,20 @@ impl<'a> Plan<'a> {
             swing: self.swing,
             feet: [folded, folded],
         }
+    }
+
+    /// The root's turn at flight time w of a flip: a whole turn per loop,
+    /// eased in and out.
+    fn flip_turn(&self, w: f32) -> f32 {
+        let loops = self.motion.loops.max(1) as f32;
+        // Front flips turn the way the character faces (clockwise on screen
+        // for one facing right: a negative angle).
+        let sense = if self.motion.kind == MotionKind::FrontFlip {
+            -self.rig.fwd
+        } else {
+            self.rig.fwd
+        };
+        self.start.turn + sense * TAU * loops * smooth(w.clamp(0.0, 1.0))
     }
 
     /// The centre of mass of `body` relative to its pelvis.

@@ -27,3 +27,38 @@ pub fn sample(name: &str) -> PathBuf {
         .join("sketches")
         .join(format!("{name}.ron"))
 }
+
+/// Every sample sketch, by name, sorted.
+pub fn samples() -> Vec<String> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches");
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("sketches/ lists")
+        .filter_map(|e| {
+            let name = e.ok()?.file_name().into_string().ok()?;
+            name.strip_suffix(".ron").map(str::to_owned)
+        })
+        .collect();
+    names.sort();
+    names
+}
+
+/// A baked CSV (`frame,time,joint,x,y`): per frame, its time and each
+/// joint's (name, x, y), in file order.
+pub fn read_csv(path: &Path) -> Vec<(f64, Vec<(String, f32, f32)>)> {
+    let text = std::fs::read_to_string(path).expect("the CSV reads");
+    let mut frames: Vec<(f64, Vec<(String, f32, f32)>)> = Vec::new();
+    for line in text.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f.len(), 5, "CSV line {line:?}");
+        let frame: usize = f[0].parse().expect("frame number");
+        if frame == frames.len() {
+            frames.push((f[1].parse().expect("time"), Vec::new()));
+        }
+        frames[frame].1.push((
+            f[2].to_owned(),
+            f[3].parse().expect("x"),
+            f[4].parse().expect("y"),
+        ));
+    }
+    frames
+}

@@ -1,0 +1,151 @@
+//! The glTF export checked by the Khronos glTF validator (npm
+//! `gltf-validator`, pinned in package.json, run through Node by
+//! `tests/js/validate.mjs`): 0 errors and 0 warnings on every sample, as
+//! `.glb` and as `.gltf`, baked and `--cubic`.
+
+mod common;
+
+use common::{doodle, sample, samples};
+use std::path::Path;
+use std::process::Command;
+
+#[test]
+fn the_khronos_validator_passes_every_sample_with_no_errors_or_warnings() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    assert!(
+        root.join("node_modules/gltf-validator").is_dir(),
+        "run `npm ci` first (gltf-validator from package.json)"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let mut files = Vec::new();
+    for name in samples() {
+        for (ext, extra) in [
+            (".glb", "--fps=30"),
+            (".gltf", "--fps=24"),
+            ("-cubic.glb", "--cubic"),
+        ] {
+            let out = dir.path().join(format!("{name}{ext}"));
+            let (code, _, err) = doodle(&[
+                "export",
+                sample(&name).to_str().unwrap(),
+                "-o",
+                out.to_str().unwrap(),
+                extra,
+            ]);
+            assert_eq!(code, 0, "{name}{ext}: {err}");
+            files.push(out);
+        }
+    }
+    let run = Command::new("node")
+        .arg(root.join("tests/js/validate.mjs"))
+        .args(&files)
+        .output()
+        .expect("node runs");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let reports: Vec<serde_json::Value> = String::from_utf8_lossy(&run.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON report per line"))
+        .collect();
+    assert_eq!(reports.len(), files.len(), "a report per file");
+    for r in &reports {
+        assert_eq!(r["errors"], 0, "{r:#}");
+        assert_eq!(r["warnings"], 0, "{r:#}");
+        assert_eq!(r["animations"], 1, "{r:#}");
+        assert_eq!(r["skins"], true, "{r:#}");
+    }
+    println!("{} files valid: 0 errors, 0 warnings", reports.len());
+}
+
+#[test]
+fn cubic_writes_the_clips_own_hermite_keys_and_bakes_the_rest() {
+    let dir = tempfile::tempdir().unwrap();
+    let read = |name: &str, extra: &str| {
+        let out = dir.path().join(format!("{name}{extra}.gltf"));
+        let (code, _, err) = doodle(&[
+            "export",
+            sample(name).to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            extra,
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let json: serde_json::Value = serde_json::from_slice(&std::fs::read(out).unwrap()).unwrap();
+        json["animations"][0]["samplers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["interpolation"].as_str().unwrap().to_owned())
+            .collect::<Vec<_>>()
+    };
+    // The walk's tracks are all Hermite: every sampler is cubic.
+    let walk = read("walk", "--cubic");
+    assert!(walk.iter().all(|i| i == "CUBICSPLINE"), "{walk:?}");
+    assert!(read("walk", "--fps=30").iter().all(|i| i == "LINEAR"));
+    // A pause holds its pose with constant keys: those tracks are baked.
+    let pause = read("pause", "--cubic");
+    assert!(pause.iter().any(|i| i == "LINEAR"), "{pause:?}");
+}
+
+#[test]
+fn export_refuses_what_it_does_not_write_and_leaves_no_half_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let walk = sample("walk");
+    let walk = walk.to_str().unwrap();
+    let (code, _, err) = doodle(&[
+        "export",
+        walk,
+        "-o",
+        dir.path().join("a.fbx").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("a.fbx") && err.contains(".glb, .gltf, .bvh"),
+        "{err}"
+    );
+    let (code, _, err) = doodle(&[
+        "export",
+        walk,
+        "-o",
+        dir.path().join("a.gif").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("use doodle render"), "{err}");
+    // A sketch that cannot be read leaves an existing export as it was.
+    let out = dir.path().join("keep.glb");
+    std::fs::write(&out, b"previous").unwrap();
+    let bad = dir.path().join("bad.ron");
+    std::fs::write(
+        &bad,
+        "(version: 1, canvas: (width: 1280.0, height: 720.0), ground: nan",
+    )
+    .unwrap();
+    let (code, _, err) = doodle(&["export", bad.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("bad.ron"), "{err}");
+    assert_eq!(std::fs::read(&out).unwrap(), b"previous");
+    // A good export replaces it whole, with nothing left beside it.
+    let (code, _, err) = doodle(&["export", walk, "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(&std::fs::read(&out).unwrap()[..4], b"glTF");
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(left.len(), 2, "only keep.glb and bad.ron: {left:?}");
+    // BVH starts as BVH does.
+    let bvh = dir.path().join("walk.bvh");
+    let (code, _, err) = doodle(&["export", walk, "-o", bvh.to_str().unwrap(), "--fps", "0"]);
+    assert_eq!(code, 2, "{err}");
+    let (code, _, _) = doodle(&["export", walk, "-o", bvh.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    assert!(
+        std::fs::read_to_string(&bvh)
+            .unwrap()
+            .starts_with("HIERARCHY\nROOT pelvis\n")
+    );
+}
