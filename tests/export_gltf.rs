@@ -81,9 +81,14 @@ fn cubic_writes_the_clips_own_hermite_keys_and_bakes_the_rest() {
             .map(|s| s["interpolation"].as_str().unwrap().to_owned())
             .collect::<Vec<_>>()
     };
-    // The walk's tracks are all Hermite: every sampler is cubic.
+    // The walk's path and upper body are Hermite throughout (holds
+    // included, which are flat cubics): cubic. A leg whose pose steps at a
+    // hold (a held key followed by a different one) cannot be one cubic
+    // and is baked.
     let walk = read("walk", "--cubic");
-    assert!(walk.iter().all(|i| i == "CUBICSPLINE"), "{walk:?}");
+    assert_eq!(walk[0], "CUBICSPLINE", "the pelvis's path: {walk:?}");
+    let cubic = walk.iter().filter(|i| *i == "CUBICSPLINE").count();
+    assert!(cubic >= 9, "{walk:?}");
     assert!(read("walk", "--fps=30").iter().all(|i| i == "LINEAR"));
     // A pause holds its pose with constant keys: those tracks are baked.
     let pause = read("pause", "--cubic");

@@ -209,7 +209,7 @@ impl Scene {
 /// The worst distance between a reader's joints and the CSV's, over every
 /// frame and every joint (`com` is no joint and has no node).
 fn worst_against_csv(
-    csv: &[(f64, Vec<(String, f32, f32)>)],
+    csv: &[common::CsvFrame],
     mut joints_at: impl FnMut(usize, f32) -> HashMap<String, (f32, f32)>,
 ) -> (f32, String) {
     let mut worst = (0.0f32, String::new());
@@ -286,7 +286,7 @@ fn consecutive_rotation_keys_are_never_more_than_120_degrees_apart() {
             (".glb", "--fps=2"),
             (".gltf", "--cubic"),
         ] {
-            let path = export(&name, dir.path(), ext, &[extra]);
+            let path = export(name, dir.path(), ext, &[extra]);
             let scene = Scene::read(&path);
             let mut turned = 0.0f32;
             for c in scene

@@ -29,15 +29,23 @@ pub struct State {
 /// Where a foot was left.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Foot {
-    Planted { toe: Vec2, heel: f32 },
-    Air { ankle: Vec2 },
+    Planted {
+        toe: Vec2,
+        heel: f32,
+    },
+    /// In the air, the foot pitched by `pitch` (kept, so the next motion
+    /// starts with the foot as this one left it).
+    Air {
+        ankle: Vec2,
+        pitch: f32,
+    },
 }
 
 impl Foot {
     pub fn ankle(&self, rig: &Rig) -> Vec2 {
         match *self {
             Foot::Planted { toe, heel } => rig.ankle_for(toe, heel),
-            Foot::Air { ankle } => ankle,
+            Foot::Air { ankle, .. } => ankle,
         }
     }
 
@@ -45,10 +53,13 @@ impl Foot {
     fn goal(&self) -> FootGoal {
         match *self {
             Foot::Planted { toe, heel } => FootGoal::Planted { toe, heel },
-            Foot::Air { ankle } => FootGoal::Free { ankle, pitch: 0.0 },
+            Foot::Air { ankle, pitch } => FootGoal::Free { ankle, pitch },
         }
     }
 }
+
+/// The fewest seconds a released stance foot takes to lift off.
+const RELEASE_LIFT: f32 = 0.05;
 
 fn idx(side: Side) -> usize {
     match side {
@@ -228,7 +239,7 @@ impl<'a> Plan<'a> {
         let heel = self.gait.heel;
         let feet = b.feet.map(|f| match f {
             FootGoal::Planted { toe, heel } => Foot::Planted { toe, heel },
-            FootGoal::Free { ankle, .. } => Foot::Air { ankle },
+            FootGoal::Free { ankle, pitch } => Foot::Air { ankle, pitch },
             FootGoal::Tucked { .. } => Foot::Planted {
                 toe: self.rig.toe_for(self.x1, heel),
                 heel,
@@ -306,6 +317,12 @@ impl<'a> Plan<'a> {
         // The swing foot: from where it was to the landing.
         let heel = self.heel(t);
         let from = self.start_ankle(self.swing);
+        // The swing foot leaves pitched as the last motion left it (a
+        // raised heel, a released foot's toe-down).
+        let from_pitch = match self.start.feet[idx(self.swing)] {
+            Foot::Planted { heel, .. } => heel,
+            Foot::Air { pitch, .. } => pitch,
+        };
         let to_x = if in_place { from.x } else { self.x1 };
         // The toe rises with the drawn height, at most to the knee; a stomp
         // lifts high early and strikes down late.
@@ -336,7 +353,7 @@ impl<'a> Plan<'a> {
         } else {
             FootGoal::Free {
                 ankle: Vec2::new(x, base_y - lift * arc),
-                pitch: heel * smooth(s),
+                pitch: from_pitch + (heel - from_pitch) * smooth(s),
             }
         };
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
@@ -347,13 +364,19 @@ impl<'a> Plan<'a> {
             let heel = RELEASE_HEEL.to_radians();
             let ankle = match self.start.feet[idx(stance)] {
                 Foot::Planted { toe, .. } => rig.ankle_for(toe, heel),
-                Foot::Air { ankle } => ankle,
+                Foot::Air { ankle, .. } => ankle,
             };
-            // Straight up off the toe first, then after the body.
-            let since = (u - self.release) / (1.0 - self.release).max(1e-3);
+            // Straight up off the toe first, then after the body. The lift
+            // takes what is left of the step but never less than
+            // RELEASE_LIFT seconds: a release near the step's end must not
+            // snap the foot up between two keys.
+            let duration = self.t1 - self.t0;
+            let lift_time = ((1.0 - self.release) * duration).max(RELEASE_LIFT);
+            let since = (u - self.release) * duration / lift_time;
             let up = 0.25 * rig.h * (since * 3.0).min(1.0);
+            let along = self.dir * 0.1 * rig.h * since * since;
             feet[idx(stance)] = FootGoal::Free {
-                ankle: ankle + Vec2::new(self.dir * 0.1 * rig.h * since * since, -up),
+                ankle: ankle + Vec2::new(along, -up),
                 pitch: heel,
             };
         }

@@ -42,11 +42,14 @@ pub fn samples() -> Vec<String> {
     names
 }
 
-/// A baked CSV (`frame,time,joint,x,y`): per frame, its time and each
-/// joint's (name, x, y), in file order.
-pub fn read_csv(path: &Path) -> Vec<(f64, Vec<(String, f32, f32)>)> {
+/// One frame of a baked CSV: its time and each joint's (name, x, y), in
+/// file order.
+pub type CsvFrame = (f64, Vec<(String, f32, f32)>);
+
+/// A baked CSV (`frame,time,joint,x,y`), frame by frame.
+pub fn read_csv(path: &Path) -> Vec<CsvFrame> {
     let text = std::fs::read_to_string(path).expect("the CSV reads");
-    let mut frames: Vec<(f64, Vec<(String, f32, f32)>)> = Vec::new();
+    let mut frames: Vec<CsvFrame> = Vec::new();
     for line in text.lines().skip(1) {
         let f: Vec<&str> = line.split(',').collect();
         assert_eq!(f.len(), 5, "CSV line {line:?}");
