@@ -294,18 +294,42 @@ fn no_angle_track_jumps_between_consecutive_keys() {
     use motion_doodle::curves::AnyTrack;
     let mut worst = (0.0f32, String::new());
     let mut bad = Vec::new();
+    let mut spikes = Vec::new();
     for case in cases().iter().take(240) {
         let mut case_worst = (0.0f32, String::new());
         let character = Character::from_sketch(&case.sketch).expect("the character reads");
         let mut motions = read_sketch(&case.sketch, character.height, character.facing).motions;
         motion_doodle::segment::apply_edits(&mut motions, &case.sketch.edits);
         let settings = Settings::for_sketch(&case.sketch, &character);
-        let clip = synthesize(&character, settings, &motions).clip();
+        let synth = synthesize(&character, settings, &motions);
+        let spans = synth.spans().to_vec();
+        let clip = synth.clip();
         for (name, track) in &clip.tracks {
             let AnyTrack::Scalar(track) = track else {
                 continue;
             };
-            for w in track.keys().windows(2) {
+            let keys = track.keys();
+            let steps: Vec<f32> = keys
+                .windows(2)
+                .map(|w| (w[1].value - w[0].value).abs().to_degrees())
+                .collect();
+            // A spike: one key step far larger than the steps on either side
+            // (a snap, not a fast but smooth turn).
+            for k in 1..steps.len().saturating_sub(1) {
+                if steps[k] > 30.0 && steps[k] > 2.5 * steps[k - 1].max(steps[k + 1]) {
+                    let t = keys[k].time;
+                    let at = spans
+                        .iter()
+                        .find(|s| t >= s.start - 1e-4 && t <= s.end + 1e-4)
+                        .map(|s| format!("{:?} u={:.1}", s.kind, (t - s.start) / (s.end - s.start)))
+                        .unwrap_or("gap".into());
+                    spikes.push(format!(
+                        "{:.0}° {}: {name} at t = {t:.3} s SPAN {at}",
+                        steps[k], case.name
+                    ));
+                }
+            }
+            for w in keys.windows(2) {
                 let step = (w[1].value - w[0].value).abs().to_degrees();
                 worse(&mut case_worst, step, || {
                     format!("{}: {name} at t = {:.3} s", case.name, w[0].time)
@@ -318,9 +342,14 @@ fn no_angle_track_jumps_between_consecutive_keys() {
         worse(&mut worst, case_worst.0, || case_worst.1.clone());
     }
     println!(
-        "{} cases step more than 45°:\n  {}",
+        "{} of 240 cases turn a joint more than 45° in one key (1/60 s):\n  {}",
         bad.len(),
         bad.join("\n  ")
+    );
+    println!(
+        "{} spikes (a key step over 30° and 2.5× both neighbours):\n  {}",
+        spikes.len(),
+        spikes.join("\n  ")
     );
     assert!(
         worst.0 < 180.0,

@@ -36,7 +36,7 @@ use crate::character::{Bone, Character, Joint, Side};
 use crate::curves::{AnyTrack, Clip, Interp, Key, Track};
 use crate::segment::Motion;
 use crate::sketch::{MotionKind, Sketch};
-use body::Rig;
+use body::{Body, FootGoal, Rig};
 use glam::{Quat, Vec2};
 use plan::{Plan, State};
 
@@ -97,6 +97,44 @@ impl Settings {
     }
 }
 
+/// Seconds over which a motion's start is blended from where the last one
+/// left the body ([`Carry`]).
+const CARRY: f32 = 0.1;
+
+/// Where a new motion's first body differs from the body the clip stands
+/// in (a crouch that starts deeper, a pelvis a little behind), the
+/// difference of pelvis and turn, added at the motion's start and faded out
+/// over [`CARRY`] seconds: an inertialization-style transition, applied to
+/// the body before IK, so a planted foot stays planted and nothing changes
+/// where the two already agree. (Carrying a free foot's ankle as well was
+/// tried: it pushed feet near the ground below it, up to 10 px.)
+#[derive(Clone, Copy, Debug, Default)]
+struct Carry {
+    pelvis: Vec2,
+    turn: f32,
+}
+
+impl Carry {
+    fn between(last: &Body, first: &Body) -> Carry {
+        Carry {
+            pelvis: last.pelvis - first.pelvis,
+            turn: last.turn - first.turn,
+        }
+    }
+
+    /// `body` at `since` seconds into its motion, carried.
+    fn apply(&self, mut body: Body, since: f32) -> Body {
+        let x = (since / CARRY).clamp(0.0, 1.0);
+        let fade = 1.0 - x * x * (3.0 - 2.0 * x);
+        if fade <= 0.0 {
+            return body;
+        }
+        body.pelvis += self.pelvis * fade;
+        body.turn += self.turn * fade;
+        body
+    }
+}
+
 /// A motion's place in the clip.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Span {
@@ -121,6 +159,8 @@ pub struct Synth {
     position: Keys<Vec2>,
     angle: Keys<f32>,
     joints: Vec<(Bone, Keys<f32>)>,
+    /// The body at the end of the clip so far.
+    last_body: Body,
 }
 
 impl Synth {
@@ -154,10 +194,21 @@ impl Synth {
                 .filter(|&b| b != Bone::Torso)
                 .map(|b| (b, Keys::default()))
                 .collect(),
+            last_body: Body {
+                pelvis,
+                turn: 0.0,
+                upper: state.upper,
+                swing: Side::Near,
+                feet: [FootGoal::Free {
+                    ankle: Vec2::ZERO,
+                    pitch: 0.0,
+                }; 2],
+            },
         };
         // Clip time 0: standing.
         let plan_body = plan::Plan::new(&synth.rig, &STANDING, state, 0.0, 0.0);
         let body = plan_body.body(0.0);
+        synth.last_body = body;
         synth.push_samples(&[(0.0, synth.rig.pose(&body))], Interp::Hermite, false);
         synth
     }
@@ -197,11 +248,16 @@ impl Synth {
         };
         // A pose that is not finite (a degenerate skeleton) keeps the last
         // good one: the clip must always be valid.
-        let mut last = self.rig.pose(&plan.body(start));
+        // The body carried over from where the last motion left it (see
+        // `Carry`), so no joint jumps where one motion meets the next.
+        let carry = Carry::between(&self.last_body, &plan.body(start));
+        let body_at = |t: f32| carry.apply(plan.body(t), t - start);
+        let mut last = self.rig.pose(&body_at(start));
+        self.last_body = body_at(end);
         let samples: Vec<(f32, crate::character::Pose)> = times
             .into_iter()
             .map(|t| {
-                let pose = self.rig.pose(&plan.body(t));
+                let pose = self.rig.pose(&body_at(t));
                 if pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite()) {
                     last = pose;
                 }

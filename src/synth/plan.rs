@@ -58,8 +58,14 @@ impl Foot {
     }
 }
 
+/// The time a full crouch or landing absorb takes (less time, less dip).
+const DIP_TIME: f32 = 0.12;
+
+/// Seconds over which a long step's stance heel rises before push-off.
+const HEEL_OFF: f32 = 0.15;
+
 /// The fewest seconds a released stance foot takes to lift off.
-const RELEASE_LIFT: f32 = 0.05;
+const RELEASE_LIFT: f32 = 0.1;
 
 fn idx(side: Side) -> usize {
     match side {
@@ -174,7 +180,9 @@ impl<'a> Plan<'a> {
             return 0.0;
         };
         let ankle = self.rig.ankle_for(toe, RELEASE_HEEL.to_radians());
-        let reach = (self.rig.thigh + self.rig.shin) * 0.999;
+        // A little short of full reach, so the foot it releases can still
+        // follow its lift (a target out of reach would drag the toe).
+        let reach = (self.rig.thigh + self.rig.shin) * 0.98;
         (0..=100)
             .map(|i| i as f32 / 100.0)
             .find(|&u| {
@@ -358,6 +366,16 @@ impl<'a> Plan<'a> {
         };
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
         feet[idx(self.swing)] = swing_goal;
+        if self.release.is_finite() && u < self.release {
+            // Heel-off: before a long step's stance foot pushes off, its heel
+            // rises to the push-off's over HEEL_OFF seconds, so the release
+            // starts from where the foot already is.
+            let ramp = (HEEL_OFF / (self.t1 - self.t0)).min(self.release).max(1e-3);
+            let k = smooth(((u - (self.release - ramp)) / ramp).clamp(0.0, 1.0));
+            if let FootGoal::Planted { heel, .. } = &mut feet[idx(self.start.lead)] {
+                *heel = heel.max(RELEASE_HEEL.to_radians() * k);
+            }
+        }
         if u >= self.release {
             // A long step: the stance foot pushes off and lifts.
             let stance = self.start.lead;
@@ -373,7 +391,9 @@ impl<'a> Plan<'a> {
             let duration = self.t1 - self.t0;
             let lift_time = ((1.0 - self.release) * duration).max(RELEASE_LIFT);
             let since = (u - self.release) * duration / lift_time;
-            let up = 0.25 * rig.h * (since * 3.0).min(1.0);
+            // (Eased out: the toe leaves at once, then slows.)
+            let v = since.min(1.0);
+            let up = 0.25 * rig.h * v * (2.0 - v);
             let along = self.dir * 0.1 * rig.h * since * since;
             feet[idx(stance)] = FootGoal::Free {
                 ankle: ankle + Vec2::new(along, -up),
@@ -451,6 +471,14 @@ impl<'a> Plan<'a> {
         Vec2::new(x, self.rig.ground - self.rig.ankle_h)
     }
 
+    /// How much of a crouch or an absorb fits a phase taking `part` of the
+    /// motion: all of it in [`DIP_TIME`] seconds or more, less in a shorter
+    /// one (a quickly drawn hop dips less), so the knees never fold and
+    /// unfold within a key or two.
+    fn within(&self, part: f32) -> f32 {
+        (part * (self.t1 - self.t0) / DIP_TIME).clamp(0.0, 1.0)
+    }
+
     /// Crouch, push off, fly ballistically through the drawn apex (the
     /// pelvis rising by the drawn height, g = 8h / T²), land and absorb.
     fn flight(&self, u: f32, t: f32) -> Body {
@@ -489,7 +517,10 @@ impl<'a> Plan<'a> {
                 }
             }
             let p = self.start.pelvis.lerp(lo, smooth(v));
-            Vec2::new(p.x, p.y + g.crouch * rig.h * (PI * v).sin())
+            Vec2::new(
+                p.x,
+                p.y + g.crouch * self.within(a) * rig.h * (PI * v).sin(),
+            )
         } else if u <= b {
             let w = (u - a) / (b - a);
             let rise = 4.0 * self.motion.height * w * (1.0 - w);
@@ -524,7 +555,10 @@ impl<'a> Plan<'a> {
                     free(at - tuck * (1.0 - smooth(v)))
                 };
             }
-            Vec2::new(td.x, td.y + g.absorb * rig.h * (PI * v).sin())
+            Vec2::new(
+                td.x,
+                td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin(),
+            )
         };
         self.upright(pelvis, upper, feet)
     }
@@ -585,9 +619,20 @@ impl<'a> Plan<'a> {
             } else {
                 Joint::FarAnkle
             });
+            // The foot turns with it: flat on the ground (k = 1), as the
+            // tuck holds it against the shin at the fold (k = 0), where the
+            // tuck's foot angle, root + fwd·(hip − knee), is a pitch of
+            // −fwd·turn − hip + knee (`Body` angles).
+            let tuck_pitch = match tucked.feet[i] {
+                // (Wrapped: after a whole turn flat is flat again.)
+                FootGoal::Tucked { hip, knee } => {
+                    super::wrap(-self.rig.fwd * placed.turn - hip + knee)
+                }
+                _ => 0.0,
+            };
             feet[i] = FootGoal::Free {
                 ankle: ankle.lerp(ground(side), k),
-                pitch: 0.0,
+                pitch: tuck_pitch * (1.0 - k),
             };
         }
         Body { feet, ..placed }
