@@ -324,7 +324,7 @@ fn no_angle_track_jumps_between_consecutive_keys() {
                         .map(|s| format!("{:?} u={:.1}", s.kind, (t - s.start) / (s.end - s.start)))
                         .unwrap_or("gap".into());
                     spikes.push(format!(
-                        "{:.0}° {}: {name} at t = {t:.3} s SPAN {at}",
+                        "{:.0}° {}: {name} at t = {t:.3} s ({at})",
                         steps[k], case.name
                     ));
                 }
@@ -350,6 +350,13 @@ fn no_angle_track_jumps_between_consecutive_keys() {
         "{} spikes (a key step over 30° and 2.5× both neighbours):\n  {}",
         spikes.len(),
         spikes.join("\n  ")
+    );
+    // A ratchet on the snaps that remain (1204 before the fixes of the
+    // export issue; see its note): fewer is better, more is a regression.
+    assert!(
+        spikes.len() <= 420,
+        "{} spikes, more than the 420 allowed",
+        spikes.len()
     );
     assert!(
         worst.0 < 180.0,

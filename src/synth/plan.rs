@@ -300,6 +300,15 @@ impl<'a> Plan<'a> {
         }
     }
 
+    /// How a foot was pitched when the motion started: a planted foot by
+    /// its heel lift, a foot in the air as it was left.
+    fn start_pitch(&self, side: Side) -> f32 {
+        match self.start.feet[idx(side)] {
+            Foot::Planted { heel, .. } => heel,
+            Foot::Air { pitch, .. } => pitch,
+        }
+    }
+
     fn start_ankle(&self, side: Side) -> Vec2 {
         self.start.feet[idx(side)].ankle(self.rig)
     }
@@ -327,10 +336,7 @@ impl<'a> Plan<'a> {
         let from = self.start_ankle(self.swing);
         // The swing foot leaves pitched as the last motion left it (a
         // raised heel, a released foot's toe-down).
-        let from_pitch = match self.start.feet[idx(self.swing)] {
-            Foot::Planted { heel, .. } => heel,
-            Foot::Air { pitch, .. } => pitch,
-        };
+        let from_pitch = self.start_pitch(self.swing);
         let to_x = if in_place { from.x } else { self.x1 };
         // The toe rises with the drawn height, at most to the knee; a stomp
         // lifts high early and strikes down late.
@@ -488,7 +494,15 @@ impl<'a> Plan<'a> {
         let (a, b) = (g.takeoff, 1.0 - g.landing);
         let (off, on) = self.flight_feet();
         let stand = self.stand_y();
-        let lo = Vec2::new(self.pushoff(off[0]).x + rig.pelvis_over_ankle.x, stand);
+        // The pelvis gathers over the push-off foot as it crouches, but no
+        // faster than a body moves (2 H/s): a quickly drawn hop that starts
+        // with the pelvis elsewhere takes off from nearer where it is.
+        let over = self.pushoff(off[0]).x + rig.pelvis_over_ankle.x;
+        let reach = 2.0 * rig.h * a * (self.t1 - self.t0);
+        let lo = Vec2::new(
+            self.start.pelvis.x + (over - self.start.pelvis.x).clamp(-reach, reach),
+            stand,
+        );
         let td = rig.pelvis_over(self.x1);
         let free = |ankle: Vec2| FootGoal::Free { ankle, pitch: 0.0 };
         let down = |ankle: Vec2| FootGoal::Planted {
@@ -505,7 +519,11 @@ impl<'a> Plan<'a> {
             for side in [Side::Near, Side::Far] {
                 let (from, to) = (self.start_ankle(side), self.pushoff(side));
                 if !off.contains(&side) {
-                    feet[idx(side)] = free(from - tuck * smooth(v));
+                    // A foot left in the air levels out as it tucks.
+                    feet[idx(side)] = FootGoal::Free {
+                        ankle: from - tuck * smooth(v),
+                        pitch: self.start_pitch(side) * (1.0 - smooth(v)),
+                    };
                 } else if from.distance(to) > 0.5 {
                     let k = (v / 0.6).min(1.0);
                     let arc = Vec2::new(0.0, 0.1 * rig.h * (PI * k).sin());
