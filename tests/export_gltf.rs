@@ -81,18 +81,26 @@ fn cubic_writes_the_clips_own_hermite_keys_and_bakes_the_rest() {
             .map(|s| s["interpolation"].as_str().unwrap().to_owned())
             .collect::<Vec<_>>()
     };
-    // The walk's path and upper body are Hermite throughout (holds
-    // included, which are flat cubics): cubic. A leg whose pose steps at a
-    // hold (a held key followed by a different one) cannot be one cubic
-    // and is baked.
+    // A back flip, a pause and a jump are Hermite throughout (a pause's
+    // flat): every sampler is cubic.
+    for name in ["back-flip", "pause", "jump"] {
+        let samplers = read(name, "--cubic");
+        assert!(
+            samplers.iter().all(|i| i == "CUBICSPLINE"),
+            "{name}: {samplers:?}"
+        );
+        assert!(read(name, "--fps=30").iter().all(|i| i == "LINEAR"));
+    }
+    // In the walk the far leg's pose steps across a gap between two steps
+    // (a held key, then a different one): no cubic is that, so those
+    // tracks are baked; the path and the upper body stay cubic.
     let walk = read("walk", "--cubic");
     assert_eq!(walk[0], "CUBICSPLINE", "the pelvis's path: {walk:?}");
-    let cubic = walk.iter().filter(|i| *i == "CUBICSPLINE").count();
-    assert!(cubic >= 9, "{walk:?}");
-    assert!(read("walk", "--fps=30").iter().all(|i| i == "LINEAR"));
-    // A pause holds its pose with constant keys: those tracks are baked.
-    let pause = read("pause", "--cubic");
-    assert!(pause.iter().any(|i| i == "LINEAR"), "{pause:?}");
+    assert!(walk.iter().any(|i| i == "LINEAR"), "{walk:?}");
+    assert!(
+        walk.iter().filter(|i| *i == "CUBICSPLINE").count() >= 9,
+        "{walk:?}"
+    );
 }
 
 #[test]

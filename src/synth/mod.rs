@@ -11,8 +11,8 @@
 //!
 //! The result is a [`Clip`]: the root's position and rotation and one angle
 //! per joint, keyed at [`Settings::rate`] with auto-clamped Hermite
-//! interpolation and the tangents stored in the keys, constant keys for
-//! holds, angles unwrapped so a flip keeps its whole turn. Each key's
+//! interpolation and the tangents stored in the keys (a pause's flat),
+//! constant keys for the gaps between motions, angles unwrapped so a flip keeps its whole turn. Each key's
 //! tangent comes from its own motion, so [`Synth::append`] never changes
 //! the clip before the end of the previous motion: the window animates
 //! while the doodle is still being drawn, and appending motions one by one
@@ -241,11 +241,10 @@ impl Synth {
                 .filter(|&t| t > start + 1e-4 && t < end - 1e-4),
         );
         times.push(end);
-        let interp = if motion.kind == MotionKind::Pause {
-            Interp::Constant
-        } else {
-            Interp::Hermite
-        };
+        // A pause too is Hermite: it holds its pose with flat tangents, and
+        // what settles during it (the carried pelvis, the upper body
+        // blending in) moves smoothly instead of in steps.
+        let interp = Interp::Hermite;
         // A pose that is not finite (a degenerate skeleton) keeps the last
         // good one: the clip must always be valid.
         // The body carried over from where the last motion left it (see

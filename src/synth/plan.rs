@@ -292,10 +292,14 @@ impl<'a> Plan<'a> {
     /// A foot as it started (a planted one's heel following the blend).
     fn planted(&self, side: Side, t: f32) -> FootGoal {
         match self.start.feet[idx(side)] {
-            Foot::Planted { toe, .. } => FootGoal::Planted {
-                toe,
-                heel: self.heel(t),
-            },
+            // From the heel it stood on, to this motion's.
+            Foot::Planted { toe, heel } => {
+                let blend = smooth((t - self.t0) / (2.0 * BLEND));
+                FootGoal::Planted {
+                    toe,
+                    heel: heel + (self.gait.heel - heel) * blend,
+                }
+            }
             air => air.goal(),
         }
     }
