@@ -8,6 +8,9 @@ use crate::character::{Bone, Joint, Pose, Side, Skeleton, screen_angle, turn};
 use glam::Vec2;
 use std::f32::consts::{PI, TAU};
 
+/// The soft part of a free leg's reach ([`ik::solve_soft`]).
+const SOFT_REACH: f32 = 0.08;
+
 /// What one foot is doing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum FootGoal {
@@ -143,7 +146,7 @@ impl Rig {
                 )
             }
             FootGoal::Free { ankle, pitch } => {
-                let leg = ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
+                let leg = ik::solve_soft(hip, ankle, self.thigh, self.shin, self.fwd, SOFT_REACH);
                 let (tw, sw) = (
                     screen_angle(leg.knee - hip),
                     screen_angle(leg.ankle - leg.knee),

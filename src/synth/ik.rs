@@ -45,6 +45,29 @@ pub fn solve(hip: Vec2, target: Vec2, l1: f32, l2: f32, forward: f32) -> Leg {
     }
 }
 
+/// Like [`solve`], with a soft reach (after Nicholas, "Soft IK", 2011): a
+/// target within `soft` × (l₁ + l₂) of full reach is approached along an
+/// exponential, so the knee unfolds smoothly instead of snapping straight
+/// (near full extension the knee angle moves infinitely fast with the
+/// target: α = acos(d / 2l) for equal links). The ankle falls short of the
+/// target by at most soft · e⁻¹ of the leg; for feet in the air only.
+pub fn solve_soft(hip: Vec2, target: Vec2, l1: f32, l2: f32, forward: f32, soft: f32) -> Leg {
+    let full = l1 + l2;
+    let ds = (soft * full).max(1e-4);
+    let start = full - ds;
+    let to = target - hip;
+    let d = to.length();
+    if d <= start {
+        return solve(hip, target, l1, l2, forward);
+    }
+    let eased = start + ds * (1.0 - (-(d - start) / ds).exp());
+    let leg = solve(hip, hip + to * (eased / d), l1, l2, forward);
+    Leg {
+        reached: false,
+        ..leg
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -81,6 +104,41 @@ mod tests {
                 last = Some(side);
             }
         }
+    }
+
+    #[test]
+    fn a_soft_leg_unfolds_smoothly_through_full_reach() {
+        // The target pulled away from the hip 0.1 px at a time, through
+        // full reach: the hard knee snaps straight (its angle's rate blows
+        // up at full extension), the soft one never turns more than 1° a
+        // step, stops short of the target by at most soft · e⁻¹ of the leg,
+        // and matches the hard solution well inside its reach.
+        let (l1, l2, soft) = (40.0, 38.0, 0.08);
+        let knee = |leg: Leg| (leg.knee - Vec2::ZERO).angle_to(leg.ankle - leg.knee).abs();
+        let mut last: Option<(f32, f32)> = None;
+        let mut hard_worst = 0.0f32;
+        let mut soft_worst = 0.0f32;
+        for k in 0..400 {
+            let target = Vec2::new(0.0, 60.0 + 0.1 * k as f32);
+            let hard = knee(solve(Vec2::ZERO, target, l1, l2, 1.0));
+            let leg = solve_soft(Vec2::ZERO, target, l1, l2, 1.0, soft);
+            let s = knee(leg);
+            if let Some((h0, s0)) = last {
+                hard_worst = hard_worst.max((hard - h0).abs().to_degrees());
+                soft_worst = soft_worst.max((s - s0).abs().to_degrees());
+            }
+            last = Some((hard, s));
+            let short = target.length().min(l1 + l2) - leg.ankle.length();
+            assert!(short <= soft * (l1 + l2) * (-1f32).exp() + 1e-3, "{short}");
+            if target.length() < (1.0 - soft) * (l1 + l2) {
+                assert!((s - hard).abs() < 1e-4);
+            }
+        }
+        assert!(soft_worst < 1.0, "soft: {soft_worst}° in one step");
+        assert!(
+            hard_worst > 3.0 * soft_worst,
+            "hard {hard_worst}° vs soft {soft_worst}°"
+        );
     }
 
     #[test]
