@@ -237,6 +237,7 @@ fn worst_against_csv(
 fn gltf_linear_and_cubic_and_bvh_read_back_where_the_csv_says_at_every_frame() {
     let dir = tempfile::tempdir().unwrap();
     let mut report = Vec::new();
+    let mut cubic_samples = 0;
     for name in samples() {
         let csv = read_csv(&export(&name, dir.path(), ".csv", &[]));
         let space = Space::of(&name);
@@ -255,26 +256,73 @@ fn gltf_linear_and_cubic_and_bvh_read_back_where_the_csv_says_at_every_frame() {
             );
             report.push(format!("{name}{ext} {extra}: {worst:.4} px"));
         }
-        let bvh = Bvh::read(&export(&name, dir.path(), ".bvh", &[]));
-        assert_eq!(bvh.frames, csv.len(), "{name}.bvh: one frame per CSV frame");
-        assert!(
-            (bvh.frame_time - 1.0 / 30.0).abs() < 1e-6,
-            "{name}: Frame Time {}",
-            bvh.frame_time
-        );
-        let (worst, at) = worst_against_csv(&csv, |k, _| {
-            bvh.positions(k)
-                .into_iter()
-                .map(|(n, p)| (n, (p.x + space.x0, space.ground - p.y)))
-                .collect()
-        });
-        assert!(worst <= TOLERANCE, "{name}.bvh: {worst:.3} px at {at}");
-        report.push(format!("{name}.bvh: {worst:.4} px"));
+        // Between keys too, where a cubic's tangents show: the library's
+        // own pose at a quarter past every frame (no frame or key falls
+        // there), against the cubic glTF, where every track is cubic (a
+        // baked one is straight between its frames, and off by its baking).
+        let sketch = Sketch::load(sample(&name)).unwrap();
+        let anim = motion_doodle::synth::animate(&sketch).unwrap();
+        let scene = Scene::read(&dir.path().join(format!("{name}.gltf")));
+        bvh_against_csv(&name, dir.path(), &csv, &space, &mut report);
+        if scene
+            .channels
+            .iter()
+            .any(|c| c.interpolation != Interpolation::CubicSpline)
+        {
+            continue;
+        }
+        cubic_samples += 1;
+        let mut sampler = motion_doodle::synth::Sampler::new(&anim.clip);
+        let mut between = 0.0f32;
+        for k in 0..csv.len() - 1 {
+            let t = (k as f64 + 0.25) as f32 / 30.0;
+            let posed = anim.character.skeleton.forward(&sampler.pose(t));
+            let found = scene.positions(t);
+            for joint in motion_doodle::character::Joint::ALL {
+                let (x, y) = space.canvas_m(found[joint.as_str()]);
+                let d = glam::Vec2::new(x, y).distance(posed.joint(joint));
+                between = between.max(d);
+                assert!(
+                    d <= TOLERANCE,
+                    "{name}.gltf --cubic at t = {t:.4} s: {joint:?} {d:.3} px off"
+                );
+            }
+        }
+        report.push(format!("{name}.gltf --cubic between keys: {between:.4} px"));
     }
+    assert!(
+        cubic_samples >= 8,
+        "only {cubic_samples} samples export all cubic"
+    );
     println!(
         "worst joint error against the CSV:\n  {}",
         report.join("\n  ")
     );
+}
+
+/// The BVH of `name`, read back by `bvh_anim`, against its CSV.
+fn bvh_against_csv(
+    name: &str,
+    dir: &Path,
+    csv: &[common::CsvFrame],
+    space: &Space,
+    report: &mut Vec<String>,
+) {
+    let bvh = Bvh::read(&export(name, dir, ".bvh", &[]));
+    assert_eq!(bvh.frames, csv.len(), "{name}.bvh: one frame per CSV frame");
+    assert!(
+        (bvh.frame_time - 1.0 / 30.0).abs() < 1e-6,
+        "{name}: Frame Time {}",
+        bvh.frame_time
+    );
+    let (worst, at) = worst_against_csv(csv, |k, _| {
+        bvh.positions(k)
+            .into_iter()
+            .map(|(n, p)| (n, (p.x + space.x0, space.ground - p.y)))
+            .collect()
+    });
+    assert!(worst <= TOLERANCE, "{name}.bvh: {worst:.3} px at {at}");
+    report.push(format!("{name}.bvh: {worst:.4} px"));
 }
 
 #[test]
