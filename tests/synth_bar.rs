@@ -354,8 +354,8 @@ fn no_angle_track_jumps_between_consecutive_keys() {
     // A ratchet on the snaps that remain (1204 before the fixes of the
     // export issue; see its note): fewer is better, more is a regression.
     assert!(
-        spikes.len() <= 210,
-        "{} spikes, more than the 210 allowed",
+        spikes.len() <= 155,
+        "{} spikes, more than the 155 allowed",
         spikes.len()
     );
     assert!(

@@ -532,7 +532,10 @@ impl<'a> Plan<'a> {
                     let k = (v / 0.6).min(1.0);
                     let arc = Vec2::new(0.0, 0.1 * rig.h * (PI * k).sin());
                     feet[idx(side)] = if k < 1.0 {
-                        free(from.lerp(to, smooth(k)) - arc)
+                        FootGoal::Free {
+                            ankle: from.lerp(to, smooth(k)) - arc,
+                            pitch: self.start_pitch(side) * (1.0 - smooth(k)),
+                        }
                     } else {
                         down(to)
                     };
