@@ -349,7 +349,9 @@ impl<'a> Plan<'a> {
         } else {
             0.15 * rig.h
         };
-        let lift = (self.gait.lift * drawn)
+        // (A step drawn in less than DIP_TIME lifts its foot less: a knee
+        // cannot rise and stamp in a few hundredths of a second.)
+        let lift = (self.gait.lift * drawn * self.within(1.0))
             .min(rig.knee_h - rig.ankle_h)
             .max(0.0);
         let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
