@@ -43,8 +43,16 @@ impl From<LoadError> for Failure {
 
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
-        None => not_built("the window (doodle [FILE])", "the app"),
-        Some(Command::Play { .. }) => not_built("doodle play", "the app"),
+        None => window(motion_doodle::app::Options {
+            file: cli.file,
+            restore: cli.restore,
+            play: false,
+        }),
+        Some(Command::Play { file }) => window(motion_doodle::app::Options {
+            file: Some(file),
+            restore: false,
+            play: true,
+        }),
         Some(Command::Info { file }) => info(&file),
         Some(Command::Parse { file, json }) => parse(&file, json),
         Some(Command::Export {
@@ -87,10 +95,12 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
     }
 }
 
-fn not_built(what: &str, stage: &str) -> Result<(), Failure> {
-    Err(Failure::other(format!(
-        "{what} is not built yet (it arrives with {stage})"
-    )))
+/// The window (`doodle [FILE]`, `doodle play FILE`).
+fn window(options: motion_doodle::app::Options) -> Result<(), Failure> {
+    motion_doodle::app::run(options).map_err(|e| Failure {
+        status: if e.is_bad_input() { 2 } else { 1 },
+        message: e.to_string(),
+    })
 }
 
 /// Parses `WxH`, both sides from 1 to 16384.

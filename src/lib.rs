@@ -18,9 +18,12 @@
 //! - [`curves`]: keyframes, interpolation, rotations and timing curves.
 //! - [`render`]: the character skinned on wgpu, the ground, the trail and
 //!   onion skin; headless pictures (PNG, GIF, frame folders).
+//! - [`app`]: the window: drawing, live reading, playback, edits,
+//!   files and autosave.
 //! - [`testkit`]: hand-like doodles and characters with their truth, for
 //!   tests, benchmarks and the sample sketches.
 
+pub mod app;
 pub mod atomic;
 pub mod character;
 pub mod curves;

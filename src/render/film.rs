@@ -142,6 +142,15 @@ impl Film {
         })
     }
 
+    /// Frees the film's meshes on the renderer (the window makes a new film
+    /// whenever the doodle or the clip changes).
+    pub fn release(self, renderer: &mut Renderer) {
+        renderer.remove_mesh(self.figure);
+        if let Some(trail) = self.trail {
+            renderer.remove_mesh(trail);
+        }
+    }
+
     pub fn clip(&self) -> &Clip {
         &self.clip
     }

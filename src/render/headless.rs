@@ -56,11 +56,23 @@ impl Offscreen {
 
     pub fn with_options(options: OffscreenOptions) -> Result<Self, RenderError> {
         let (adapter, device, queue) = open()?;
+        Self::on_device(&adapter, device, queue, options)
+    }
+
+    /// An offscreen target on a device the caller opened: the window draws
+    /// its canvas here, with the same renderer settings as a headless
+    /// render on that adapter, and shows the picture through egui.
+    pub fn on_device(
+        adapter: &wgpu::Adapter,
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        options: OffscreenOptions,
+    ) -> Result<Self, RenderError> {
         let info = adapter.get_info();
         let sample_count = match options.sample_count {
-            Some(n) if n > 1 && supported_sample_count(&adapter, FORMAT) < n => 1,
+            Some(n) if n > 1 && supported_sample_count(adapter, FORMAT) < n => 1,
             Some(n) => n,
-            None => supported_sample_count(&adapter, FORMAT),
+            None => supported_sample_count(adapter, FORMAT),
         };
         let errors = Arc::new(Mutex::new(None));
         let sink = errors.clone();
@@ -129,6 +141,11 @@ impl Offscreen {
         self.readback = t.readback;
         self.padded_row = t.padded_row;
         Ok(())
+    }
+
+    /// The single-sample picture the last draw made (for a window to show).
+    pub fn picture(&self) -> &wgpu::TextureView {
+        &self.resolve_view
     }
 
     /// Draws `frame` and waits for the GPU to finish.
@@ -288,7 +305,10 @@ impl Targets {
         });
         let resolve = texture(
             1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            // Sampled too: the window shows the picture through egui.
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::TEXTURE_BINDING,
             "doodle offscreen picture",
         );
         let resolve_view = resolve.create_view(&Default::default());

@@ -1,0 +1,443 @@
+//! The window's GPU state: the surface, the device, the canvas picture and
+//! egui's renderer.
+//!
+//! The canvas is drawn by the shared [`Renderer`] into an [`Offscreen`]
+//! target on the window's own device (the same format and sample count as
+//! `doodle render` on that adapter), and egui shows that picture in the
+//! central panel. So zoom and pan are only the size and place of an image,
+//! the panels sit beside the canvas, and a frame of the window reads back
+//! exactly what `doodle render` would draw.
+
+use crate::render::film::{Film, Look};
+use crate::render::headless::{Offscreen, OffscreenOptions};
+use crate::render::{Background, Frame, RenderError, View};
+use image::RgbaImage;
+use std::path::Path;
+use std::sync::Arc;
+use winit::window::Window;
+
+/// Why the window could not draw.
+#[derive(Debug, thiserror::Error)]
+pub enum GpuError {
+    #[error("no graphics adapter can draw into the window (tried {tried}); install a Vulkan driver (mesa-vulkan-drivers) or GL")]
+    NoAdapter { tried: String },
+    #[error("cannot draw into the window: {0}")]
+    Surface(String),
+    #[error("cannot open the graphics device: {0}")]
+    Device(String),
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    #[error("cannot write the screenshot {path}: {message}")]
+    Screenshot { path: String, message: String },
+}
+
+/// What became of a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Presented {
+    Shown,
+    /// The surface was not ready (timeout, occluded, reconfigured after
+    /// being outdated or lost): the frame is skipped, the next one drawn.
+    Skipped,
+}
+
+/// The surface, the device and what is drawn with them.
+pub struct Gpu {
+    window: Arc<Window>,
+    instance: wgpu::Instance,
+    adapter: wgpu::Adapter,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    /// The canvas picture and the renderer that draws it.
+    pub canvas: Offscreen,
+    egui: egui_wgpu::Renderer,
+    /// The canvas picture as egui knows it.
+    pub canvas_texture: egui::TextureId,
+}
+
+impl Gpu {
+    /// Opens a device that can draw into `window`: Vulkan first, then GL
+    /// (`WGPU_BACKEND` overrides), as the headless renderer does.
+    pub fn new(window: Arc<Window>, canvas: (u32, u32)) -> Result<Gpu, GpuError> {
+        let tries = match wgpu::Backends::from_env() {
+            Some(chosen) => vec![chosen],
+            None => vec![wgpu::Backends::VULKAN, wgpu::Backends::GL],
+        };
+        let tried = format!("{tries:?}");
+        let mut found = None;
+        for backends in tries {
+            // GL needs the display to make its context; Vulkan does not.
+            let mut desc = wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(
+                window.clone(),
+            ));
+            desc.backends = backends;
+            let instance = wgpu::Instance::new(desc);
+            let Ok(surface) = instance.create_surface(window.clone()) else {
+                continue;
+            };
+            let request = |fallback| {
+                pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+                    power_preference: wgpu::PowerPreference::HighPerformance,
+                    force_fallback_adapter: fallback,
+                    compatible_surface: Some(&surface),
+                    ..Default::default()
+                }))
+                .ok()
+            };
+            if let Some(adapter) = request(false).or_else(|| request(true)) {
+                found = Some((instance, surface, adapter));
+                break;
+            }
+        }
+        let (instance, surface, adapter) = found.ok_or(GpuError::NoAdapter { tried })?;
+        let (device, queue) =
+            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+                label: Some("doodle window"),
+                required_features: wgpu::Features::empty(),
+                required_limits: adapter.limits(),
+                ..Default::default()
+            }))
+            .map_err(|e| GpuError::Device(e.to_string()))?;
+        let size = window.inner_size();
+        let config = configuration(&surface, &adapter, size.width, size.height)?;
+        surface.configure(&device, &config);
+        let canvas = Offscreen::on_device(
+            &adapter,
+            device.clone(),
+            queue.clone(),
+            OffscreenOptions {
+                width: canvas.0.max(1),
+                height: canvas.1.max(1),
+                sample_count: None,
+            },
+        )?;
+        let mut egui = egui_wgpu::Renderer::new(
+            &device,
+            config.format,
+            egui_wgpu::RendererOptions {
+                msaa_samples: 1,
+                depth_stencil_format: None,
+                // Exact colours: a screenshot shows what was drawn.
+                dithering: false,
+                predictable_texture_filtering: false,
+            },
+        );
+        let canvas_texture =
+            egui.register_native_texture(&device, canvas.picture(), wgpu::FilterMode::Linear);
+        Ok(Gpu {
+            window,
+            instance,
+            adapter,
+            surface,
+            config,
+            device,
+            queue,
+            canvas,
+            egui,
+            canvas_texture,
+        })
+    }
+
+    /// Which adapter draws, e.g. "llvmpipe (LLVM 19) on Vulkan".
+    pub fn adapter_name(&self) -> String {
+        let info = self.adapter.get_info();
+        format!("{} on {:?}", info.name, info.backend)
+    }
+
+    /// The window's new size in physical pixels.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        if width > 0 && height > 0 {
+            self.config.width = width;
+            self.config.height = height;
+            self.surface.configure(&self.device, &self.config);
+        }
+    }
+
+    /// The canvas picture's size in pixels (the canvas at the zoom and the
+    /// screen's pixel density).
+    pub fn set_canvas_size(&mut self, width: u32, height: u32) -> Result<(), GpuError> {
+        let (width, height) = (width.max(1), height.max(1));
+        if self.canvas.size() != (width, height) {
+            self.canvas.resize(width, height)?;
+            self.egui.update_egui_texture_from_wgpu_texture(
+                &self.device,
+                self.canvas.picture(),
+                wgpu::FilterMode::Linear,
+                self.canvas_texture,
+            );
+        }
+        Ok(())
+    }
+
+    /// Draws the canvas at clip time `t`, the trail up to `trail_until`;
+    /// without a film (a character that cannot be read), paper and ground.
+    pub fn draw_canvas(
+        &mut self,
+        film: Option<&Film>,
+        empty: &EmptyCanvas,
+        t: f32,
+        trail_until: f32,
+        look: &Look,
+    ) -> Result<(), GpuError> {
+        let canvas = &mut self.canvas;
+        match film {
+            Some(film) => film.frame(t, trail_until, look, |frame| canvas.draw(frame))?,
+            None => canvas.draw(&empty.frame())?,
+        }
+        Ok(())
+    }
+
+    /// The canvas drawn at clip time `t` and read back: the frames of
+    /// `DOODLE_FRAMES`, pixel for pixel what `doodle render` draws.
+    pub fn capture_canvas(
+        &mut self,
+        film: &Film,
+        t: f32,
+        trail_until: f32,
+        look: &Look,
+    ) -> Result<RgbaImage, GpuError> {
+        let canvas = &mut self.canvas;
+        Ok(film.frame(t, trail_until, look, |frame| canvas.render(frame))?)
+    }
+
+    /// Draws egui's frame (the canvas picture inside it) on the surface and
+    /// presents it; `screenshot`: also writes the window's picture there.
+    pub fn present(
+        &mut self,
+        paint: &[egui::ClippedPrimitive],
+        textures: &mut egui::TexturesDelta,
+        pixels_per_point: f32,
+        screenshot: Option<&Path>,
+    ) -> Result<Presented, GpuError> {
+        // egui's textures (its font atlas) change even in a skipped frame.
+        for (id, deltas) in &textures.set {
+            for delta in deltas {
+                self.egui
+                    .update_texture(&self.device, &self.queue, *id, delta);
+            }
+        }
+        let presented = self.present_frame(paint, pixels_per_point, screenshot);
+        for id in &textures.free {
+            self.egui.free_texture(id);
+        }
+        textures.clear();
+        presented
+    }
+
+    fn present_frame(
+        &mut self,
+        paint: &[egui::ClippedPrimitive],
+        pixels_per_point: f32,
+        screenshot: Option<&Path>,
+    ) -> Result<Presented, GpuError> {
+        let texture = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t) => t,
+            wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
+                // Shown, then reconfigured for the next frame.
+                self.surface.configure(&self.device, &self.config);
+                t
+            }
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(Presented::Skipped);
+            }
+            wgpu::CurrentSurfaceTexture::Outdated => {
+                self.surface.configure(&self.device, &self.config);
+                return Ok(Presented::Skipped);
+            }
+            wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface = self
+                    .instance
+                    .create_surface(self.window.clone())
+                    .map_err(|e| GpuError::Surface(e.to_string()))?;
+                self.surface.configure(&self.device, &self.config);
+                return Ok(Presented::Skipped);
+            }
+            wgpu::CurrentSurfaceTexture::Validation => {
+                return Err(GpuError::Surface(
+                    "the surface texture failed validation".into(),
+                ));
+            }
+        };
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [self.config.width, self.config.height],
+            pixels_per_point,
+        };
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("doodle window"),
+            });
+        let extra = self
+            .egui
+            .update_buffers(&self.device, &self.queue, &mut encoder, paint, &screen);
+        let view = texture.texture.create_view(&Default::default());
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("doodle egui"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &view,
+                        resolve_target: None,
+                        depth_slice: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color {
+                                r: 0.12,
+                                g: 0.12,
+                                b: 0.13,
+                                a: 1.0,
+                            }),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    ..Default::default()
+                })
+                .forget_lifetime();
+            self.egui.render(&mut pass, paint, &screen);
+        }
+        let readback = screenshot.map(|_| self.copy_out(&mut encoder, &texture.texture));
+        self.queue
+            .submit(extra.into_iter().chain([encoder.finish()]));
+        if let (Some(path), Some(buffer)) = (screenshot, readback) {
+            self.write_screenshot(path, &buffer, texture.texture.format())?;
+        }
+        self.window.pre_present_notify();
+        self.queue.present(texture);
+        Ok(Presented::Shown)
+    }
+
+    /// Copies the surface texture into a buffer to read back.
+    fn copy_out(&self, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture) -> wgpu::Buffer {
+        let (w, h) = (self.config.width, self.config.height);
+        let row = crate::render::headless::padded_row_bytes(w);
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("doodle screenshot"),
+            size: u64::from(row) * u64::from(h),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(row),
+                    rows_per_image: Some(h),
+                },
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        buffer
+    }
+
+    fn write_screenshot(
+        &self,
+        path: &Path,
+        buffer: &wgpu::Buffer,
+        format: wgpu::TextureFormat,
+    ) -> Result<(), GpuError> {
+        let fail = |message: String| GpuError::Screenshot {
+            path: path.display().to_string(),
+            message,
+        };
+        let (w, h) = (self.config.width, self.config.height);
+        let row = crate::render::headless::padded_row_bytes(w) as usize;
+        let slice = buffer.slice(..);
+        let (send, receive) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = send.send(r);
+        });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| fail(e.to_string()))?;
+        receive
+            .recv()
+            .map_err(|e| fail(e.to_string()))?
+            .map_err(|e| fail(e.to_string()))?;
+        let bgra = matches!(
+            format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        );
+        let mut pixels = Vec::with_capacity(w as usize * h as usize * 4);
+        {
+            let data = slice.get_mapped_range().map_err(|e| fail(e.to_string()))?;
+            for chunk in data.chunks(row).take(h as usize) {
+                for p in chunk[..w as usize * 4].chunks_exact(4) {
+                    let [r, g, b] = if bgra {
+                        [p[2], p[1], p[0]]
+                    } else {
+                        [p[0], p[1], p[2]]
+                    };
+                    pixels.extend_from_slice(&[r, g, b, 255]);
+                }
+            }
+        }
+        buffer.unmap();
+        let image = RgbaImage::from_raw(w, h, pixels).ok_or_else(|| fail("wrong size".into()))?;
+        crate::render::output::write_png(path, &image).map_err(|e| fail(e.to_string()))
+    }
+}
+
+/// A canvas with no character to draw: paper and the ground line.
+pub struct EmptyCanvas {
+    pub canvas: (f32, f32),
+    pub ground: f32,
+}
+
+impl EmptyCanvas {
+    fn frame(&self) -> Frame<'static> {
+        Frame {
+            view: View::fit(self.canvas.0, self.canvas.1),
+            background: Background::Paper,
+            ground: Some(self.ground),
+            trail: None,
+            figures: &[],
+        }
+    }
+}
+
+/// The surface's settings: a plain (not sRGB) format, as egui blends in
+/// gamma space; copyable where the surface allows it, for screenshots.
+fn configuration(
+    surface: &wgpu::Surface,
+    adapter: &wgpu::Adapter,
+    width: u32,
+    height: u32,
+) -> Result<wgpu::SurfaceConfiguration, GpuError> {
+    let caps = surface.get_capabilities(adapter);
+    let format = caps
+        .formats
+        .iter()
+        .copied()
+        .find(|f| !f.is_srgb())
+        .or_else(|| caps.formats.first().copied())
+        .ok_or_else(|| GpuError::Surface("the surface offers no format".into()))?;
+    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT
+        | (caps.usages & wgpu::TextureUsages::COPY_SRC);
+    Ok(wgpu::SurfaceConfiguration {
+        usage,
+        format,
+        color_space: wgpu::SurfaceColorSpace::Auto,
+        width: width.max(1),
+        height: height.max(1),
+        // Fifo waits for the display; on a software driver under Xvfb
+        // there is no vblank, and latency matters more than tearing.
+        present_mode: if caps.present_modes.contains(&wgpu::PresentMode::Mailbox) {
+            wgpu::PresentMode::Mailbox
+        } else {
+            wgpu::PresentMode::AutoVsync
+        },
+        desired_maximum_frame_latency: 1,
+        alpha_mode: caps
+            .alpha_modes
+            .first()
+            .copied()
+            .unwrap_or(wgpu::CompositeAlphaMode::Auto),
+        view_formats: vec![],
+    })
+}

@@ -1,0 +1,667 @@
+//! The sketch being drawn and everything read from it, kept up to date
+//! sample by sample: the window's state without the window.
+//!
+//! A [`Session`] owns the [`Sketch`], the stroke under the pen, the undo
+//! history and the live reading: a [`Reader`] fed each motion sample as it
+//! arrives and a [`Synth`] that each newly final motion is appended to
+//! ([`Synth::append`]), so the character starts performing a gesture as
+//! soon as it is read. The live reading is the file's reading: samples go
+//! to the reader exactly as [`segment::read_sketch`] feeds them (taps are
+//! not read), and every change that is not a new sample (undo, an edit, a
+//! new character stroke) rebuilds it all through the same calls as
+//! [`synth::animate`].
+
+use crate::character::{Character, CharacterError};
+use crate::curves::Clip;
+use crate::segment::{self, Motion, Reader};
+use crate::sketch::{Edit, Link, Links, Sample, Sketch, Stroke};
+use crate::synth::{self, Animation, Settings, Synth};
+use std::path::PathBuf;
+
+/// What a stroke draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// The character's links and details.
+    Character,
+    /// The motion doodle.
+    Motion,
+}
+
+/// The live reading of the doodle and the clip made from it.
+struct Live {
+    character: Result<Character, CharacterError>,
+    /// None while the character cannot be read.
+    reader: Option<Reader>,
+    synth: Option<Synth>,
+    /// How many of the reader's final motions the synth has.
+    appended: usize,
+    /// The final motions, the file's edits applied.
+    motions: Vec<Motion>,
+    orphans: Vec<usize>,
+    /// What the synth was made with.
+    settings: Option<Settings>,
+    clip: Clip,
+}
+
+/// The stroke under the pen.
+struct Pen {
+    mode: Mode,
+    stroke: Stroke,
+}
+
+/// The sketch being drawn; see the module docs.
+pub struct Session {
+    sketch: Sketch,
+    path: Option<PathBuf>,
+    /// Unsaved changes.
+    dirty: bool,
+    pub mode: Mode,
+    pen: Option<Pen>,
+    undo: Vec<Sketch>,
+    redo: Vec<Sketch>,
+    live: Live,
+    /// Bumped whenever the clip, the character or the finished strokes
+    /// change, so the window knows to rebuild what it drew from them.
+    generation: u64,
+}
+
+impl Session {
+    /// A session on `sketch`, saved to `path` when there is one. It opens in
+    /// Motion mode: the first stroke animates the character at once.
+    pub fn new(sketch: Sketch, path: Option<PathBuf>) -> Session {
+        let live = Live::read(&sketch);
+        Session {
+            sketch,
+            path,
+            dirty: false,
+            mode: Mode::Motion,
+            pen: None,
+            undo: Vec::new(),
+            redo: Vec::new(),
+            live,
+            generation: 0,
+        }
+    }
+
+    pub fn sketch(&self) -> &Sketch {
+        &self.sketch
+    }
+
+    pub fn path(&self) -> Option<&PathBuf> {
+        self.path.as_ref()
+    }
+
+    pub fn set_path(&mut self, path: PathBuf) {
+        self.path = Some(path);
+    }
+
+    pub fn is_dirty(&self) -> bool {
+        self.dirty
+    }
+
+    /// After a save: nothing is unsaved.
+    pub fn mark_saved(&mut self) {
+        self.dirty = false;
+    }
+
+    /// Marks restored or otherwise unsaved content.
+    pub fn mark_dirty(&mut self) {
+        self.dirty = true;
+    }
+
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// The character, or why the drawn one cannot be read.
+    pub fn character(&self) -> Result<&Character, &CharacterError> {
+        self.live.character.as_ref()
+    }
+
+    /// The final motions read so far (edits applied).
+    pub fn motions(&self) -> &[Motion] {
+        &self.live.motions
+    }
+
+    /// The gesture under the pen, not final yet.
+    pub fn tentative(&self) -> Option<Motion> {
+        self.live.reader.as_ref().and_then(Reader::tentative)
+    }
+
+    /// The clip so far.
+    pub fn clip(&self) -> &Clip {
+        &self.live.clip
+    }
+
+    /// The synthesizer's settings (clip time of a sketch time).
+    pub fn settings(&self) -> Option<Settings> {
+        let character = self.live.character.as_ref().ok()?;
+        Some(Settings::for_sketch(&self.sketch, character))
+    }
+
+    /// The motions' places in the clip.
+    pub fn spans(&self) -> &[synth::Span] {
+        self.live.synth.as_ref().map_or(&[], |s| s.spans())
+    }
+
+    /// The live state as an [`Animation`], for export and for comparing
+    /// with [`synth::animate`] of the saved file.
+    pub fn animation(&self) -> Option<Animation> {
+        let character = self.live.character.as_ref().ok()?.clone();
+        let reader = self.live.reader.as_ref()?;
+        let mut reading = reader.reading();
+        reading.tentative = None;
+        reading.motions = self.live.motions.clone();
+        Some(Animation {
+            settings: Settings::for_sketch(&self.sketch, &character),
+            character,
+            reading,
+            orphans: self.live.orphans.clone(),
+            clip: self.live.clip.clone(),
+        })
+    }
+
+    /// The stroke under the pen, if any.
+    pub fn pen_stroke(&self) -> Option<(Mode, &Stroke)> {
+        self.pen.as_ref().map(|p| (p.mode, &p.stroke))
+    }
+
+    pub fn is_drawing(&self) -> bool {
+        self.pen.is_some()
+    }
+
+    /// The sketch time a new sample may carry at the earliest: strokes are
+    /// ordered by time, and within a stroke time never goes back.
+    pub fn earliest_time(&self) -> f64 {
+        let pen = self
+            .pen
+            .as_ref()
+            .and_then(|p| p.stroke.end())
+            .unwrap_or(f64::NEG_INFINITY);
+        self.sketch
+            .last_time()
+            .unwrap_or(f64::NEG_INFINITY)
+            .max(pen)
+    }
+
+    /// The pen touches down at canvas point (x, y) at sketch time t.
+    pub fn pen_down(&mut self, x: f32, y: f32, t: f64) {
+        self.pen = Some(Pen {
+            mode: self.mode,
+            stroke: Stroke::default(),
+        });
+        self.pen_move(x, y, t);
+    }
+
+    /// The pen moves while down. A sample earlier than the last is taken at
+    /// the last one's time.
+    pub fn pen_move(&mut self, x: f32, y: f32, t: f64) {
+        if !(x.is_finite() && y.is_finite() && t.is_finite()) {
+            return;
+        }
+        let t = t.max(self.earliest_time()).max(0.0);
+        let Some(pen) = self.pen.as_mut() else {
+            return;
+        };
+        let sample = Sample::new(x, y, t);
+        if pen.stroke.points.last().is_some_and(|p| p.x == x && p.y == y) {
+            return;
+        }
+        pen.stroke.points.push(sample);
+        if pen.mode != Mode::Motion {
+            return;
+        }
+        let Some(reader) = self.live.reader.as_mut() else {
+            return;
+        };
+        // A tap (one sample) is not read, so the first sample waits for
+        // the second.
+        match pen.stroke.points.len() {
+            1 => {}
+            2 => {
+                reader.push(pen.stroke.points[0]);
+                reader.push(sample);
+            }
+            _ => reader.push(sample),
+        }
+        self.take_new_motions();
+    }
+
+    /// The pen lifts: the stroke joins the sketch. Returns whether the
+    /// sketch changed (and should be autosaved).
+    pub fn pen_up(&mut self) -> bool {
+        let Some(pen) = self.pen.take() else {
+            return false;
+        };
+        if pen.stroke.points.is_empty() {
+            return false;
+        }
+        self.remember();
+        match pen.mode {
+            Mode::Motion => {
+                let read = pen.stroke.points.len() > 1;
+                self.sketch.motion.push(pen.stroke);
+                if read && let Some(reader) = self.live.reader.as_mut() {
+                    reader.lift();
+                    self.take_new_motions();
+                }
+            }
+            Mode::Character => {
+                self.sketch.character.push(pen.stroke);
+                self.live = Live::read(&self.sketch);
+            }
+        }
+        self.changed();
+        true
+    }
+
+    /// Drops the stroke under the pen (a cancelled touch).
+    pub fn pen_cancel(&mut self) {
+        if self.pen.take().is_some() {
+            self.live = Live::read(&self.sketch);
+            self.generation += 1;
+        }
+    }
+
+    /// Undoes the last change (a stroke, a cut, an edit, a link).
+    pub fn undo(&mut self) -> bool {
+        self.swap_history(true)
+    }
+
+    pub fn redo(&mut self) -> bool {
+        self.swap_history(false)
+    }
+
+    fn swap_history(&mut self, undo: bool) -> bool {
+        self.pen = None;
+        let (from, to) = if undo {
+            (&mut self.undo, &mut self.redo)
+        } else {
+            (&mut self.redo, &mut self.undo)
+        };
+        let Some(sketch) = from.pop() else {
+            return false;
+        };
+        to.push(std::mem::replace(&mut self.sketch, sketch));
+        self.live = Live::read(&self.sketch);
+        self.changed();
+        true
+    }
+
+    /// Undoes the last gesture: the doodle cut back to the touch-down where
+    /// it began (strokes after it removed).
+    pub fn cut_last_gesture(&mut self) -> bool {
+        let Some(at) = self.live.reader_motions().last().map(|m| m.t0) else {
+            return false;
+        };
+        self.remember();
+        for stroke in &mut self.sketch.motion {
+            stroke.points.retain(|p| p.t <= at);
+        }
+        // A stroke cut to one sample would be a tap: drop it.
+        self.sketch.motion.retain(|s| s.points.len() > 1);
+        self.live = Live::read(&self.sketch);
+        self.changed();
+        true
+    }
+
+    /// Sets the correction of the motion whose `t0` (as read) is `edit.at`,
+    /// replacing any earlier one; an edit with no override removes it.
+    pub fn set_edit(&mut self, edit: Edit) {
+        self.remember();
+        let same = |e: &Edit| (e.at - edit.at).abs() < 1e-6;
+        let empty = edit.kind.is_none()
+            && edit.direction.is_none()
+            && edit.height.is_none()
+            && edit.distance.is_none()
+            && edit.duration.is_none();
+        match self.sketch.edits.iter_mut().find(|e| same(e)) {
+            Some(e) if !empty => *e = edit,
+            Some(_) => self.sketch.edits.retain(|e| !same(e)),
+            None if !empty => self.sketch.edits.push(edit),
+            None => {}
+        }
+        self.live = Live::read(&self.sketch);
+        self.changed();
+    }
+
+    /// The edit for the motion read at `t0`, if any.
+    pub fn edit_at(&self, t0: f64) -> Option<&Edit> {
+        self.sketch.edits.iter().find(|e| (e.at - t0).abs() < 1e-6)
+    }
+
+    /// The motions as read, before edits (their `t0` names an edit).
+    pub fn read_motions(&self) -> &[Motion] {
+        self.live.reader_motions()
+    }
+
+    /// Says that character stroke `stroke` draws `link`: the person's
+    /// correction, saved as the file's `links`. The stroke that drew the
+    /// link before takes the clicked stroke's old link, so the seven stay
+    /// distinct.
+    pub fn assign_link(&mut self, stroke: usize, link: Link) -> bool {
+        let Ok(character) = self.live.character.as_ref() else {
+            return false;
+        };
+        if character.builtin || stroke >= self.sketch.character.len() {
+            return false;
+        }
+        let mut links: Links = self.sketch.links.unwrap_or(character.links);
+        let before = links.get(link);
+        if let Some(old) = Link::ALL.into_iter().find(|&l| links.get(l) == stroke) {
+            links.set(old, before);
+        }
+        links.set(link, stroke);
+        self.remember();
+        self.sketch.links = Some(links);
+        self.live = Live::read(&self.sketch);
+        self.changed();
+        true
+    }
+
+    /// The file's `speed`, a saved setting.
+    pub fn set_speed(&mut self, speed: f64) {
+        if speed.is_finite() && speed > 0.0 && speed != self.sketch.speed {
+            self.remember();
+            self.sketch.speed = speed;
+            self.live = Live::read(&self.sketch);
+            self.changed();
+        }
+    }
+
+    /// Replaces the sketch (a file opened, a recovery restored).
+    pub fn replace(&mut self, sketch: Sketch, path: Option<PathBuf>) {
+        *self = Session::new(sketch, path);
+        self.generation += 1;
+    }
+
+    fn remember(&mut self) {
+        self.undo.push(self.sketch.clone());
+        self.redo.clear();
+    }
+
+    fn changed(&mut self) {
+        self.dirty = true;
+        self.generation += 1;
+    }
+
+    /// The synthesizer's settings with the stroke under the pen counted in:
+    /// the doodle's first sample may be the pen's.
+    fn live_settings(&self, character: &Character) -> Settings {
+        match (&self.pen, self.sketch.doodle_start()) {
+            (Some(pen), None) if pen.mode == Mode::Motion => {
+                let mut sketch = self.sketch.clone();
+                sketch.motion = vec![pen.stroke.clone()];
+                Settings::for_sketch(&sketch, character)
+            }
+            _ => Settings::for_sketch(&self.sketch, character),
+        }
+    }
+
+    /// Hands the reader's newly final motions to the synthesizer.
+    fn take_new_motions(&mut self) {
+        let (Some(reader), Ok(character)) =
+            (self.live.reader.as_ref(), self.live.character.as_ref())
+        else {
+            return;
+        };
+        if reader.motions().len() == self.live.appended {
+            return;
+        }
+        let settings = self.live_settings(character);
+        let live = &mut self.live;
+        let (Some(reader), Ok(character)) = (live.reader.as_ref(), live.character.as_ref()) else {
+            return;
+        };
+        let read = reader.motions();
+        if live.settings != Some(settings) {
+            // The doodle's first motion: clip time starts at its first
+            // sample, and the character stands there.
+            live.synth = None;
+        }
+        live.settings = Some(settings);
+        if self.sketch.edits.is_empty() {
+            let synth = live
+                .synth
+                .get_or_insert_with(|| Synth::new(character, settings));
+            for m in &read[live.appended..] {
+                synth.append(m);
+            }
+            live.motions.extend_from_slice(&read[live.appended..]);
+        } else {
+            // An edit may move every later motion: synthesize them all.
+            let mut motions = read.to_vec();
+            live.orphans = segment::apply_edits(&mut motions, &self.sketch.edits).orphans;
+            live.synth = Some(synth::synthesize(character, settings, &motions));
+            live.motions = motions;
+        }
+        live.appended = read.len();
+        if let Some(synth) = &live.synth {
+            live.clip = synth.clip();
+        }
+        self.generation += 1;
+    }
+}
+
+impl Live {
+    /// Everything read from `sketch` afresh, as [`synth::animate`] reads it.
+    fn read(sketch: &Sketch) -> Live {
+        let character = Character::from_sketch(sketch);
+        let Ok(c) = character.as_ref() else {
+            return Live {
+                character,
+                reader: None,
+                synth: None,
+                appended: 0,
+                motions: Vec::new(),
+                orphans: Vec::new(),
+                settings: None,
+                clip: Clip::new(0.0),
+            };
+        };
+        let reader = reader_of(sketch, c);
+        let mut motions = reader.motions().to_vec();
+        let orphans = segment::apply_edits(&mut motions, &sketch.edits).orphans;
+        let settings = Settings::for_sketch(sketch, c);
+        let synth = synth::synthesize(c, settings, &motions);
+        Live {
+            settings: Some(settings),
+            appended: reader.motions().len(),
+            clip: synth.clip(),
+            character,
+            reader: Some(reader),
+            synth: Some(synth),
+            motions,
+            orphans,
+        }
+    }
+
+    fn reader_motions(&self) -> &[Motion] {
+        self.reader.as_ref().map_or(&[], Reader::motions)
+    }
+}
+
+/// A reader fed the sketch's doodle as [`segment::read_strokes`] feeds it,
+/// left open for the next stroke.
+fn reader_of(sketch: &Sketch, character: &Character) -> Reader {
+    let mut order: Vec<&Stroke> = sketch
+        .motion
+        .iter()
+        .filter(|s| s.points.len() > 1)
+        .collect();
+    order.sort_by(|a, b| {
+        a.start()
+            .unwrap_or(0.0)
+            .total_cmp(&b.start().unwrap_or(0.0))
+    });
+    let mut reader = Reader::new(character.height, character.facing, sketch.ground);
+    for stroke in order {
+        for &s in &stroke.points {
+            reader.push(s);
+        }
+        reader.lift();
+    }
+    reader
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sketch::{Direction, Facing, MotionKind};
+    use crate::testkit::doodle::{DoodleSpec, Gesture, draw};
+    use crate::testkit::hand::{Hand, Rng};
+    use glam::Vec2;
+
+    /// A doodle of walk, jump, walk from the built-in character's feet.
+    fn doodle() -> Vec<Stroke> {
+        let mut rng = Rng::new(7);
+        let h = 160.0;
+        let g = |kind| Gesture::random(kind, Direction::Forward, h, &mut Rng::new(3));
+        let spec = DoodleSpec {
+            h,
+            facing: Facing::Right,
+            start: Vec2::new(192.0, 600.0),
+            t0: 1.0,
+            gestures: vec![
+                g(MotionKind::Walk),
+                g(MotionKind::Jump),
+                g(MotionKind::Walk),
+            ],
+            hand: Hand::default(),
+            shear: 0.0,
+            drift: 0.0,
+            lifts: vec![1],
+            lift_time: 0.4,
+        };
+        draw(&spec, &mut rng).strokes
+    }
+
+    fn draw_into(session: &mut Session, strokes: &[Stroke]) {
+        for stroke in strokes {
+            let first = stroke.points[0];
+            session.pen_down(first.x, first.y, first.t);
+            for p in &stroke.points[1..] {
+                session.pen_move(p.x, p.y, p.t);
+            }
+            assert!(session.pen_up());
+        }
+    }
+
+    #[test]
+    fn live_reading_is_the_file_reading() {
+        let mut session = Session::new(Sketch::default(), None);
+        let strokes = doodle();
+        draw_into(&mut session, &strokes);
+        let anim = synth::animate(session.sketch()).unwrap();
+        assert!(anim.reading.motions.len() >= 3);
+        assert_eq!(session.motions(), &anim.reading.motions[..]);
+        assert_eq!(session.clip(), &anim.clip);
+        let live = session.animation().unwrap();
+        assert_eq!(live.reading.tokens, anim.reading.tokens);
+    }
+
+    #[test]
+    fn motions_arrive_while_drawing() {
+        let mut session = Session::new(Sketch::default(), None);
+        let strokes = doodle();
+        let stroke = &strokes[0];
+        session.pen_down(stroke.points[0].x, stroke.points[0].y, stroke.points[0].t);
+        let mut seen_before_lift = 0;
+        for p in &stroke.points[1..] {
+            session.pen_move(p.x, p.y, p.t);
+            seen_before_lift = session.motions().len();
+        }
+        assert!(seen_before_lift >= 1, "a gesture is final before pen-up");
+        assert!(session.clip().duration > 0.0);
+    }
+
+    #[test]
+    fn a_tap_is_kept_and_not_read() {
+        let mut session = Session::new(Sketch::default(), None);
+        session.pen_down(300.0, 600.0, 0.5);
+        assert!(session.pen_up());
+        draw_into(&mut session, &doodle());
+        let anim = synth::animate(session.sketch()).unwrap();
+        assert_eq!(session.sketch().motion.len(), 3);
+        assert_eq!(session.motions(), &anim.reading.motions[..]);
+    }
+
+    #[test]
+    fn undo_and_redo_strokes() {
+        let mut session = Session::new(Sketch::default(), None);
+        let strokes = doodle();
+        draw_into(&mut session, &strokes);
+        let whole = session.sketch().clone();
+        let motions = session.motions().len();
+        assert!(session.undo());
+        assert_eq!(session.sketch().motion.len(), strokes.len() - 1);
+        assert!(session.motions().len() < motions);
+        assert!(session.redo());
+        assert_eq!(session.sketch(), &whole);
+        assert_eq!(session.motions().len(), motions);
+        // Drawing after an undo forgets the redo.
+        assert!(session.undo());
+        session.pen_down(900.0, 600.0, 40.0);
+        session.pen_move(910.0, 600.0, 40.1);
+        session.pen_up();
+        assert!(!session.redo());
+    }
+
+    #[test]
+    fn cutting_the_last_gesture_goes_back_to_its_touch_down() {
+        let mut session = Session::new(Sketch::default(), None);
+        draw_into(&mut session, &doodle());
+        let before: Vec<Motion> = session.read_motions().to_vec();
+        let last = before.last().unwrap().clone();
+        assert!(session.cut_last_gesture());
+        let end = session.sketch().last_time().unwrap();
+        assert!(end <= last.t0, "nothing drawn after the touch-down");
+        assert_eq!(session.read_motions(), &before[..before.len() - 1]);
+        assert!(session.undo());
+        assert_eq!(session.read_motions(), &before[..]);
+    }
+
+    #[test]
+    fn edits_resynthesize_and_are_saved() {
+        let mut session = Session::new(Sketch::default(), None);
+        draw_into(&mut session, &doodle());
+        let first = session.read_motions()[0].clone();
+        session.set_edit(Edit {
+            at: first.t0,
+            kind: Some(MotionKind::Jump),
+            height: Some(120.0),
+            ..Default::default()
+        });
+        assert_eq!(session.sketch().edits.len(), 1);
+        assert_eq!(session.motions()[0].kind, MotionKind::Jump);
+        assert!(session.motions()[0].edited);
+        let anim = synth::animate(session.sketch()).unwrap();
+        assert_eq!(session.clip(), &anim.clip);
+        // Clearing every override removes the edit.
+        session.set_edit(Edit {
+            at: first.t0,
+            ..Default::default()
+        });
+        assert!(session.sketch().edits.is_empty());
+        assert_eq!(session.motions()[0].kind, first.kind);
+    }
+
+    #[test]
+    fn a_new_sketch_stands_the_builtin_character_at_fifteen_percent() {
+        let session = Session::new(Sketch::default(), None);
+        let s = session.settings().unwrap();
+        assert!((s.start_x - 0.15 * 1280.0).abs() < 1.0, "{}", s.start_x);
+        assert_eq!(session.mode, Mode::Motion);
+        assert_eq!(session.clip().duration, 0.0);
+    }
+
+    #[test]
+    fn dirty_until_saved() {
+        let mut session = Session::new(Sketch::default(), None);
+        assert!(!session.is_dirty());
+        draw_into(&mut session, &doodle()[..1]);
+        assert!(session.is_dirty());
+        session.mark_saved();
+        assert!(!session.is_dirty());
+    }
+}
