@@ -40,7 +40,10 @@ static PICTURES: LazyLock<Vec<Picture>> = LazyLock::new(|| {
             let doodle = draw(&spec, &mut rng);
             let all = doodle.strokes.iter().flat_map(|s| s.points.iter());
             let (lo, hi) = all.fold(
-                (glam::Vec2::splat(f32::INFINITY), glam::Vec2::splat(f32::NEG_INFINITY)),
+                (
+                    glam::Vec2::splat(f32::INFINITY),
+                    glam::Vec2::splat(f32::NEG_INFINITY),
+                ),
                 |(lo, hi), p| (lo.min(p.pos()), hi.max(p.pos())),
             );
             let side = (hi - lo).max_element().max(1.0);
@@ -58,7 +61,9 @@ static PICTURES: LazyLock<Vec<Picture>> = LazyLock::new(|| {
                 })
                 .collect();
             let name = match direction {
-                Direction::InPlace if !matches!(kind.as_str(), "jump_in_place" | "stomp_in_place" | "pause") => {
+                Direction::InPlace
+                    if !matches!(kind.as_str(), "jump_in_place" | "stomp_in_place" | "pause") =>
+                {
                     format!("{kind} (in place)")
                 }
                 _ => kind.to_string(),
@@ -71,35 +76,35 @@ static PICTURES: LazyLock<Vec<Picture>> = LazyLock::new(|| {
 /// Shows the sheet: a grid of pictures, four a row.
 pub fn show(ui: &mut Ui) {
     ui.label("Doodle from the character's feet, left to right; each gesture is read as you draw. Drawn right to left it goes backward.");
-    egui::Grid::new("gestures").spacing(vec2(12.0, 8.0)).show(ui, |ui| {
-        for (i, picture) in PICTURES.iter().enumerate() {
-            ui.vertical(|ui| {
-                let (rect, _) = ui.allocate_exact_size(vec2(130.0, 70.0), egui::Sense::hover());
-                let painter = ui.painter_at(rect);
-                painter.rect_filled(rect, 3.0, Color32::from_rgb(247, 243, 232));
-                let inner = rect.shrink(6.0);
-                let size = inner.width().min(inner.height() * 2.0);
-                for stroke in &picture.strokes {
-                    let points: Vec<Pos2> = stroke
-                        .iter()
-                        .map(|p| {
-                            inner.left_bottom() + vec2(p.x * size, (p.y - 1.0) * size)
-                        })
-                        .collect();
-                    painter.add(egui::Shape::line(
-                        points,
-                        Stroke::new(1.5, Color32::from_rgb(31, 119, 180)),
-                    ));
+    egui::Grid::new("gestures")
+        .spacing(vec2(12.0, 8.0))
+        .show(ui, |ui| {
+            for (i, picture) in PICTURES.iter().enumerate() {
+                ui.vertical(|ui| {
+                    let (rect, _) = ui.allocate_exact_size(vec2(130.0, 70.0), egui::Sense::hover());
+                    let painter = ui.painter_at(rect);
+                    painter.rect_filled(rect, 3.0, Color32::from_rgb(247, 243, 232));
+                    let inner = rect.shrink(6.0);
+                    let size = inner.width().min(inner.height() * 2.0);
+                    for stroke in &picture.strokes {
+                        let points: Vec<Pos2> = stroke
+                            .iter()
+                            .map(|p| inner.left_bottom() + vec2(p.x * size, (p.y - 1.0) * size))
+                            .collect();
+                        painter.add(egui::Shape::line(
+                            points,
+                            Stroke::new(1.5, Color32::from_rgb(31, 119, 180)),
+                        ));
+                    }
+                    painter.line_segment(
+                        [inner.left_bottom(), inner.right_bottom()],
+                        Stroke::new(1.0, Color32::from_rgb(112, 101, 86)),
+                    );
+                    ui.label(&picture.name);
+                });
+                if i % 4 == 3 {
+                    ui.end_row();
                 }
-                painter.line_segment(
-                    [inner.left_bottom(), inner.right_bottom()],
-                    Stroke::new(1.0, Color32::from_rgb(112, 101, 86)),
-                );
-                ui.label(&picture.name);
-            });
-            if i % 4 == 3 {
-                ui.end_row();
             }
-        }
-    });
+        });
 }

@@ -19,7 +19,9 @@ use winit::window::Window;
 /// Why the window could not draw.
 #[derive(Debug, thiserror::Error)]
 pub enum GpuError {
-    #[error("no graphics adapter can draw into the window (tried {tried}); install a Vulkan driver (mesa-vulkan-drivers) or GL")]
+    #[error(
+        "no graphics adapter can draw into the window (tried {tried}); install a Vulkan driver (mesa-vulkan-drivers) or GL"
+    )]
     NoAdapter { tried: String },
     #[error("cannot draw into the window: {0}")]
     Surface(String),
@@ -91,14 +93,13 @@ impl Gpu {
             }
         }
         let (instance, surface, adapter) = found.ok_or(GpuError::NoAdapter { tried })?;
-        let (device, queue) =
-            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-                label: Some("doodle window"),
-                required_features: wgpu::Features::empty(),
-                required_limits: adapter.limits(),
-                ..Default::default()
-            }))
-            .map_err(|e| GpuError::Device(e.to_string()))?;
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("doodle window"),
+            required_features: wgpu::Features::empty(),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| GpuError::Device(e.to_string()))?;
         let size = window.inner_size();
         let config = configuration(&surface, &adapter, size.width, size.height)?;
         surface.configure(&device, &config);
@@ -142,7 +143,10 @@ impl Gpu {
     /// Which adapter draws, e.g. "llvmpipe (LLVM 19) on Vulkan".
     pub fn adapter_name(&self) -> String {
         let info = self.adapter.get_info();
-        format!("{} on {:?}", info.name, info.backend)
+        format!(
+            "{} on {:?}, {:?} {:?}",
+            info.name, info.backend, self.config.present_mode, self.config.format
+        )
     }
 
     /// The window's new size in physical pixels.
@@ -268,9 +272,9 @@ impl Gpu {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("doodle window"),
             });
-        let extra = self
-            .egui
-            .update_buffers(&self.device, &self.queue, &mut encoder, paint, &screen);
+        let extra =
+            self.egui
+                .update_buffers(&self.device, &self.queue, &mut encoder, paint, &screen);
         let view = texture.texture.create_view(&Default::default());
         {
             let mut pass = encoder
@@ -307,7 +311,11 @@ impl Gpu {
     }
 
     /// Copies the surface texture into a buffer to read back.
-    fn copy_out(&self, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture) -> wgpu::Buffer {
+    fn copy_out(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        texture: &wgpu::Texture,
+    ) -> wgpu::Buffer {
         let (w, h) = (self.config.width, self.config.height);
         let row = crate::render::headless::padded_row_bytes(w);
         let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
@@ -417,8 +425,8 @@ fn configuration(
         .find(|f| !f.is_srgb())
         .or_else(|| caps.formats.first().copied())
         .ok_or_else(|| GpuError::Surface("the surface offers no format".into()))?;
-    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT
-        | (caps.usages & wgpu::TextureUsages::COPY_SRC);
+    let usage =
+        wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_SRC);
     Ok(wgpu::SurfaceConfiguration {
         usage,
         format,
@@ -427,11 +435,10 @@ fn configuration(
         height: height.max(1),
         // Fifo waits for the display; on a software driver under Xvfb
         // there is no vblank, and latency matters more than tearing.
-        present_mode: if caps.present_modes.contains(&wgpu::PresentMode::Mailbox) {
-            wgpu::PresentMode::Mailbox
-        } else {
-            wgpu::PresentMode::AutoVsync
-        },
+        present_mode: [wgpu::PresentMode::Mailbox, wgpu::PresentMode::Immediate]
+            .into_iter()
+            .find(|m| caps.present_modes.contains(m) && std::env::var_os("DOODLE_VSYNC").is_none())
+            .unwrap_or(wgpu::PresentMode::AutoVsync),
         desired_maximum_frame_latency: 1,
         alpha_mode: caps
             .alpha_modes

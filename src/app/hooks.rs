@@ -36,7 +36,11 @@ pub struct Hooks {
 
 impl Hooks {
     pub fn from_env() -> Hooks {
-        let path = |name| std::env::var_os(name).filter(|v| !v.is_empty()).map(PathBuf::from);
+        let path = |name| {
+            std::env::var_os(name)
+                .filter(|v| !v.is_empty())
+                .map(PathBuf::from)
+        };
         Hooks {
             log: path("DOODLE_LOG").and_then(|p| {
                 std::fs::File::create(&p)

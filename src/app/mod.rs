@@ -88,10 +88,10 @@ pub fn run(options: Options) -> Result<(), AppError> {
 
 /// The window's title: the file's name, starred when unsaved.
 fn title(session: &Session) -> String {
-    let name = session
-        .path()
-        .and_then(|p| p.file_name())
-        .map_or_else(|| "untitled".to_string(), |n| n.to_string_lossy().into_owned());
+    let name = session.path().and_then(|p| p.file_name()).map_or_else(
+        || "untitled".to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
     format!(
         "{name}{} — Motion Doodle",
         if session.is_dirty() { " *" } else { "" }

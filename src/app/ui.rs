@@ -124,65 +124,65 @@ impl App {
             return;
         }
         let duration = self.session.clip().duration;
-        let pressed = |key| ctx.input(|i| i.key_pressed(key));
-        let (command, shift) = ctx.input(|i| (i.modifiers.command, i.modifiers.shift));
-        if command {
-            if pressed(Key::Z) && shift || pressed(Key::Y) {
-                self.redo();
-            } else if pressed(Key::Z) {
-                self.undo();
-            }
-            if pressed(Key::S) {
-                self.save_or_ask(false);
-            }
-            if pressed(Key::O) {
-                self.dialogs.file = Some(FileDialog::new(FileAction::Open, self.session.path()));
-            }
-            if pressed(Key::E) {
-                self.dialogs.file = Some(FileDialog::new(FileAction::Export, self.session.path()));
-            }
-            if pressed(Key::Q) {
-                self.request_quit();
-            }
-            return;
+        // Each key press with the modifiers it was pressed with (a press
+        // and its release may come within one frame).
+        let pressed = |modifiers, key| ctx.input_mut(|i| i.consume_key(modifiers, key));
+        use egui::Modifiers as M;
+        if pressed(M::COMMAND | M::SHIFT, Key::Z) || pressed(M::COMMAND, Key::Y) {
+            self.redo();
         }
-        if pressed(Key::Space) {
+        if pressed(M::COMMAND, Key::Z) {
+            self.undo();
+        }
+        if pressed(M::COMMAND, Key::S) {
+            self.save_or_ask(false);
+        }
+        if pressed(M::COMMAND, Key::O) {
+            self.dialogs.file = Some(FileDialog::new(FileAction::Open, self.session.path()));
+        }
+        if pressed(M::COMMAND, Key::E) {
+            self.dialogs.file = Some(FileDialog::new(FileAction::Export, self.session.path()));
+        }
+        if pressed(M::COMMAND, Key::Q) {
+            self.request_quit();
+        }
+        if pressed(M::NONE, Key::Space) {
             self.playhead.toggle();
         }
-        if pressed(Key::ArrowRight) {
+        if pressed(M::NONE, Key::ArrowRight) {
             self.playhead.step(1, duration);
         }
-        if pressed(Key::ArrowLeft) {
+        if pressed(M::NONE, Key::ArrowLeft) {
             self.playhead.step(-1, duration);
         }
-        if pressed(Key::L) {
+        if pressed(M::NONE, Key::L) {
             self.playhead.looping = !self.playhead.looping;
         }
-        if pressed(Key::O) {
+        if pressed(M::NONE, Key::O) {
             self.toggle_onion();
         }
-        if pressed(Key::C) {
+        if pressed(M::NONE, Key::C) {
             self.session.mode = Mode::Character;
         }
-        if pressed(Key::M) {
+        if pressed(M::NONE, Key::M) {
             self.session.mode = Mode::Motion;
         }
-        if pressed(Key::Backspace) {
+        if pressed(M::NONE, Key::Backspace) {
             self.cut_gesture();
         }
-        if pressed(Key::F1) || pressed(Key::Questionmark) || pressed(Key::H) {
+        if pressed(M::NONE, Key::F1) || pressed(M::NONE, Key::H) {
             self.dialogs.cheat_sheet = !self.dialogs.cheat_sheet;
         }
-        if pressed(Key::F12) {
+        if pressed(M::NONE, Key::F12) {
             self.dialogs.screenshot = Some(self.hooks.next_screenshot());
         }
-        if pressed(Key::Plus) || pressed(Key::Equals) {
+        if pressed(M::NONE, Key::Plus) || pressed(M::NONE, Key::Equals) {
             self.zoom = (self.zoom * 1.25).min(2.0);
         }
-        if pressed(Key::Minus) {
+        if pressed(M::NONE, Key::Minus) {
             self.zoom = (self.zoom / 1.25).max(0.25);
         }
-        if pressed(Key::Num0) {
+        if pressed(M::NONE, Key::Num0) {
             self.zoom = 1.0;
         }
     }
@@ -313,10 +313,18 @@ impl App {
                 self.playhead.toggle();
             }
             let duration = self.session.clip().duration;
-            if ui.button("< frame").on_hover_text("←: a frame back").clicked() {
+            if ui
+                .button("< frame")
+                .on_hover_text("←: a frame back")
+                .clicked()
+            {
                 self.playhead.step(-1, duration);
             }
-            if ui.button("frame >").on_hover_text("→: a frame on").clicked() {
+            if ui
+                .button("frame >")
+                .on_hover_text("→: a frame on")
+                .clicked()
+            {
                 self.playhead.step(1, duration);
             }
         });
@@ -404,7 +412,10 @@ impl App {
                 }
             });
         ui.separator();
-        let Some(i) = self.selected.filter(|&i| i < motions.len() && i < read.len()) else {
+        let Some(i) = self
+            .selected
+            .filter(|&i| i < motions.len() && i < read.len())
+        else {
             ui.small("Select a motion to correct it.");
             return;
         };
@@ -502,10 +513,16 @@ impl App {
             "{:.2} s of {:.2} s{}",
             self.playhead.t,
             duration,
-            if self.playhead.playing { "" } else { "  (paused)" }
+            if self.playhead.playing {
+                ""
+            } else {
+                "  (paused)"
+            }
         ));
-        let (rect, response) =
-            ui.allocate_exact_size(vec2(ui.available_width(), 44.0), egui::Sense::click_and_drag());
+        let (rect, response) = ui.allocate_exact_size(
+            vec2(ui.available_width(), 44.0),
+            egui::Sense::click_and_drag(),
+        );
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 3.0, Color32::from_gray(40));
         let scale = rect.width() / duration.max(1.0);
@@ -535,8 +552,7 @@ impl App {
             && let Some(p) = response.interact_pointer_pos()
         {
             self.playhead.playing = false;
-            self.playhead
-                .seek((p.x - rect.left()) / scale, duration);
+            self.playhead.seek((p.x - rect.left()) / scale, duration);
         }
     }
 
@@ -546,7 +562,10 @@ impl App {
         let canvas = self.session.sketch().canvas;
         let size = vec2(canvas.width, canvas.height) * self.zoom;
         let texture = self.canvas_texture();
-        let pen = self.session.pen_stroke().and_then(|(_, s)| s.points.last().copied());
+        let pen = self
+            .session
+            .pen_stroke()
+            .and_then(|(_, s)| s.points.last().copied());
         egui::ScrollArea::both()
             .scroll_source(egui::containers::scroll_area::ScrollSource {
                 drag: egui::containers::scroll_area::DragScroll::Never,
@@ -554,7 +573,7 @@ impl App {
             })
             .auto_shrink([false, false])
             .show(ui, |ui| {
-                let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+                let (rect, _) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
                 if let Some(id) = texture {
                     ui.painter().image(
                         id,
@@ -564,7 +583,6 @@ impl App {
                     );
                 }
                 self.canvas_rect = rect;
-                self.canvas_hovered = response.hovered() || response.dragged();
                 self.labels(ui);
                 // The view follows a pen that runs past the edge.
                 if let Some(p) = pen {
@@ -605,7 +623,12 @@ impl App {
                 .collect()
         };
         let font = egui::FontId::proportional(14.0);
-        for m in self.session.read_motions().iter().zip(self.session.motions()) {
+        for m in self
+            .session
+            .read_motions()
+            .iter()
+            .zip(self.session.motions())
+        {
             let (read, shown) = m;
             let colour = kind_colour(shown.kind);
             let points = path(read.t0, read.t1);
@@ -689,8 +712,11 @@ impl App {
             return;
         }
         let links = character.links;
-        let details: Vec<(usize, Link)> =
-            character.details.iter().map(|d| (d.stroke, d.link)).collect();
+        let details: Vec<(usize, Link)> = character
+            .details
+            .iter()
+            .map(|d| (d.stroke, d.link))
+            .collect();
         let mut assign = None;
         for (i, s) in strokes.iter().enumerate() {
             let Some((lo, hi)) = s.bounds() else {

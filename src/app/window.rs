@@ -47,8 +47,6 @@ pub struct App {
     pub(super) zoom: f32,
     /// Where the canvas was on screen in the last frame (logical px).
     pub(super) canvas_rect: egui::Rect,
-    /// Whether the pointer was over the canvas (and nothing on top of it).
-    pub(super) canvas_hovered: bool,
     pub(super) dialogs: Dialogs,
     /// The motion selected in the panel, by index.
     pub(super) selected: Option<usize>,
@@ -85,7 +83,6 @@ impl App {
             look: Look::default(),
             zoom: 1.0,
             canvas_rect: egui::Rect::NOTHING,
-            canvas_hovered: false,
             dialogs: Dialogs::default(),
             selected: None,
             status: String::new(),
@@ -161,7 +158,14 @@ impl App {
     }
 
     fn pen_down(&mut self, p: egui::Pos2) {
-        if !self.canvas_hovered || !self.canvas_rect.contains(p) || self.dialogs.any_open() {
+        // Only on the canvas, and not under a window or menu on top of it
+        // (egui's own hover state may be a frame old: the press can come
+        // with the move that brought the pointer here).
+        let on_top = self
+            .egui_ctx
+            .layer_id_at(p)
+            .is_none_or(|l| l.order == egui::Order::Background);
+        if !on_top || !self.canvas_rect.contains(p) || self.dialogs.any_open() {
             return;
         }
         let (x, y) = self.to_canvas(p);
@@ -229,6 +233,7 @@ impl App {
         }
         let ppp = output.pixels_per_point;
         let paint = ctx.tessellate(output.shapes, ppp);
+        let ui_done = Instant::now();
         self.log_canvas(ppp);
         // The canvas: the replay's frame, or the playhead's.
         let (t, until) = match &self.replay {
@@ -244,7 +249,10 @@ impl App {
         let (w, h) = if dumping {
             (canvas.width, canvas.height)
         } else {
-            (canvas.width * self.zoom * ppp, canvas.height * self.zoom * ppp)
+            (
+                canvas.width * self.zoom * ppp,
+                canvas.height * self.zoom * ppp,
+            )
         };
         gpu.set_canvas_size(
             w.round().clamp(1.0, 8192.0) as u32,
@@ -255,6 +263,7 @@ impl App {
             ground: self.session.sketch().ground,
         };
         gpu.draw_canvas(self.film.as_ref(), &empty, t, until, &self.look)?;
+        let canvas_done = Instant::now();
         let screenshot = self.dialogs.screenshot.take();
         let mut textures = output.textures_delta;
         let presented = gpu.present(&paint, &mut textures, ppp, screenshot.as_deref())?;
@@ -270,8 +279,10 @@ impl App {
             self.frame_count += 1;
             let ms = start.elapsed().as_secs_f64() * 1000.0;
             self.hooks.log(format_args!(
-                "frame n={} ms={ms:.3} interval_ms={:.3} drawing={} t={:.4}",
+                "frame n={} ms={ms:.3} ui_ms={:.3} canvas_ms={:.3} interval_ms={:.3} drawing={} t={:.4}",
                 self.frame_count,
+                (ui_done - start).as_secs_f64() * 1000.0,
+                (canvas_done - ui_done).as_secs_f64() * 1000.0,
                 interval * 1000.0,
                 u8::from(self.session.is_drawing()),
                 self.playhead.t
@@ -297,7 +308,10 @@ impl App {
         if self.quit {
             return Ok(());
         }
-        let busy = self.playhead.playing
+        let moving = self.playhead.playing
+            && duration > 0.0
+            && (self.playhead.t < duration || self.playhead.looping);
+        let busy = moving
             || self.session.is_drawing()
             || dumping
             || output
@@ -330,6 +344,7 @@ impl App {
             .map_err(|e| AppError::Hook(e.to_string()))?;
         replay.next_frame += 1;
         if replay.next_frame >= frames {
+            self.report_live();
             self.hooks.log(format_args!("frames done {frames}"));
             self.quit = true;
         }
@@ -400,6 +415,21 @@ impl App {
         self.session.mark_saved();
         self.status = format!("saved {}", path.display());
         self.hooks.log(format_args!("saved {}", path.display()));
+        self.report_live();
+    }
+
+    /// The hooks' view of the live reading: each motion in the log, and
+    /// the live clip exported to `DOODLE_LIVE_CLIP`.
+    fn report_live(&mut self) {
+        let motions: Vec<String> = self
+            .session
+            .motions()
+            .iter()
+            .map(|m| format!("motion kind={} t0={:.6} t1={:.6}", m.kind, m.t0, m.t1))
+            .collect();
+        for m in motions {
+            self.hooks.log(format_args!("{m}"));
+        }
         if let Some(out) = self.hooks.live_clip.clone()
             && let Some(anim) = self.session.animation()
         {

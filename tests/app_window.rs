@@ -1,0 +1,580 @@
+//! The window end to end: the real `doodle` window under Xvfb, driven with
+//! synthetic pointer and key events from xdotool.
+//!
+//! Each test starts its own X server on a free display, so the tests run
+//! in parallel. They wait on conditions (the window mapped, a line in the
+//! app's `DOODLE_LOG`, a file written, the process gone), never on fixed
+//! sleeps, except the pen's own timing between samples. `DOODLE_SKIP_GPU`
+//! skips them, as it skips the other GPU tests; CI runs them on lavapipe.
+
+mod common;
+
+use common::{doodle, sample};
+use motion_doodle::sketch::{MotionKind, Sketch, Stroke};
+use motion_doodle::testkit::doodle::{DoodleSpec, Gesture, draw};
+use motion_doodle::testkit::hand::{Hand, Rng};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn skipped() -> bool {
+    std::env::var_os("DOODLE_SKIP_GPU").is_some()
+}
+
+/// How long any one condition may take to come true.
+const PATIENCE: Duration = Duration::from_secs(60);
+
+/// An X server of the test's own; killed when dropped.
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    fn start() -> Xvfb {
+        // Displays apart for each test of this run, then the first free one.
+        let base = 150 + (std::process::id() % 100) * 8 + unique() as u32 * 2;
+        for n in base..base + 400 {
+            let n = n % 900 + 100;
+            if Path::new(&format!("/tmp/.X{n}-lock")).exists() {
+                continue;
+            }
+            let Ok(mut child) = Command::new("Xvfb")
+                .arg(format!(":{n}"))
+                .args(["-screen", "0", "1920x1080x24", "-nolisten", "tcp"])
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+            else {
+                panic!("Xvfb is not installed (apt-get install xvfb)");
+            };
+            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+            let start = Instant::now();
+            while start.elapsed() < Duration::from_secs(10) {
+                // A server that lost the race for this display exits at
+                // once, though the winner's socket is there.
+                if socket.exists() && {
+                    std::thread::sleep(Duration::from_millis(200));
+                    child.try_wait().ok().flatten().is_none()
+                } {
+                    return Xvfb {
+                        child,
+                        display: format!(":{n}"),
+                    };
+                }
+                if child.try_wait().ok().flatten().is_some() {
+                    break; // taken meanwhile: the next one
+                }
+                std::thread::sleep(Duration::from_millis(20));
+            }
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        panic!("no free X display for Xvfb");
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// The window running on an X server, with its log.
+struct App {
+    child: Child,
+    log: PathBuf,
+    display: String,
+    window: String,
+    /// The canvas origin in window px.
+    origin: (f32, f32),
+}
+
+impl App {
+    /// Starts `doodle ARGS` in `dir` with `env` and waits until its window
+    /// is mapped and its canvas placed.
+    fn start(x: &Xvfb, dir: &Path, args: &[&str], env: &[(&str, &Path)]) -> App {
+        let log = dir.join(format!("log-{}.txt", unique()));
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_doodle"));
+        cmd.args(args)
+            .current_dir(dir)
+            .env("DISPLAY", &x.display)
+            .env("DOODLE_LOG", &log)
+            .env("XDG_DATA_HOME", dir.join("data"))
+            .env("XDG_RUNTIME_DIR", dir)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped());
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        let child = cmd.spawn().expect("doodle starts");
+        let mut app = App {
+            child,
+            log,
+            display: x.display.clone(),
+            window: String::new(),
+            origin: (0.0, 0.0),
+        };
+        let line = app.wait_line("canvas ");
+        let field = |name: &str| -> f32 {
+            line.split_whitespace()
+                .find_map(|w| w.strip_prefix(name))
+                .and_then(|v| v.parse().ok())
+                .unwrap_or_else(|| panic!("no {name} in {line}"))
+        };
+        app.origin = (field("x="), field("y="));
+        assert_eq!(field("zoom="), 1.0, "a new window shows the canvas 1:1");
+        let out = app.xdotool(&["search", "--sync", "--name", "Motion Doodle"]);
+        app.window = out.lines().next().expect("a window id").trim().to_string();
+        app.xdotool(&["windowfocus", "--sync", &app.window.clone()]);
+        app
+    }
+
+    fn xdotool(&self, args: &[&str]) -> String {
+        let out = Command::new("timeout")
+            .arg("30")
+            .arg("xdotool")
+            .args(args)
+            .env("DISPLAY", &self.display)
+            .output()
+            .expect("xdotool is installed (apt-get install xdotool)");
+        assert!(out.status.success(), "xdotool {args:?} failed: {out:?}");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+
+    /// Runs an xdotool script (one command a line) from stdin.
+    fn script(&self, script: &str) {
+        let mut child = Command::new("xdotool")
+            .arg("-")
+            .env("DISPLAY", &self.display)
+            .stdin(Stdio::piped())
+            .spawn()
+            .expect("xdotool runs");
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(script.as_bytes())
+            .unwrap();
+        assert!(child.wait().unwrap().success());
+    }
+
+    fn key(&self, key: &str) {
+        self.xdotool(&["key", key]);
+    }
+
+    fn lines(&self) -> Vec<String> {
+        std::fs::read_to_string(&self.log)
+            .unwrap_or_default()
+            .lines()
+            .map(str::to_owned)
+            .collect()
+    }
+
+    /// Waits for the `n`th log line starting with `prefix` and returns it.
+    fn wait_nth(&mut self, prefix: &str, n: usize) -> String {
+        let start = Instant::now();
+        loop {
+            let found: Vec<String> = self
+                .lines()
+                .into_iter()
+                .filter(|l| l.starts_with(prefix))
+                .collect();
+            if found.len() >= n {
+                return found[n - 1].clone();
+            }
+            if let Some(status) = self.child.try_wait().unwrap() {
+                let mut err = String::new();
+                if let Some(mut e) = self.child.stderr.take() {
+                    let _ = std::io::Read::read_to_string(&mut e, &mut err);
+                }
+                panic!("doodle exited ({status}) before logging {prefix:?}: {err}");
+            }
+            assert!(
+                start.elapsed() < PATIENCE,
+                "no {prefix:?} line in the log: {:?}",
+                self.lines().iter().rev().take(5).collect::<Vec<_>>()
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    fn wait_line(&mut self, prefix: &str) -> String {
+        self.wait_nth(prefix, 1)
+    }
+
+    /// Waits for the app to exit by itself; its status.
+    fn wait_exit(&mut self) -> std::process::ExitStatus {
+        let start = Instant::now();
+        loop {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                return status;
+            }
+            assert!(start.elapsed() < PATIENCE, "doodle did not quit");
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// An xdotool script drawing `stroke` (canvas px, sketch-time gaps
+    /// kept as sleeps), the pen going down first and up at the end as asked.
+    fn stroke_script(
+        &self,
+        points: &[motion_doodle::sketch::Sample],
+        down: bool,
+        up: bool,
+    ) -> String {
+        let mut s = String::new();
+        let mut last_t = None;
+        for (i, p) in points.iter().enumerate() {
+            if let Some(t) = last_t {
+                s += &format!("sleep {:.4}\n", (p.t - t as f64).max(0.0));
+            }
+            last_t = Some(p.t);
+            s += &format!(
+                "mousemove --window {} {} {}\n",
+                self.window,
+                (p.x + self.origin.0).round(),
+                (p.y + self.origin.1).round()
+            );
+            if i == 0 && down {
+                s += "mousedown 1\n";
+            }
+        }
+        if up {
+            s += "mouseup 1\n";
+        }
+        s
+    }
+}
+
+impl Drop for App {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn unique() -> u64 {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static N: AtomicU64 = AtomicU64::new(0);
+    N.fetch_add(1, Ordering::Relaxed)
+}
+
+/// A doodle of walk, jump, walk, hop from the built-in character's feet
+/// (at 15% of 1280 px, on the ground at 600), drawn by the test kit's hand
+/// at 60 Hz, as one stroke.
+fn doodle_from_the_feet() -> (Stroke, Vec<MotionKind>) {
+    let h = 160.0;
+    let kinds = [
+        MotionKind::Walk,
+        MotionKind::Jump,
+        MotionKind::Walk,
+        MotionKind::Hop,
+    ];
+    let mut sizes = Rng::new(5);
+    let gestures = kinds
+        .iter()
+        .map(|&k| Gesture::random(k, motion_doodle::sketch::Direction::Forward, h, &mut sizes))
+        .collect();
+    let spec = DoodleSpec {
+        h,
+        facing: motion_doodle::sketch::Facing::Right,
+        start: glam::Vec2::new(192.0, 600.0),
+        t0: 0.0,
+        gestures,
+        hand: Hand {
+            rate: 60.0,
+            speed: 500.0,
+            ..Hand::default()
+        },
+        shear: 0.0,
+        drift: 0.0,
+        lifts: Vec::new(),
+        lift_time: 0.0,
+    };
+    let doodle = draw(&spec, &mut Rng::new(9));
+    assert_eq!(doodle.strokes.len(), 1);
+    (
+        doodle.strokes[0].clone(),
+        doodle.truth.iter().map(|t| t.kind).collect(),
+    )
+}
+
+fn kinds_of(json: &str) -> Vec<String> {
+    let doc: serde_json::Value = serde_json::from_str(json).unwrap();
+    doc["motions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["kind"].as_str().unwrap().to_string())
+        .collect()
+}
+
+fn percentile(mut v: Vec<f64>, p: f64) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[((v.len() as f64 - 1.0) * p).round() as usize]
+}
+
+/// Draws a doodle of several gestures from the character's feet with a
+/// screenshot mid-way, saves, quits; the file reads as those gestures, and
+/// what the window read live is what `doodle export` reads from the file.
+#[test]
+fn draw_save_quit_reads_as_the_gestures() {
+    if skipped() {
+        return;
+    }
+    let started = Instant::now();
+    let x = Xvfb::start();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("doodle.ron");
+    let live = dir.path().join("live.clip.ron");
+    let mut app = App::start(
+        &x,
+        dir.path(),
+        &[file.to_str().unwrap()],
+        &[
+            ("DOODLE_LIVE_CLIP", &live),
+            ("DOODLE_SCREENSHOTS", dir.path()),
+        ],
+    );
+    let (stroke, truth) = doodle_from_the_feet();
+    let half = stroke.points.len() / 2;
+    app.script(&app.stroke_script(&stroke.points[..half], true, false));
+    // Mid-way, the pen still down: the window's own screenshot.
+    app.key("F12");
+    let shot = app.wait_line("screenshot ");
+    let shot = PathBuf::from(shot.trim_start_matches("screenshot "));
+    app.script(&app.stroke_script(&stroke.points[half - 1..], false, true));
+    app.wait_line("autosaved ");
+    app.key("ctrl+s");
+    app.wait_line("saved ");
+    app.key("ctrl+q");
+    assert!(app.wait_exit().success());
+
+    // The saved file reads as the gestures drawn.
+    let (code, json, err) = doodle(&["parse", "--json", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let read = kinds_of(&json);
+    let want: Vec<String> = truth.iter().map(|k| k.as_str().to_string()).collect();
+    assert_eq!(read, want, "the saved doodle reads as drawn");
+    let saved = Sketch::load(&file).unwrap();
+    assert_eq!(saved.motion.len(), 1);
+    assert!(saved.uses_builtin_character());
+
+    // The live reading and clip are the file's.
+    let exported = dir.path().join("export.clip.ron");
+    let (code, _, err) = doodle(&[
+        "export",
+        file.to_str().unwrap(),
+        "-o",
+        exported.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(
+        std::fs::read_to_string(&live).unwrap(),
+        std::fs::read_to_string(&exported).unwrap(),
+        "the window's live clip is the one exported from the saved file"
+    );
+
+    // The screenshot: the character (ink) near its feet and a walk label
+    // (the walk colour) above the doodle.
+    let img = image::open(&shot).unwrap().to_rgba8();
+    let has = |rgb: [u8; 3], x0: f32, x1: f32, y0: f32, y1: f32| {
+        let (ox, oy) = app.origin;
+        (((x0 + ox) as u32)..((x1 + ox) as u32)).any(|x| {
+            (((y0 + oy) as u32)..((y1 + oy) as u32)).any(|y| {
+                let p = img
+                    .get_pixel(x.min(img.width() - 1), y.min(img.height() - 1))
+                    .0;
+                p[..3].iter().zip(rgb).all(|(a, b)| a.abs_diff(b) < 24)
+            })
+        })
+    };
+    assert!(
+        has([38, 38, 46], 100.0, 700.0, 400.0, 600.0),
+        "the character is drawn"
+    );
+    assert!(
+        has([31, 119, 180], 150.0, 900.0, 300.0, 600.0),
+        "a walk is labelled"
+    );
+
+    // Kept for a person to look at: the screenshot and the app's log.
+    let keep = Path::new(env!("CARGO_TARGET_TMPDIR")).join("app_window");
+    std::fs::create_dir_all(&keep).unwrap();
+    std::fs::copy(&shot, keep.join("mid-doodle.png")).unwrap();
+    std::fs::copy(&app.log, keep.join("draw-log.txt")).unwrap();
+
+    // Frame times while drawing, and pen-up to the character moving.
+    let lines = app.lines();
+    let drawing: Vec<f64> = lines
+        .iter()
+        .filter(|l| l.starts_with("frame ") && l.contains("drawing=1"))
+        .filter_map(|l| l.split_whitespace().find_map(|w| w.strip_prefix("ms=")))
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    assert!(drawing.len() > 10, "frames are drawn while the pen moves");
+    let latency: Vec<f64> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("lift latency_ms="))
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    eprintln!(
+        "frames while drawing: {} frames, median {:.1} ms, p95 {:.1} ms; pen-up to moving {:?} ms; test took {:.1} s",
+        drawing.len(),
+        percentile(drawing.clone(), 0.5),
+        percentile(drawing, 0.95),
+        latency,
+        started.elapsed().as_secs_f64()
+    );
+}
+
+/// SIGKILL after some strokes; `--restore` brings back every finished one.
+#[test]
+fn killed_and_restored_keeps_every_finished_stroke() {
+    if skipped() {
+        return;
+    }
+    let x = Xvfb::start();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("kept.ron");
+    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    let strokes = 3;
+    for k in 0..strokes {
+        let x0 = 250.0 + 200.0 * k as f32;
+        let points: Vec<_> = (0..12)
+            .map(|i| {
+                let u = i as f32 / 11.0;
+                motion_doodle::sketch::Sample::new(
+                    x0 + 120.0 * u,
+                    600.0 - 90.0 * (u * std::f32::consts::PI).sin(),
+                    i as f64 / 60.0,
+                )
+            })
+            .collect();
+        app.script(&app.stroke_script(&points, true, true));
+        app.wait_nth("autosaved ", k + 1);
+    }
+    // A stroke still under the pen when the app dies is not finished.
+    app.script(&app.stroke_script(
+        &[
+            motion_doodle::sketch::Sample::new(900.0, 600.0, 0.0),
+            motion_doodle::sketch::Sample::new(950.0, 560.0, 0.05),
+        ],
+        true,
+        false,
+    ));
+    let recovery = dir.path().join("kept.ron.recovery.ron");
+    let before = Sketch::load(&recovery).unwrap();
+    assert_eq!(before.motion.len(), strokes);
+    app.child.kill().unwrap(); // SIGKILL
+    app.child.wait().unwrap();
+    app.xdotool(&["mouseup", "1"]);
+    assert!(!file.exists(), "nothing was saved");
+
+    let mut again = App::start(&x, dir.path(), &[file.to_str().unwrap(), "--restore"], &[]);
+    again.key("ctrl+s");
+    again.wait_line("saved ");
+    again.key("ctrl+q");
+    assert!(again.wait_exit().success());
+    let saved = Sketch::load(&file).unwrap();
+    assert_eq!(saved.motion, before.motion, "every finished stroke is back");
+    assert!(saved.motion.iter().all(|s| s.points.len() >= 10));
+    assert!(!recovery.exists(), "a save removes the recovery file");
+}
+
+/// `doodle play` shows what `doodle render --replay` renders, frame for
+/// frame, and reads the motions and keyframes `parse` and `export` do.
+#[test]
+fn play_shows_what_render_replay_renders() {
+    if skipped() {
+        return;
+    }
+    let x = Xvfb::start();
+    let dir = tempfile::tempdir().unwrap();
+    let file = sample("jump");
+    let played = dir.path().join("played");
+    let live = dir.path().join("live.clip.ron");
+    let mut app = App::start(
+        &x,
+        dir.path(),
+        &["play", file.to_str().unwrap()],
+        &[("DOODLE_FRAMES", &played), ("DOODLE_LIVE_CLIP", &live)],
+    );
+    let done = app.wait_line("frames done ");
+    assert!(app.wait_exit().success());
+    let window_motions: Vec<String> = app
+        .lines()
+        .into_iter()
+        .filter(|l| l.starts_with("motion "))
+        .collect();
+
+    let rendered = dir.path().join("rendered/");
+    let (code, _, err) = doodle(&[
+        "render",
+        file.to_str().unwrap(),
+        "--replay",
+        "-o",
+        rendered.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let frames = |d: &Path| {
+        let mut v: Vec<PathBuf> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        v.sort();
+        v
+    };
+    let (a, b) = (frames(&played), frames(&rendered));
+    assert!(a.len() > 10);
+    assert_eq!(a.len(), b.len(), "as many frames");
+    assert_eq!(done, format!("frames done {}", a.len()));
+    for (pa, pb) in a.iter().zip(&b) {
+        assert_eq!(pa.file_name(), pb.file_name());
+        let (ia, ib) = (
+            image::open(pa).unwrap().to_rgba8(),
+            image::open(pb).unwrap().to_rgba8(),
+        );
+        assert_eq!(ia.dimensions(), ib.dimensions());
+        let differ = ia
+            .pixels()
+            .zip(ib.pixels())
+            .filter(|(p, q)| p.0.iter().zip(q.0).any(|(a, b)| a.abs_diff(b) > 2))
+            .count();
+        assert_eq!(differ, 0, "{} differs from doodle render", pa.display());
+    }
+
+    // The same motions as `doodle parse`, the same keys as `doodle export`.
+    let (code, json, _) = doodle(&["parse", "--json", file.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let parsed: Vec<String> = doc["motions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            format!(
+                "motion kind={} t0={:.6} t1={:.6}",
+                m["kind"].as_str().unwrap(),
+                m["t0"].as_f64().unwrap(),
+                m["t1"].as_f64().unwrap()
+            )
+        })
+        .collect();
+    assert_eq!(window_motions, parsed);
+    let exported = dir.path().join("export.clip.ron");
+    let (code, _, _) = doodle(&[
+        "export",
+        file.to_str().unwrap(),
+        "-o",
+        exported.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        std::fs::read_to_string(&live).unwrap(),
+        std::fs::read_to_string(&exported).unwrap()
+    );
+}
