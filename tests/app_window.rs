@@ -226,10 +226,10 @@ impl App {
         up: bool,
     ) -> String {
         let mut s = String::new();
-        let mut last_t = None;
+        let mut last_t: Option<f64> = None;
         for (i, p) in points.iter().enumerate() {
             if let Some(t) = last_t {
-                s += &format!("sleep {:.4}\n", (p.t - t as f64).max(0.0));
+                s += &format!("sleep {:.4}\n", (p.t - t).max(0.0));
             }
             last_t = Some(p.t);
             s += &format!(

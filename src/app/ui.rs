@@ -758,7 +758,7 @@ impl App {
             egui::Window::new("Gestures (F1)")
                 .open(&mut open)
                 .default_pos(egui::pos2(LEFT + 40.0, TOP + 40.0))
-                .show(ctx, |ui| super::cheat_sheet::show(ui));
+                .show(ctx, super::cheat_sheet::show);
             self.dialogs.cheat_sheet = open;
         }
     }
