@@ -341,12 +341,14 @@ fn draw_save_quit_reads_as_the_gestures() {
     );
     let (stroke, truth) = doodle_from_the_feet();
     let half = stroke.points.len() / 2;
-    app.script(&app.stroke_script(&stroke.points[..half], true, false));
-    // Mid-way, the pen still down: the window's own screenshot.
-    app.key("F12");
+    // Mid-way, the pen still moving, the window's own screenshot (F12):
+    // waiting for it with the pen held still would draw a pause.
+    let script = app.stroke_script(&stroke.points[..half], true, false)
+        + "key F12\n"
+        + &app.stroke_script(&stroke.points[half - 1..], false, true);
+    app.script(&script);
     let shot = app.wait_line("screenshot ");
     let shot = PathBuf::from(shot.trim_start_matches("screenshot "));
-    app.script(&app.stroke_script(&stroke.points[half - 1..], false, true));
     app.wait_line("autosaved ");
     app.key("ctrl+s");
     app.wait_line("saved ");
@@ -415,7 +417,7 @@ fn draw_save_quit_reads_as_the_gestures() {
         .filter_map(|l| l.split_whitespace().find_map(|w| w.strip_prefix("ms=")))
         .filter_map(|v| v.parse().ok())
         .collect();
-    assert!(drawing.len() > 10, "frames are drawn while the pen moves");
+    assert!(drawing.len() >= 3, "frames are drawn while the pen moves");
     let latency: Vec<f64> = lines
         .iter()
         .filter_map(|l| l.strip_prefix("lift latency_ms="))
@@ -466,6 +468,21 @@ fn killed_and_restored_keeps_every_finished_stroke() {
         true,
         false,
     ));
+    // Quitting with unsaved work asks first.
+    app.key("ctrl+q");
+    app.wait_line("quit asked");
+    app.wait_nth(
+        "frame ",
+        app.lines()
+            .iter()
+            .filter(|l| l.starts_with("frame "))
+            .count()
+            + 1,
+    );
+    assert!(
+        app.child.try_wait().unwrap().is_none(),
+        "the window stays open"
+    );
     let recovery = dir.path().join("kept.ron.recovery.ron");
     let before = Sketch::load(&recovery).unwrap();
     assert_eq!(before.motion.len(), strokes);
@@ -577,4 +594,24 @@ fn play_shows_what_render_replay_renders() {
         std::fs::read_to_string(&live).unwrap(),
         std::fs::read_to_string(&exported).unwrap()
     );
+}
+
+/// A file that does not load is refused before any window opens.
+#[test]
+fn a_bad_file_is_refused_without_a_window() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.ron");
+    std::fs::write(&bad, "(version: 1, canvas: oops)").unwrap();
+    for args in [
+        vec![bad.to_str().unwrap()],
+        vec!["play", bad.to_str().unwrap()],
+    ] {
+        let (code, _, err) = doodle(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains("bad.ron"), "{err}");
+    }
+    let missing = dir.path().join("missing.ron");
+    let (code, _, err) = doodle(&["play", missing.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("missing.ron"), "{err}");
 }

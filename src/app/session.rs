@@ -664,6 +664,54 @@ mod tests {
         assert_eq!(session.clip().duration, 0.0);
     }
 
+    /// Draws a character stroke by stroke in Character mode.
+    fn draw_character(session: &mut Session) -> Vec<Stroke> {
+        let drawn = crate::testkit::character::CharacterSpec::new(160.0).draw();
+        session.mode = Mode::Character;
+        draw_into(session, &drawn.strokes);
+        session.mode = Mode::Motion;
+        drawn.strokes
+    }
+
+    #[test]
+    fn a_drawn_character_is_read_stroke_by_stroke() {
+        let mut session = Session::new(Sketch::default(), None);
+        let strokes = draw_character(&mut session);
+        assert_eq!(session.sketch().character, strokes);
+        let c = session.character().unwrap();
+        assert!(!c.builtin);
+        let direct = Character::from_sketch(session.sketch()).unwrap();
+        assert_eq!(c.links, direct.links);
+        // Six strokes do not make a character: undo says why.
+        assert!(session.undo());
+        assert!(session.character().is_err());
+        assert!(session.redo());
+        assert!(session.character().is_ok());
+    }
+
+    #[test]
+    fn a_misread_link_is_reassigned_and_saved_as_links() {
+        let mut session = Session::new(Sketch::default(), None);
+        draw_character(&mut session);
+        let links = session.character().unwrap().links;
+        let (head, foot) = (links.get(Link::Head), links.get(Link::Foot));
+        // Say the head stroke is the foot: the two swap.
+        assert!(session.assign_link(head, Link::Foot));
+        let saved = session.sketch().links.unwrap();
+        assert_eq!(saved.get(Link::Foot), head);
+        assert_eq!(saved.get(Link::Head), foot);
+        // The file's reading takes the person's word.
+        let c = Character::from_sketch(session.sketch());
+        if let Ok(c) = c {
+            assert_eq!(c.links, saved);
+        }
+        assert!(session.undo());
+        assert_eq!(session.sketch().links, None);
+        // The built-in character has no strokes to reassign.
+        let mut builtin = Session::new(Sketch::default(), None);
+        assert!(!builtin.assign_link(0, Link::Head));
+    }
+
     #[test]
     fn dirty_until_saved() {
         let mut session = Session::new(Sketch::default(), None);

@@ -448,6 +448,7 @@ impl App {
     pub(super) fn request_quit(&mut self) {
         if self.session.is_dirty() {
             self.dialogs.confirm_quit = true;
+            self.hooks.log(format_args!("quit asked"));
         } else {
             self.quit = true;
         }
