@@ -3,7 +3,7 @@
 //!
 //! Split as lyon's wgpu example is: [`window`] (winit's events and each
 //! frame), [`gpu`] (surface, device, canvas picture, egui's renderer),
-//! [`ui`] (the egui panels and dialogs), and the pure state beneath them,
+//! [`ui`] (the egui panels and dialogs; [`curves`], the curve panel), and the pure state beneath them,
 //! testable without a window: [`session`] (strokes, undo, the live
 //! reading and synthesis), [`playhead`] (the playback clock) and
 //! [`recovery`] (autosave). [`hooks`] are the environment switches that
@@ -15,6 +15,7 @@
 //! [`crate::render::job::render_file`] export.
 
 mod cheat_sheet;
+pub mod curves;
 pub mod gpu;
 pub mod hooks;
 pub mod playhead;

@@ -108,7 +108,11 @@ impl App {
         egui::Panel::right("motions")
             .exact_size(RIGHT)
             .resizable(false)
-            .show(ui, |ui| self.motions_panel(ui));
+            .show(ui, |ui| {
+                self.motions_panel(ui);
+                ui.separator();
+                self.curve_panel(ui);
+            });
         egui::Panel::bottom("timeline")
             .exact_size(BOTTOM)
             .resizable(false)

@@ -51,6 +51,10 @@ pub struct App {
     /// The motion selected in the panel, by index.
     pub(super) selected: Option<usize>,
     pub(super) status: String,
+    /// The curve panel's joint (a track name) and the joints'
+    /// interpolation in the window.
+    pub(super) curve_joint: String,
+    pub(super) interpolation: super::curves::Interpolation,
     pub(super) replay: Option<Replay>,
     pub(super) hooks: Hooks,
     pub(super) quit: bool,
@@ -59,7 +63,9 @@ pub struct App {
     egui_ctx: egui::Context,
     egui_state: Option<egui_winit::State>,
     film: Option<Film>,
-    film_generation: Option<u64>,
+    /// What the film was made from: the session's generation and the
+    /// interpolation.
+    film_generation: Option<(u64, super::curves::Interpolation)>,
     /// Sketch time of `opened`: new strokes continue the file's clock.
     time_base: f64,
     opened: Instant,
@@ -86,6 +92,8 @@ impl App {
             dialogs: Dialogs::default(),
             selected: None,
             status: String::new(),
+            curve_joint: String::new(),
+            interpolation: Default::default(),
             replay: options.play.then_some(Replay {
                 first_pass: true,
                 next_frame: 0,
@@ -354,7 +362,7 @@ impl App {
     /// Makes the film anew when the clip, the character or the finished
     /// strokes changed.
     fn rebuild_film(&mut self) -> Result<(), AppError> {
-        let generation = self.session.generation();
+        let generation = (self.session.generation(), self.interpolation);
         if self.film_generation == Some(generation) {
             return Ok(());
         }
@@ -369,7 +377,7 @@ impl App {
                 gpu.canvas.renderer(),
                 self.session.sketch(),
                 character,
-                self.session.clip().clone(),
+                super::curves::with_interpolation(self.session.clip(), self.interpolation),
             )
             .map_err(|e| AppError::Gpu(GpuError::Surface(e.to_string())))?;
             self.film = Some(film);
