@@ -87,14 +87,13 @@ impl App {
             .filter(|(_, t)| matches!(t, AnyTrack::Scalar(_)))
             .map(|(n, _)| n.clone())
             .collect();
-        if !joints.contains(&self.curve_joint) {
-            if let Some(first) = joints
+        if !joints.contains(&self.curve_joint)
+            && let Some(first) = joints
                 .iter()
                 .find(|n| n.contains("knee"))
                 .or(joints.first())
-            {
-                self.curve_joint = first.clone();
-            }
+        {
+            self.curve_joint = first.clone();
         }
         egui::ComboBox::from_label("joint")
             .selected_text(self.curve_joint.clone())
