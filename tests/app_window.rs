@@ -390,7 +390,7 @@ fn draw_save_quit_reads_as_the_gestures() {
                 let p = img
                     .get_pixel(x.min(img.width() - 1), y.min(img.height() - 1))
                     .0;
-                p[..3].iter().zip(rgb).all(|(a, b)| a.abs_diff(b) < 24)
+                p[..3].iter().zip(rgb).all(|(a, b)| a.abs_diff(b) <= 8)
             })
         })
     };

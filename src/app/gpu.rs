@@ -56,6 +56,18 @@ pub struct Gpu {
     egui: egui_wgpu::Renderer,
     /// The canvas picture as egui knows it.
     pub canvas_texture: egui::TextureId,
+    /// Whether the canvas picture is copied straight onto the surface
+    /// (egui then draws only around and over it); otherwise egui draws it
+    /// as an image, which costs a software rasterizer far more.
+    pub copies_canvas: bool,
+}
+
+/// Where the canvas is on screen, in logical px: its whole rectangle, and
+/// the part of it that is visible (inside the scrolled view).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnScreen {
+    pub canvas: egui::Rect,
+    pub visible: egui::Rect,
 }
 
 impl Gpu {
@@ -103,6 +115,16 @@ impl Gpu {
         let size = window.inner_size();
         let config = configuration(&surface, &adapter, size.width, size.height)?;
         surface.configure(&device, &config);
+        let copies_canvas = config.usage.contains(wgpu::TextureUsages::COPY_DST)
+            && matches!(
+                config.format.remove_srgb_suffix(),
+                wgpu::TextureFormat::Rgba8Unorm | wgpu::TextureFormat::Bgra8Unorm
+            );
+        let canvas_format = if copies_canvas {
+            config.format.remove_srgb_suffix()
+        } else {
+            crate::render::headless::FORMAT
+        };
         let canvas = Offscreen::on_device(
             &adapter,
             device.clone(),
@@ -112,6 +134,7 @@ impl Gpu {
                 height: canvas.1.max(1),
                 sample_count: None,
             },
+            canvas_format,
         )?;
         let mut egui = egui_wgpu::Renderer::new(
             &device,
@@ -137,6 +160,7 @@ impl Gpu {
             canvas,
             egui,
             canvas_texture,
+            copies_canvas,
         })
     }
 
@@ -212,6 +236,7 @@ impl Gpu {
         paint: &[egui::ClippedPrimitive],
         textures: &mut egui::TexturesDelta,
         pixels_per_point: f32,
+        on_screen: Option<OnScreen>,
         screenshot: Option<&Path>,
     ) -> Result<Presented, GpuError> {
         // egui's textures (its font atlas) change even in a skipped frame.
@@ -221,7 +246,7 @@ impl Gpu {
                     .update_texture(&self.device, &self.queue, *id, delta);
             }
         }
-        let presented = self.present_frame(paint, pixels_per_point, screenshot);
+        let presented = self.present_frame(paint, pixels_per_point, on_screen, screenshot);
         for id in &textures.free {
             self.egui.free_texture(id);
         }
@@ -233,6 +258,7 @@ impl Gpu {
         &mut self,
         paint: &[egui::ClippedPrimitive],
         pixels_per_point: f32,
+        on_screen: Option<OnScreen>,
         screenshot: Option<&Path>,
     ) -> Result<Presented, GpuError> {
         let texture = match self.surface.get_current_texture() {
@@ -276,6 +302,47 @@ impl Gpu {
             self.egui
                 .update_buffers(&self.device, &self.queue, &mut encoder, paint, &screen);
         let view = texture.texture.create_view(&Default::default());
+        let background = wgpu::Color {
+            r: 0.12,
+            g: 0.12,
+            b: 0.13,
+            a: 1.0,
+        };
+        let copy = on_screen
+            .filter(|_| self.copies_canvas)
+            .and_then(|o| self.canvas_copy(o, pixels_per_point));
+        if let Some((from, to, size)) = copy {
+            // Clear, put the canvas picture in its place, then egui on top
+            // (its labels over the canvas).
+            drop(encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("doodle clear"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    resolve_target: None,
+                    depth_slice: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(background),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                ..Default::default()
+            }));
+            encoder.copy_texture_to_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: self.canvas.picture_texture(),
+                    mip_level: 0,
+                    origin: from,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyTextureInfo {
+                    texture: &texture.texture,
+                    mip_level: 0,
+                    origin: to,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                size,
+            );
+        }
         {
             let mut pass = encoder
                 .begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -285,12 +352,11 @@ impl Gpu {
                         resolve_target: None,
                         depth_slice: None,
                         ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color {
-                                r: 0.12,
-                                g: 0.12,
-                                b: 0.13,
-                                a: 1.0,
-                            }),
+                            load: if copy.is_some() {
+                                wgpu::LoadOp::Load
+                            } else {
+                                wgpu::LoadOp::Clear(background)
+                            },
                             store: wgpu::StoreOp::Store,
                         },
                     })],
@@ -308,6 +374,45 @@ impl Gpu {
         self.window.pre_present_notify();
         self.queue.present(texture);
         Ok(Presented::Shown)
+    }
+
+    /// The part of the canvas picture to copy, and where to on the surface:
+    /// (origin in the picture, origin on the surface, size), in pixels.
+    fn canvas_copy(
+        &self,
+        on: OnScreen,
+        ppp: f32,
+    ) -> Option<(wgpu::Origin3d, wgpu::Origin3d, wgpu::Extent3d)> {
+        let screen = egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(self.config.width as f32, self.config.height as f32) / ppp,
+        );
+        let shown = on.canvas.intersect(on.visible).intersect(screen);
+        if !shown.is_positive() {
+            return None;
+        }
+        let px = |v: f32| (v * ppp).round().max(0.0) as u32;
+        let (pw, ph) = self.canvas.size();
+        let (sx, sy) = (
+            px(shown.min.x - on.canvas.min.x),
+            px(shown.min.y - on.canvas.min.y),
+        );
+        let (dx, dy) = (px(shown.min.x), px(shown.min.y));
+        let w = px(shown.width())
+            .min(pw.saturating_sub(sx))
+            .min(self.config.width.saturating_sub(dx));
+        let h = px(shown.height())
+            .min(ph.saturating_sub(sy))
+            .min(self.config.height.saturating_sub(dy));
+        (w > 0 && h > 0).then_some((
+            wgpu::Origin3d { x: sx, y: sy, z: 0 },
+            wgpu::Origin3d { x: dx, y: dy, z: 0 },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        ))
     }
 
     /// Copies the surface texture into a buffer to read back.
@@ -425,8 +530,10 @@ fn configuration(
         .find(|f| !f.is_srgb())
         .or_else(|| caps.formats.first().copied())
         .ok_or_else(|| GpuError::Surface("the surface offers no format".into()))?;
-    let usage =
-        wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_SRC);
+    // Copyable to (the canvas picture goes on by a copy) and from (for
+    // screenshots) where the surface allows it.
+    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT
+        | (caps.usages & (wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST));
     Ok(wgpu::SurfaceConfiguration {
         usage,
         format,

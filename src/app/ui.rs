@@ -117,8 +117,10 @@ impl App {
             .exact_size(BOTTOM)
             .resizable(false)
             .show(ui, |ui| self.timeline(ui));
+        // No fill: the canvas picture is under this panel (copied onto the
+        // surface before egui draws), the surface's clear colour around it.
         egui::CentralPanel::default()
-            .frame(egui::Frame::NONE.fill(Color32::from_gray(60)))
+            .frame(egui::Frame::NONE)
             .show(ui, |ui| self.canvas(ui));
         self.dialogs(ui.ctx());
     }
@@ -587,6 +589,7 @@ impl App {
                     );
                 }
                 self.canvas_rect = rect;
+                self.canvas_clip = ui.clip_rect();
                 self.labels(ui);
                 // The view follows a pen that runs past the edge.
                 if let Some(p) = pen {

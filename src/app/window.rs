@@ -45,8 +45,10 @@ pub struct App {
     pub(super) look: Look,
     /// Canvas px per logical px.
     pub(super) zoom: f32,
-    /// Where the canvas was on screen in the last frame (logical px).
+    /// Where the canvas was on screen in the last frame (logical px), and
+    /// the part of the screen its scrolled view shows.
     pub(super) canvas_rect: egui::Rect,
+    pub(super) canvas_clip: egui::Rect,
     pub(super) dialogs: Dialogs,
     /// The motion selected in the panel, by index.
     pub(super) selected: Option<usize>,
@@ -89,6 +91,7 @@ impl App {
             look: Look::default(),
             zoom: 1.0,
             canvas_rect: egui::Rect::NOTHING,
+            canvas_clip: egui::Rect::NOTHING,
             dialogs: Dialogs::default(),
             selected: None,
             status: String::new(),
@@ -144,9 +147,13 @@ impl App {
         self.selected = None;
     }
 
-    /// The canvas picture's egui texture, once the GPU is up.
+    /// The canvas picture's egui texture, once the GPU is up, when egui is
+    /// to draw it (rather than the GPU copying it onto the surface).
     pub(super) fn gpu_texture(&self) -> Option<egui::TextureId> {
-        self.gpu.as_ref().map(|g| g.canvas_texture)
+        self.gpu
+            .as_ref()
+            .filter(|g| !g.copies_canvas)
+            .map(|g| g.canvas_texture)
     }
 
     /// The sketch time of now.
@@ -274,7 +281,17 @@ impl App {
         let canvas_done = Instant::now();
         let screenshot = self.dialogs.screenshot.take();
         let mut textures = output.textures_delta;
-        let presented = gpu.present(&paint, &mut textures, ppp, screenshot.as_deref())?;
+        let on_screen = super::gpu::OnScreen {
+            canvas: self.canvas_rect,
+            visible: self.canvas_clip,
+        };
+        let presented = gpu.present(
+            &paint,
+            &mut textures,
+            ppp,
+            Some(on_screen),
+            screenshot.as_deref(),
+        )?;
         if let Some(path) = &screenshot {
             self.hooks
                 .log(format_args!("screenshot {}", path.display()));

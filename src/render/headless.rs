@@ -29,6 +29,8 @@ pub struct Offscreen {
     queue: wgpu::Queue,
     info: wgpu::AdapterInfo,
     renderer: Renderer,
+    /// [`FORMAT`], or the window's surface format for a window's canvas.
+    format: wgpu::TextureFormat,
     width: u32,
     height: u32,
     /// The multisampled target, when drawing with more than one sample.
@@ -56,23 +58,26 @@ impl Offscreen {
 
     pub fn with_options(options: OffscreenOptions) -> Result<Self, RenderError> {
         let (adapter, device, queue) = open()?;
-        Self::on_device(&adapter, device, queue, options)
+        Self::on_device(&adapter, device, queue, options, FORMAT)
     }
 
     /// An offscreen target on a device the caller opened: the window draws
     /// its canvas here, with the same renderer settings as a headless
-    /// render on that adapter, and shows the picture through egui.
+    /// render on that adapter, in the surface's `format` (RGBA or BGRA, 8
+    /// bits, not sRGB) so the picture can be copied onto the surface.
+    /// Pictures read back are RGBA whatever the format.
     pub fn on_device(
         adapter: &wgpu::Adapter,
         device: wgpu::Device,
         queue: wgpu::Queue,
         options: OffscreenOptions,
+        format: wgpu::TextureFormat,
     ) -> Result<Self, RenderError> {
         let info = adapter.get_info();
         let sample_count = match options.sample_count {
-            Some(n) if n > 1 && supported_sample_count(adapter, FORMAT) < n => 1,
+            Some(n) if n > 1 && supported_sample_count(adapter, format) < n => 1,
             Some(n) => n,
-            None => supported_sample_count(adapter, FORMAT),
+            None => supported_sample_count(adapter, format),
         };
         let errors = Arc::new(Mutex::new(None));
         let sink = errors.clone();
@@ -81,15 +86,16 @@ impl Offscreen {
                 slot.get_or_insert_with(|| e.to_string());
             }
         }));
-        let renderer = Renderer::new(&device, &queue, FORMAT, sample_count)?;
+        let renderer = Renderer::new(&device, &queue, format, sample_count)?;
         let max = device.limits().max_texture_dimension_2d;
         check_size(options.width, options.height, max)?;
-        let targets = Targets::new(&device, options.width, options.height, sample_count);
+        let targets = Targets::new(&device, options.width, options.height, sample_count, format);
         let offscreen = Offscreen {
             device,
             queue,
             info,
             renderer,
+            format,
             width: options.width,
             height: options.height,
             msaa: targets.msaa,
@@ -133,7 +139,13 @@ impl Offscreen {
     /// A new picture size; meshes stay uploaded.
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
         check_size(width, height, self.device.limits().max_texture_dimension_2d)?;
-        let t = Targets::new(&self.device, width, height, self.sample_count());
+        let t = Targets::new(
+            &self.device,
+            width,
+            height,
+            self.sample_count(),
+            self.format,
+        );
         (self.width, self.height) = (width, height);
         self.msaa = t.msaa;
         self.resolve = t.resolve;
@@ -146,6 +158,11 @@ impl Offscreen {
     /// The single-sample picture the last draw made (for a window to show).
     pub fn picture(&self) -> &wgpu::TextureView {
         &self.resolve_view
+    }
+
+    /// The same picture as a texture, to copy from.
+    pub fn picture_texture(&self) -> &wgpu::Texture {
+        &self.resolve
     }
 
     /// Draws `frame` and waits for the GPU to finish.
@@ -183,8 +200,16 @@ impl Offscreen {
             },
         );
         self.queue.submit([encoder.finish()]);
-        let pixels = self.read_back()?;
+        let mut pixels = self.read_back()?;
         self.take_error()?;
+        if matches!(
+            self.format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        ) {
+            for p in pixels.chunks_exact_mut(4) {
+                p.swap(0, 2);
+            }
+        }
         let mut image = RgbaImage::from_raw(self.width, self.height, pixels)
             .ok_or_else(|| RenderError::Readback("the picture has the wrong size".into()))?;
         if frame.background == super::gpu::Background::Transparent {
@@ -277,7 +302,13 @@ struct Targets {
 }
 
 impl Targets {
-    fn new(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Self {
+    fn new(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        samples: u32,
+        format: wgpu::TextureFormat,
+    ) -> Self {
         let size = wgpu::Extent3d {
             width,
             height,
@@ -290,7 +321,7 @@ impl Targets {
                 mip_level_count: 1,
                 sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
-                format: FORMAT,
+                format,
                 usage,
                 view_formats: &[],
             })
