@@ -62,6 +62,15 @@ pub struct Gpu {
     pub copies_canvas: bool,
 }
 
+/// The colour around the canvas and under the panels: egui's dark panel
+/// colour (27, 27, 27), as the surface is cleared to it.
+pub const BACKGROUND: wgpu::Color = wgpu::Color {
+    r: 27.0 / 255.0,
+    g: 27.0 / 255.0,
+    b: 27.0 / 255.0,
+    a: 1.0,
+};
+
 /// Where the canvas is on screen, in logical px: its whole rectangle, and
 /// the part of it that is visible (inside the scrolled view).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -302,12 +311,7 @@ impl Gpu {
             self.egui
                 .update_buffers(&self.device, &self.queue, &mut encoder, paint, &screen);
         let view = texture.texture.create_view(&Default::default());
-        let background = wgpu::Color {
-            r: 0.12,
-            g: 0.12,
-            b: 0.13,
-            a: 1.0,
-        };
+        let background = BACKGROUND;
         let copy = on_screen
             .filter(|_| self.copies_canvas)
             .and_then(|o| self.canvas_copy(o, pixels_per_point));

@@ -122,6 +122,12 @@ impl App {
         if app.replay.is_some() {
             app.playhead.t = 0.0;
         }
+        // The panels are not filled: the surface is cleared to their
+        // colour instead (`gpu::BACKGROUND`), which costs a software
+        // rasterizer nothing, where egui's fills cost it most of a frame.
+        app.egui_ctx.global_style_mut(|s| {
+            s.visuals.panel_fill = egui::Color32::TRANSPARENT;
+        });
         app
     }
 
