@@ -46,7 +46,9 @@ static PICTURES: LazyLock<Vec<Picture>> = LazyLock::new(|| {
                 ),
                 |(lo, hi), p| (lo.min(p.pos()), hi.max(p.pos())),
             );
-            let side = (hi - lo).max_element().max(1.0);
+            // One scale for all (a gesture of H fills a picture), so sizes
+            // compare and a pause's tremor stays a dot.
+            let side = (hi - lo).max_element().max(h);
             let strokes = doodle
                 .strokes
                 .iter()
@@ -81,11 +83,11 @@ pub fn show(ui: &mut Ui) {
         .show(ui, |ui| {
             for (i, picture) in PICTURES.iter().enumerate() {
                 ui.vertical(|ui| {
-                    let (rect, _) = ui.allocate_exact_size(vec2(130.0, 70.0), egui::Sense::hover());
+                    let (rect, _) = ui.allocate_exact_size(vec2(120.0, 96.0), egui::Sense::hover());
                     let painter = ui.painter_at(rect);
                     painter.rect_filled(rect, 3.0, Color32::from_rgb(247, 243, 232));
                     let inner = rect.shrink(6.0);
-                    let size = inner.width().min(inner.height() * 2.0);
+                    let size = inner.width().min(inner.height());
                     for stroke in &picture.strokes {
                         let points: Vec<Pos2> = stroke
                             .iter()

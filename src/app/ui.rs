@@ -729,15 +729,16 @@ impl App {
             let Some((lo, hi)) = s.bounds() else {
                 continue;
             };
+            // Beside the stroke, not over it.
             let centre = (lo + hi) * 0.5;
-            let at = self.to_screen(centre.x, centre.y);
+            let at = self.to_screen(hi.x, centre.y) + vec2(50.0, 0.0);
             let link = Link::ALL.into_iter().find(|&l| links.get(l) == i);
             let text = match (link, details.iter().find(|d| d.0 == i)) {
                 (Some(l), _) => l.as_str().to_string(),
                 (None, Some((_, l))) => format!("detail ({})", l.as_str()),
                 (None, None) => "detail".to_string(),
             };
-            let rect = egui::Rect::from_center_size(at, vec2(96.0, 18.0));
+            let rect = egui::Rect::from_center_size(at, vec2(92.0, 16.0));
             ui.put(rect, |ui: &mut Ui| {
                 ui.menu_button(egui::RichText::new(text).small(), |ui| {
                     for l in Link::ALL {
