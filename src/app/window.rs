@@ -78,6 +78,8 @@ pub struct App {
     /// A pen-up not yet shown: when it was, and the clip's length before.
     lifted: Option<(Instant, f32)>,
     logged_canvas: Option<(egui::Pos2, f32)>,
+    /// What the canvas picture shows now.
+    last_canvas: Option<CanvasKey>,
     failure: Option<AppError>,
 }
 
@@ -117,6 +119,7 @@ impl App {
             touch: None,
             lifted: None,
             logged_canvas: None,
+            last_canvas: None,
             failure: None,
         };
         if app.replay.is_some() {
@@ -283,7 +286,19 @@ impl App {
             canvas: (canvas.width, canvas.height),
             ground: self.session.sketch().ground,
         };
-        gpu.draw_canvas(self.film.as_ref(), &empty, t, until, &self.look)?;
+        // The canvas is drawn again only when what it shows changed: while
+        // the pen moves the character often waits at the end of the clip.
+        let key = CanvasKey {
+            film: self.film_generation,
+            t,
+            until,
+            look: self.look,
+            size: gpu.canvas.size(),
+        };
+        if self.last_canvas != Some(key) {
+            gpu.draw_canvas(self.film.as_ref(), &empty, t, until, &self.look)?;
+            self.last_canvas = Some(key);
+        }
         let canvas_done = Instant::now();
         let screenshot = self.dialogs.screenshot.take();
         let mut textures = output.textures_delta;
@@ -484,6 +499,16 @@ impl App {
             self.quit = true;
         }
     }
+}
+
+/// Everything the canvas picture depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct CanvasKey {
+    film: Option<(u64, super::curves::Interpolation)>,
+    t: f32,
+    until: f32,
+    look: Look,
+    size: (u32, u32),
 }
 
 /// Frames per clip second of `DOODLE_FRAMES` (as `doodle render`'s
