@@ -615,3 +615,46 @@ fn a_bad_file_is_refused_without_a_window() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("missing.ron"), "{err}");
 }
+
+/// Character mode (`C`): seven links drawn in the window read as the
+/// character drawn, and the saved file keeps its strokes.
+#[test]
+fn a_character_drawn_in_the_window_reads_as_drawn() {
+    if skipped() {
+        return;
+    }
+    let x = Xvfb::start();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("drawn.ron");
+    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    app.key("c");
+    app.wait_line("mode character");
+    let drawn = motion_doodle::testkit::character::CharacterSpec::new(200.0)
+        .at(glam::Vec2::new(640.0, 600.0))
+        .draw();
+    for (k, stroke) in drawn.strokes.iter().enumerate() {
+        // Every other sample at the hand's pace: the shape is what counts.
+        let points: Vec<_> = stroke.points.iter().step_by(2).copied().collect();
+        app.script(&app.stroke_script(&points, true, true));
+        app.wait_nth("autosaved ", k + 1);
+    }
+    app.key("ctrl+s");
+    app.wait_line("saved ");
+    app.key("ctrl+q");
+    assert!(app.wait_exit().success());
+    let saved = Sketch::load(&file).unwrap();
+    assert_eq!(saved.character.len(), drawn.strokes.len());
+    assert!(saved.motion.is_empty());
+    let (code, json, err) = doodle(&["parse", "--json", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(doc["character"]["builtin"], false);
+    for link in motion_doodle::sketch::Link::ALL {
+        assert_eq!(
+            doc["character"]["links"][link.as_str()].as_u64(),
+            Some(drawn.truth.links.get(link) as u64),
+            "{} is read as the stroke drawn for it",
+            link.as_str()
+        );
+    }
+}

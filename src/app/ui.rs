@@ -97,6 +97,7 @@ pub fn kind_colour(kind: MotionKind) -> Color32 {
 impl App {
     /// One frame of the panels.
     pub(super) fn ui(&mut self, ui: &mut Ui) {
+        let mode = self.session.mode;
         self.shortcuts(ui.ctx());
         egui::Panel::top("menu")
             .exact_size(TOP)
@@ -123,6 +124,13 @@ impl App {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.canvas(ui));
         self.dialogs(ui.ctx());
+        if self.session.mode != mode {
+            let name = match self.session.mode {
+                Mode::Character => "character",
+                Mode::Motion => "motion",
+            };
+            self.hooks.log(format_args!("mode {name}"));
+        }
     }
 
     fn shortcuts(&mut self, ctx: &egui::Context) {
