@@ -658,3 +658,40 @@ fn a_character_drawn_in_the_window_reads_as_drawn() {
         );
     }
 }
+
+/// A recovery file left by a session that died is offered at the next
+/// start; Enter restores it, Escape discards it.
+#[test]
+fn the_next_start_offers_to_restore() {
+    if skipped() {
+        return;
+    }
+    let x = Xvfb::start();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("offered.ron");
+    let recovery = dir.path().join("offered.ron.recovery.ron");
+    let mut left = Sketch::default();
+    left.motion.push(doodle_from_the_feet().0);
+    left.save(&recovery).unwrap();
+
+    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    app.wait_line("restore offered ");
+    app.key("Return");
+    app.wait_line("restored ");
+    app.key("ctrl+s");
+    app.wait_line("saved ");
+    app.key("ctrl+q");
+    assert!(app.wait_exit().success());
+    assert_eq!(Sketch::load(&file).unwrap().motion, left.motion);
+    assert!(!recovery.exists());
+
+    // Declined: the file stays as saved and the recovery file goes.
+    left.save(&recovery).unwrap();
+    let mut again = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    again.wait_line("restore offered ");
+    again.key("Escape");
+    again.wait_line("recovery discarded ");
+    again.key("ctrl+q");
+    assert!(again.wait_exit().success());
+    assert!(!recovery.exists());
+}

@@ -82,6 +82,10 @@ pub fn run(options: Options) -> Result<(), AppError> {
         }
     }
     let mut app = window::App::new(session, &options);
+    if let Some((path, _)) = &recovery {
+        app.hooks
+            .log(format_args!("restore offered {}", path.display()));
+    }
     app.dialogs.recovery = recovery;
     app.status = status;
     app.run()

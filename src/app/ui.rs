@@ -134,7 +134,9 @@ impl App {
     }
 
     fn shortcuts(&mut self, ctx: &egui::Context) {
-        if ctx.egui_wants_keyboard_input() {
+        // A dialog takes the keys (Ctrl+S under the restore prompt would
+        // save over the work it offers to restore).
+        if ctx.egui_wants_keyboard_input() || self.dialogs.any_open() {
             return;
         }
         let duration = self.session.clip().duration;
@@ -792,14 +794,20 @@ impl App {
                 path.display()
             ));
             ui.horizontal(|ui| {
-                if ui.button("Restore").clicked() {
+                if ui.button("Restore  (Enter)").clicked() {
                     choice = Some(true);
                 }
-                if ui.button("Discard").clicked() {
+                if ui.button("Discard  (Esc)").clicked() {
                     choice = Some(false);
                 }
             });
         });
+        use egui::Modifiers as M;
+        if ctx.input_mut(|i| i.consume_key(M::NONE, Key::Enter)) {
+            choice = Some(true);
+        } else if ctx.input_mut(|i| i.consume_key(M::NONE, Key::Escape)) {
+            choice = Some(false);
+        }
         match choice {
             Some(true) => {
                 if let Some((_, sketch)) = self.dialogs.recovery.take() {
@@ -807,11 +815,14 @@ impl App {
                     self.session.replace(sketch, file);
                     self.session.mark_dirty();
                     self.reset_clock();
+                    self.hooks.log(format_args!("restored {}", path.display()));
                 }
             }
             Some(false) => {
                 self.dialogs.recovery = None;
                 let _ = super::recovery::discard(self.session.path().map(|p| p.as_path()));
+                self.hooks
+                    .log(format_args!("recovery discarded {}", path.display()));
             }
             None => {}
         }
