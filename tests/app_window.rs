@@ -90,6 +90,8 @@ struct App {
     window: String,
     /// The canvas origin in window px.
     origin: (f32, f32),
+    /// Window px per canvas px.
+    zoom: f32,
 }
 
 impl App {
@@ -116,6 +118,7 @@ impl App {
             display: x.display.clone(),
             window: String::new(),
             origin: (0.0, 0.0),
+            zoom: 1.0,
         };
         let line = app.wait_line("canvas ");
         let field = |name: &str| -> f32 {
@@ -235,8 +238,8 @@ impl App {
             s += &format!(
                 "mousemove --window {} {} {}\n",
                 self.window,
-                (p.x + self.origin.0).round(),
-                (p.y + self.origin.1).round()
+                (p.x * self.zoom + self.origin.0).round(),
+                (p.y * self.zoom + self.origin.1).round()
             );
             if i == 0 && down {
                 s += "mousedown 1\n";
@@ -712,4 +715,69 @@ fn no_display_is_a_clear_error() {
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("cannot open a window"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
+}
+
+/// Zoomed in (`=`), a stroke still lands where it is drawn on the canvas.
+#[test]
+fn zoomed_strokes_land_on_the_canvas_where_drawn() {
+    if skipped() {
+        return;
+    }
+    let x = Xvfb::start();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("zoomed.ron");
+    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    app.key("equal");
+    let line = app.wait_line("canvas x=");
+    let line = if line.contains("zoom=1.25") {
+        line
+    } else {
+        app.wait_nth("canvas x=", 2)
+    };
+    assert!(line.contains("zoom=1.25"), "{line}");
+    app.zoom = 1.25;
+    let points: Vec<_> = (0..10)
+        .map(|i| {
+            motion_doodle::sketch::Sample::new(
+                200.0 + 40.0 * i as f32,
+                300.0 - 8.0 * i as f32,
+                i as f64 / 60.0,
+            )
+        })
+        .collect();
+    app.script(&app.stroke_script(&points, true, true));
+    app.wait_line("autosaved ");
+    // Down past the bottom of the view (the canvas is 900 px tall now):
+    // the view scrolls with the pen.
+    let down: Vec<_> = (0..12)
+        .map(|i| {
+            motion_doodle::sketch::Sample::new(700.0, 500.0 + 15.0 * i as f32, i as f64 / 30.0)
+        })
+        .collect();
+    app.script(&app.stroke_script(&down, true, true));
+    app.wait_nth("autosaved ", 2);
+    let scrolled = app
+        .lines()
+        .iter()
+        .filter(|l| l.starts_with("canvas x="))
+        .any(|l| {
+            l.split_whitespace()
+                .find_map(|w| w.strip_prefix("y="))
+                .and_then(|v| v.parse::<f32>().ok())
+                .is_some_and(|y| y < app.origin.1 - 1.0)
+        });
+    assert!(scrolled, "the view follows the pen past its edge");
+    app.key("ctrl+s");
+    app.wait_line("saved ");
+    app.key("ctrl+q");
+    assert!(app.wait_exit().success());
+    let saved = Sketch::load(&file).unwrap();
+    let drawn = &saved.motion[0].points;
+    assert_eq!(drawn.len(), points.len());
+    for (a, b) in drawn.iter().zip(&points) {
+        assert!(
+            (a.x - b.x).abs() <= 1.0 && (a.y - b.y).abs() <= 1.0,
+            "{a:?} for {b:?}"
+        );
+    }
 }
