@@ -129,7 +129,10 @@ impl App {
         };
         app.origin = (field("x="), field("y="));
         assert_eq!(field("zoom="), 1.0, "a new window shows the canvas 1:1");
-        let out = app.xdotool(&["search", "--sync", "--name", "Motion Doodle"]);
+        // By process id: a window of a process killed a moment ago may
+        // still be known to the server by the same name.
+        let pid = app.child.id().to_string();
+        let out = app.xdotool(&["search", "--sync", "--pid", &pid, "--name", "Motion Doodle"]);
         app.window = out.lines().next().expect("a window id").trim().to_string();
         app.xdotool(&["windowfocus", "--sync", &app.window.clone()]);
         app
