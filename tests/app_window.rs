@@ -32,46 +32,42 @@ struct Xvfb {
 }
 
 impl Xvfb {
+    /// A server on a display it picks itself (`-displayfd`: it tries
+    /// displays until one is free and then writes its number), so tests in
+    /// parallel never share one.
     fn start() -> Xvfb {
-        // Displays apart for each test of this run, then the first free one.
-        let base = 150 + (std::process::id() % 100) * 8 + unique() as u32 * 2;
-        for n in base..base + 400 {
-            let n = n % 900 + 100;
-            if Path::new(&format!("/tmp/.X{n}-lock")).exists() {
-                continue;
-            }
-            let Ok(mut child) = Command::new("Xvfb")
-                .arg(format!(":{n}"))
-                .args(["-screen", "0", "1920x1080x24", "-nolisten", "tcp"])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-            else {
-                panic!("Xvfb is not installed (apt-get install xvfb)");
-            };
-            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-            let start = Instant::now();
-            while start.elapsed() < Duration::from_secs(10) {
-                // A server that lost the race for this display exits at
-                // once, though the winner's socket is there.
-                if socket.exists() && {
-                    std::thread::sleep(Duration::from_millis(200));
-                    child.try_wait().ok().flatten().is_none()
-                } {
-                    return Xvfb {
-                        child,
-                        display: format!(":{n}"),
-                    };
-                }
-                if child.try_wait().ok().flatten().is_some() {
-                    break; // taken meanwhile: the next one
-                }
-                std::thread::sleep(Duration::from_millis(20));
-            }
-            let _ = child.kill();
-            let _ = child.wait();
+        let mut child = Command::new("Xvfb")
+            .args([
+                "-displayfd",
+                "1",
+                "-screen",
+                "0",
+                "1920x1080x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb is installed (apt-get install xvfb)");
+        let stdout = child.stdout.take().unwrap();
+        let (send, receive) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut reader = std::io::BufReader::new(stdout);
+            let mut line = String::new();
+            let _ = std::io::BufRead::read_line(&mut reader, &mut line);
+            let _ = send.send(line);
+            // Keep the pipe open for as long as the server runs.
+            let _ = std::io::copy(&mut reader, &mut std::io::sink());
+        });
+        let line = receive
+            .recv_timeout(Duration::from_secs(30))
+            .expect("Xvfb starts and names its display");
+        let n: u32 = line.trim().parse().expect("a display number");
+        Xvfb {
+            child,
+            display: format!(":{n}"),
         }
-        panic!("no free X display for Xvfb");
     }
 }
 
@@ -783,4 +779,48 @@ fn zoomed_strokes_land_on_the_canvas_where_drawn() {
             "{a:?} for {b:?}"
         );
     }
+}
+
+/// Export from the window (`Ctrl+E`, Enter on the offered name) writes the
+/// GIF `doodle render` writes of the saved file.
+#[test]
+fn export_from_the_window_is_the_command_lines() {
+    if skipped() {
+        return;
+    }
+    let x = Xvfb::start();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("exported.ron");
+    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    // A short doodle: one walk from the feet.
+    let (stroke, _) = doodle_from_the_feet();
+    let step: Vec<_> = stroke.points.iter().take(20).copied().collect();
+    app.script(&app.stroke_script(&step, true, true));
+    app.wait_line("autosaved ");
+    app.key("ctrl+s");
+    app.wait_line("saved ");
+    app.key("ctrl+e");
+    app.wait_nth(
+        "frame ",
+        app.lines()
+            .iter()
+            .filter(|l| l.starts_with("frame "))
+            .count()
+            + 2,
+    );
+    app.key("Return");
+    let done = app.wait_line("exported ");
+    let gif = dir.path().join("exported.gif");
+    assert_eq!(done, format!("exported {}", gif.display()));
+    app.key("ctrl+q");
+    assert!(app.wait_exit().success());
+    let cli = dir.path().join("cli.gif");
+    let (code, _, err) = doodle(&[
+        "render",
+        file.to_str().unwrap(),
+        "-o",
+        cli.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read(&gif).unwrap(), std::fs::read(&cli).unwrap());
 }

@@ -8,7 +8,7 @@
 //!   logical window pixels, whenever it moves), `motion kind=… t0=…`,
 //!   `lift latency_ms=…` (pen-up to the first frame presented with the
 //!   character performing what the lift made final), `saved PATH`,
-//!   `autosaved PATH`, `restore offered PATH`, `restored PATH`,
+//!   `autosaved PATH`, `exported PATH` (or why not), `restore offered PATH`, `restored PATH`,
 //!   `recovery discarded PATH`, `mode character|motion`, `quit asked` (unsaved work), `screenshot PATH`,
 //!   `motion kind=… t0=… t1=…` (after a save or a replay), `frames done N`.
 //! - `DOODLE_FRAMES=DIR` (with `doodle play`): the replay is drawn at 30

@@ -909,7 +909,8 @@ impl App {
                     FileAction::Save => "Save",
                     FileAction::Export => "Export",
                 };
-                if ui.button(verb).clicked() && !dialog.name.is_empty() {
+                let enter = ui.input(|i| i.key_pressed(Key::Enter));
+                if (ui.button(verb).clicked() || enter) && !dialog.name.is_empty() {
                     let mut path = dialog.dir.join(&dialog.name);
                     if dialog.name.ends_with('/') {
                         path.push("");
@@ -965,5 +966,7 @@ impl App {
             Ok(()) => format!("exported {}", path.display()),
             Err(e) => e,
         };
+        let status = self.status.clone();
+        self.hooks.log(format_args!("{status}"));
     }
 }
