@@ -753,18 +753,24 @@ fn zoomed_strokes_land_on_the_canvas_where_drawn() {
             motion_doodle::sketch::Sample::new(700.0, 500.0 + 15.0 * i as f32, i as f64 / 30.0)
         })
         .collect();
-    app.script(&app.stroke_script(&down, true, true));
+    // The pen stays down past the edge until the view has followed it.
+    app.script(&app.stroke_script(&down, true, false));
+    let scrolled_line = |app: &App| {
+        app.lines().iter().any(|l| {
+            l.starts_with("canvas x=")
+                && l.split_whitespace()
+                    .find_map(|w| w.strip_prefix("y="))
+                    .and_then(|v| v.parse::<f32>().ok())
+                    .is_some_and(|y| y < app.origin.1 - 1.0)
+        })
+    };
+    let start = Instant::now();
+    while !scrolled_line(&app) && start.elapsed() < PATIENCE {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let scrolled = scrolled_line(&app);
+    app.script("mouseup 1\n");
     app.wait_nth("autosaved ", 2);
-    let scrolled = app
-        .lines()
-        .iter()
-        .filter(|l| l.starts_with("canvas x="))
-        .any(|l| {
-            l.split_whitespace()
-                .find_map(|w| w.strip_prefix("y="))
-                .and_then(|v| v.parse::<f32>().ok())
-                .is_some_and(|y| y < app.origin.1 - 1.0)
-        });
     assert!(scrolled, "the view follows the pen past its edge");
     app.key("ctrl+s");
     app.wait_line("saved ");
