@@ -56,7 +56,7 @@ pub struct App {
     /// The curve panel's joint (a track name) and the joints'
     /// interpolation in the window.
     pub(super) curve_joint: String,
-    pub(super) interpolation: super::curves::Interpolation,
+    pub(super) interpolation: super::curves::CurveView,
     pub(super) replay: Option<Replay>,
     pub(super) hooks: Hooks,
     pub(super) quit: bool,
@@ -67,7 +67,7 @@ pub struct App {
     film: Option<Film>,
     /// What the film was made from: the session's generation and the
     /// interpolation.
-    film_generation: Option<(u64, super::curves::Interpolation)>,
+    film_generation: Option<(u64, super::curves::CurveView)>,
     /// Sketch time of `opened`: new strokes continue the file's clock.
     time_base: f64,
     opened: Instant,
@@ -503,7 +503,7 @@ impl App {
 /// Everything the canvas picture depends on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct CanvasKey {
-    film: Option<(u64, super::curves::Interpolation)>,
+    film: Option<(u64, super::curves::CurveView)>,
     t: f32,
     until: f32,
     look: Look,
