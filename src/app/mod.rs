@@ -3,7 +3,7 @@
 //!
 //! Split as lyon's wgpu example is: [`window`] (winit's events and each
 //! frame), [`gpu`] (surface, device, canvas picture, egui's renderer),
-//! [`ui`] (the egui panels and dialogs; [`curves`], the curve panel), and the pure state beneath them,
+//! [`ui`] (the egui panels; [`dialogs`] on top of them; [`curves`], the curve panel), and the pure state beneath them,
 //! testable without a window: [`session`] (strokes, undo, the live
 //! reading and synthesis), [`playhead`] (the playback clock) and
 //! [`recovery`] (autosave). [`hooks`] are the environment switches that
@@ -16,6 +16,7 @@
 
 mod cheat_sheet;
 pub mod curves;
+mod dialogs;
 pub mod gpu;
 pub mod hooks;
 pub mod playhead;

@@ -6,11 +6,11 @@
 //! the time it arrived: egui only sees one batch of events per frame, and
 //! the reader needs each sample's own time.
 
+use super::dialogs::Dialogs;
 use super::gpu::{EmptyCanvas, Gpu, GpuError, Presented};
 use super::hooks::Hooks;
 use super::playhead::Playhead;
 use super::session::Session;
-use super::ui::Dialogs;
 use super::{AppError, Options};
 use crate::render::film::{Film, Look};
 use crate::sketch::Sketch;
