@@ -86,7 +86,7 @@ fn expected_box(
 ) -> (Vec2, Vec2) {
     let transforms: Vec<DualQuat> = pose
         .skinning_transforms(&mesh.rest_inverse)
-        .map(|m| DualQuat::from_rigid2(&m))
+        .map(|m| m.dual_quat())
         .collect();
     let t = view.transform(size);
     let mut lo = Vec2::splat(f32::INFINITY);

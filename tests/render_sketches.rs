@@ -190,7 +190,7 @@ fn the_character_is_drawn_where_the_baked_pose_says() {
             let pose = pose_of(&character.skeleton, &pose_at(&clip, t));
             let transforms: Vec<DualQuat> = pose
                 .skinning_transforms(&mesh.rest_inverse)
-                .map(|m| DualQuat::from_rigid2(&m))
+                .map(|m| m.dual_quat())
                 .collect();
             let tr = view.transform(size);
             let mut lo = Vec2::splat(f32::INFINITY);

@@ -18,7 +18,7 @@
 
 use super::hierarchy::{Hierarchy, Space, depth};
 use super::{ExportError, ExportOptions};
-use crate::character::{Bone, Character, Joint};
+use crate::character::{Bone, Character, Joint, Pose};
 use crate::curves::{AnyTrack, Clip, Interp, Track};
 use crate::render::film::rig_of;
 use crate::render::{Mesh, MeshOptions, Palette, Shade};
@@ -339,55 +339,48 @@ fn skinned_mesh(
     Ok(json!({ "name": "strokes", "primitives": primitives }))
 }
 
-/// Times of the baked keys: every frame, with an interval halved (again
-/// and again) while some joint turns more than [`MAX_STEP`] across it.
-fn bake_times(clip: &Clip, hierarchy: &Hierarchy, fps: f64) -> Vec<f32> {
-    let last = (clip.duration as f64 * fps + 1e-9).floor() as usize;
-    let frames: Vec<f32> = (0..=last).map(|k| (k as f64 / fps) as f32).collect();
-    let angles = |t: f32| -> Vec<f32> {
-        let pose = pose_at(clip, t);
+/// The baked keys, each pose sampled once: every frame, with an interval
+/// halved (again and again) while some joint turns more than
+/// [`MAX_STEP`] across it.
+fn baked_keys(clip: &Clip, hierarchy: &Hierarchy, fps: f64) -> Vec<(f32, Pose)> {
+    let turn = |a: &Pose, b: &Pose| {
         (0..hierarchy.nodes.len())
-            .map(|i| hierarchy.angle(i, &pose))
-            .collect()
-    };
-    let turn = |a: &[f32], b: &[f32]| {
-        a.iter()
-            .zip(b)
-            .map(|(a, b)| (b - a).abs())
+            .map(|i| (hierarchy.angle(i, b) - hierarchy.angle(i, a)).abs())
             .fold(0.0, f32::max)
     };
+    // Appends the keys after `a` up to and including `b`.
     fn split(
-        (t0, a0): (f32, &[f32]),
-        (t1, a1): (f32, &[f32]),
+        a: (f32, Pose),
+        b: (f32, Pose),
         depth: u32,
-        angles: &dyn Fn(f32) -> Vec<f32>,
-        turn: &dyn Fn(&[f32], &[f32]) -> f32,
-        out: &mut Vec<f32>,
+        clip: &Clip,
+        turn: &dyn Fn(&Pose, &Pose) -> f32,
+        out: &mut Vec<(f32, Pose)>,
     ) {
-        if depth < 16 && turn(a0, a1) > MAX_STEP {
-            let tm = 0.5 * (t0 + t1);
-            let am = angles(tm);
-            split((t0, a0), (tm, &am), depth + 1, angles, turn, out);
-            split((tm, &am), (t1, a1), depth + 1, angles, turn, out);
+        if depth < 16 && turn(&a.1, &b.1) > MAX_STEP {
+            let tm = 0.5 * (a.0 + b.0);
+            let m = (tm, pose_at(clip, tm));
+            split(a, m, depth + 1, clip, turn, out);
+            split(m, b, depth + 1, clip, turn, out);
         } else {
-            out.push(t1);
+            out.push(b);
         }
     }
-    let mut times = vec![frames[0]];
-    let mut before = angles(frames[0]);
-    for pair in frames.windows(2) {
-        let after = angles(pair[1]);
-        split(
-            (pair[0], &before),
-            (pair[1], &after),
-            0,
-            &angles,
-            &turn,
-            &mut times,
-        );
-        before = after;
+    let last = (clip.duration as f64 * fps + 1e-9).floor() as usize;
+    let mut sampler = Sampler::new(clip);
+    let mut frames = (0..=last).map(|k| {
+        let t = (k as f64 / fps) as f32;
+        (t, sampler.pose(t))
+    });
+    let Some(first) = frames.next() else {
+        return Vec::new();
+    };
+    let mut keys = vec![first];
+    for frame in frames {
+        let before = keys[keys.len() - 1];
+        split(before, frame, 0, clip, &turn, &mut keys);
     }
-    times
+    keys
 }
 
 /// The rotation about +z by `angle`, as glTF's (x, y, z, w).
@@ -405,9 +398,8 @@ fn animation(
     options: &ExportOptions,
 ) -> Value {
     let clip = &anim.clip;
-    let times = bake_times(clip, hierarchy, options.fps);
-    let mut sampler = Sampler::new(clip);
-    let poses: Vec<_> = times.iter().map(|&t| sampler.pose(t)).collect();
+    let (times, poses): (Vec<f32>, Vec<Pose>) =
+        baked_keys(clip, hierarchy, options.fps).into_iter().unzip();
     let baked_input = bin.floats(&times, 1, None, true);
     let mut samplers = Vec::new();
     let mut channels = Vec::new();

@@ -18,7 +18,7 @@
 
 use super::mesh::Mesh;
 use super::rig::{MAX_BONES, Pose, Rigid2};
-use super::skin::{DualQuat, Skinning};
+use super::skin::Skinning;
 use super::view::View;
 use std::ops::Range;
 use wgpu::util::DeviceExt;
@@ -508,9 +508,9 @@ impl Renderer {
                 let start = staging.len();
                 staging.extend_from_slice(bytemuck::cast_slice(&params));
                 for m in transforms.take(MAX_BONES) {
-                    staging.extend_from_slice(bytemuck::cast_slice(
-                        &DualQuat::from_rigid2(&m).to_gpu(),
-                    ));
+                    staging.extend_from_slice(bytemuck::cast_slice(&super::skin::gpu_layout(
+                        &m.dual_quat(),
+                    )));
                 }
                 staging.resize(start + self.stride as usize, 0);
                 calls.push(Call {

@@ -38,7 +38,8 @@
 //! anyway, so it reads like the paper.
 
 use super::rig::Rigid2;
-use glam::{Quat, Vec2, Vec3};
+pub use crate::curves::DualQuat;
+use glam::{Quat, Vec2};
 
 /// How vertices bound to two bones are blended.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -61,65 +62,30 @@ impl Skinning {
     }
 }
 
-/// A dual quaternion `real + ε dual`, unit when it is a rigid transform.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DualQuat {
-    pub real: Quat,
-    pub dual: Quat,
+impl Rigid2 {
+    /// The unit dual quaternion of this planar rigid transform (module
+    /// docs): the curves library's own [`DualQuat`], rotation about +z.
+    pub fn dual_quat(&self) -> DualQuat {
+        DualQuat::from_rotation_translation(
+            Quat::from_rotation_z(self.angle),
+            self.translation.extend(0.0),
+        )
+    }
 }
 
-impl DualQuat {
-    pub const IDENTITY: DualQuat = DualQuat {
-        real: Quat::IDENTITY,
-        dual: Quat::from_xyzw(0.0, 0.0, 0.0, 0.0),
-    };
+/// The layout of one bone in the shader's bone array: real (x, y, z, w)
+/// then dual (x, y, z, w).
+pub fn gpu_layout(q: &DualQuat) -> [f32; 8] {
+    let (r, d) = (q.real, q.dual);
+    [r.x, r.y, r.z, r.w, d.x, d.y, d.z, d.w]
+}
 
-    /// The unit dual quaternion of a planar rigid transform (module docs).
-    pub fn from_rigid2(m: &Rigid2) -> Self {
-        let real = Quat::from_rotation_z(m.angle);
-        let t = Quat::from_xyzw(m.translation.x, m.translation.y, 0.0, 0.0);
-        DualQuat {
-            real,
-            dual: (t * real) * 0.5,
-        }
-    }
-
-    /// Kavan's DLB of two bones: sign fix toward the first, weighted sum,
-    /// divide by the real part's norm. A zero blend (weights cancelling)
-    /// falls back to the first bone.
-    pub fn blend2(a: &DualQuat, b: &DualQuat, wa: f32, wb: f32) -> DualQuat {
-        let wb = if a.real.dot(b.real) < 0.0 { -wb } else { wb };
-        let real = a.real * wa + b.real * wb;
-        let dual = a.dual * wa + b.dual * wb;
-        let norm = real.length();
-        if norm <= f32::EPSILON {
-            return *a;
-        }
-        DualQuat {
-            real: real * (1.0 / norm),
-            dual: dual * (1.0 / norm),
-        }
-    }
-
-    /// Moves a point: rotation by the real part, then the translation
-    /// `2 d r*` (its vector part: `2 (r.w d⃗ − d.w r⃗ + r⃗ × d⃗)`).
-    pub fn transform_point(&self, p: Vec2) -> Vec2 {
-        let r = self.real;
-        let d = self.dual;
-        let rv = Vec3::new(r.x, r.y, r.z);
-        let dv = Vec3::new(d.x, d.y, d.z);
-        let p3 = p.extend(0.0);
-        let rotated = p3 + 2.0 * rv.cross(rv.cross(p3) + r.w * p3);
-        let t = 2.0 * (r.w * dv - d.w * rv + rv.cross(dv));
-        (rotated + t).truncate()
-    }
-
-    /// The layout of one bone in the shader's bone array: real (x, y, z, w)
-    /// then dual (x, y, z, w).
-    pub fn to_gpu(&self) -> [f32; 8] {
-        let (r, d) = (self.real, self.dual);
-        [r.x, r.y, r.z, r.w, d.x, d.y, d.z, d.w]
-    }
+/// Kavan's DLB of two bones, as the shader does it: the library's
+/// [`DualQuat::blend`] (sign fix toward the first, weighted sum,
+/// normalised); a zero blend (weights cancelling) falls back to the first
+/// bone.
+pub fn blend2(a: &DualQuat, b: &DualQuat, wa: f32, wb: f32) -> DualQuat {
+    DualQuat::blend(&[(wa, *a), (wb, *b)]).unwrap_or(*a)
 }
 
 /// Skins one vertex, as `shaders/skin.wgsl` does: `bones` index
@@ -139,9 +105,10 @@ pub fn skin_point(
             .unwrap_or(DualQuat::IDENTITY)
     };
     let (a, b) = (get(bones[0]), get(bones[1]));
+    let moved = |q: &DualQuat| q.transform_point(p.extend(0.0)).truncate();
     match skinning {
-        Skinning::Dqs => DualQuat::blend2(&a, &b, weights[0], weights[1]).transform_point(p),
-        Skinning::Lbs => a.transform_point(p) * weights[0] + b.transform_point(p) * weights[1],
+        Skinning::Dqs => moved(&blend2(&a, &b, weights[0], weights[1])),
+        Skinning::Lbs => moved(&a) * weights[0] + moved(&b) * weights[1],
     }
 }
 
@@ -154,12 +121,13 @@ mod tests {
     fn dual_quat_moves_like_the_rigid_transform() {
         for &(angle, tx, ty) in &[(0.0, 0.0, 0.0), (0.9, 12.0, -7.0), (-2.5, 300.0, 40.0)] {
             let m = Rigid2::new(angle, Vec2::new(tx, ty));
-            let q = DualQuat::from_rigid2(&m);
+            let q = m.dual_quat();
             for p in [Vec2::ZERO, Vec2::new(5.0, 9.0), Vec2::new(-40.0, 2.0)] {
-                assert!((q.transform_point(p) - m.apply(p)).length() < 1e-3);
+                let moved = q.transform_point(p.extend(0.0)).truncate();
+                assert!((moved - m.apply(p)).length() < 1e-3);
             }
             // Planar shape: only r.z, r.w, d.x, d.y.
-            let g = q.to_gpu();
+            let g = gpu_layout(&q);
             assert_eq!([g[0], g[1], g[6], g[7]], [0.0; 4]);
         }
     }
@@ -168,14 +136,14 @@ mod tests {
     fn sign_fix_takes_the_short_way() {
         // 170° and −170° are 20° apart; without the sign fix the blend goes
         // through 0° the long way round.
-        let a = DualQuat::from_rigid2(&Rigid2::new(170f32.to_radians(), Vec2::ZERO));
-        let b = DualQuat::from_rigid2(&Rigid2::new((-170f32).to_radians() + 2.0 * PI, Vec2::ZERO));
+        let a = Rigid2::new(170f32.to_radians(), Vec2::ZERO).dual_quat();
+        let b = Rigid2::new((-170f32).to_radians() + 2.0 * PI, Vec2::ZERO).dual_quat();
         let b_neg = DualQuat {
             real: -b.real,
             dual: -b.dual,
         };
-        let m = DualQuat::blend2(&a, &b_neg, 0.5, 0.5);
-        let x = m.transform_point(Vec2::X);
+        let m = blend2(&a, &b_neg, 0.5, 0.5);
+        let x = m.transform_point(glam::Vec3::X).truncate();
         assert!((x - Vec2::new(-1.0, 0.0)).length() < 1e-3, "{x:?}");
     }
 
@@ -184,7 +152,7 @@ mod tests {
         // Elbow at the origin; upper bone fixed, lower turned 120°. A point
         // 10 px off the axis right at the joint, half to each bone.
         let upper = DualQuat::IDENTITY;
-        let lower = DualQuat::from_rigid2(&Rigid2::new(2.0 * PI / 3.0, Vec2::ZERO));
+        let lower = Rigid2::new(2.0 * PI / 3.0, Vec2::ZERO).dual_quat();
         let p = Vec2::new(0.0, 10.0);
         let dqs = skin_point(Skinning::Dqs, &[upper, lower], [0, 1], [0.5, 0.5], p);
         let lbs = skin_point(Skinning::Lbs, &[upper, lower], [0, 1], [0.5, 0.5], p);
@@ -198,7 +166,7 @@ mod tests {
     #[test]
     fn blend_of_equal_bones_is_that_bone() {
         let m = Rigid2::new(FRAC_PI_2, Vec2::new(3.0, 4.0));
-        let q = DualQuat::from_rigid2(&m);
+        let q = m.dual_quat();
         let p = Vec2::new(2.0, 1.0);
         for s in [Skinning::Dqs, Skinning::Lbs] {
             let out = skin_point(s, &[q], [0, 0], [0.3, 0.7], p);
