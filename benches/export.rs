@@ -3,10 +3,10 @@
 //! file system's time, not ours).
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use doodle_testkit::doodle;
 use motion_doodle::export::{ExportOptions, bake, gltf, write_bvh, write_csv};
 use motion_doodle::sketch::Sketch;
 use motion_doodle::synth::animate;
-use motion_doodle::testkit::doodle;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

@@ -10,12 +10,10 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::Vec2;
+use motion_doodle::figure::sample::{stick_figure, walk_pose};
+use motion_doodle::figure::{Mesh, MeshOptions, Pose, Rigid2, Skinning};
 use motion_doodle::render::headless::Offscreen;
-use motion_doodle::render::sample::{stick_figure, walk_pose};
-use motion_doodle::render::{
-    Background, Figure, Frame, Mesh, MeshOptions, Pose, Rigid2, Skinning, TrailDraw, View,
-    gpu::onion_skin,
-};
+use motion_doodle::render::{Background, Figure, Frame, TrailDraw, View, gpu::onion_skin};
 use motion_doodle::sketch::{Sample, Stroke};
 use std::hint::black_box;
 use std::time::{Duration, Instant};

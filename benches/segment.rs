@@ -2,9 +2,9 @@
 //! of one sample fed to the reader while the pen moves.
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use doodle_testkit::doodle;
 use motion_doodle::segment::{Reader, read_strokes};
 use motion_doodle::sketch::{Facing, Stroke};
-use motion_doodle::testkit::doodle;
 use std::hint::black_box;
 
 /// A doodle of mixed gestures, one stroke, cut at 60 s.

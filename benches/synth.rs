@@ -1,11 +1,11 @@
 //! Synthesizing a 60-second doodle, and one frame's pose from the clip.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use doodle_testkit::doodle;
 use motion_doodle::character::Character;
 use motion_doodle::segment::read_strokes;
 use motion_doodle::sketch::Facing;
 use motion_doodle::synth::{Sampler, Settings, synthesize};
-use motion_doodle::testkit::doodle;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

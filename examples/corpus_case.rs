@@ -2,9 +2,9 @@
 //! corpus: `cargo run --example corpus_case -- 12 45` (add `--single` for
 //! the one-gesture cases). With `DUMP=folder`, saves each as a sketch.
 
+use doodle_testkit::doodle::corpus_case;
 use motion_doodle::segment::read_strokes;
 use motion_doodle::sketch::Sketch;
-use motion_doodle::testkit::doodle::corpus_case;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();

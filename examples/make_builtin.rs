@@ -1,7 +1,7 @@
 //! Draws the built-in character again into `assets/builtin-character.ron`
 //! (a test checks that the file there is what this writes).
 
-use motion_doodle::testkit::character::draw_builtin;
+use doodle_testkit::character::draw_builtin;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path =

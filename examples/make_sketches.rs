@@ -2,7 +2,7 @@
 //! `docs/gestures.svg` (a test checks that the files there are what this
 //! writes).
 
-use motion_doodle::testkit::samples;
+use doodle_testkit::samples;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches");
@@ -13,9 +13,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("{}", path.display());
     }
     let picture = dir.with_file_name("docs").join("gestures.svg");
-    motion_doodle::atomic::write(
+    motion_doodle::sketch::atomic::write(
         &picture,
-        motion_doodle::testkit::picture::gestures_svg().as_bytes(),
+        doodle_testkit::picture::gestures_svg().as_bytes(),
     )?;
     println!("{}", picture.display());
     Ok(())

@@ -1,8 +1,8 @@
 //! Writes the benchmarks' 60-second doodle as a sketch, for looking at:
 //! `cargo run --example minute_doodle -- OUT.ron`.
 
+use doodle_testkit::doodle;
 use motion_doodle::sketch::Sketch;
-use motion_doodle::testkit::doodle;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::args()

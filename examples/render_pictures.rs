@@ -5,12 +5,10 @@
 //!     cargo run --release --example render_pictures
 
 use glam::Vec2;
+use motion_doodle::figure::sample::{outlined_arm, stick_figure, walk_pose};
+use motion_doodle::figure::{Mesh, MeshOptions, Pose, Rigid2, Skinning};
 use motion_doodle::render::headless::Offscreen;
-use motion_doodle::render::sample::{outlined_arm, stick_figure, walk_pose};
-use motion_doodle::render::{
-    Background, Figure, Frame, Mesh, MeshOptions, Pose, Rigid2, Skinning, TrailDraw, View,
-    gpu::onion_skin, output,
-};
+use motion_doodle::render::{Background, Figure, Frame, TrailDraw, View, gpu::onion_skin, output};
 use motion_doodle::sketch::{Sample, Stroke};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -2,7 +2,7 @@
 //! motions: `cargo run --example synth_case -- SEED [INDEX] OUT.ron` (INDEX:
 //! one gesture of the vocabulary; none: a mixed doodle).
 
-use motion_doodle::testkit::{doodle, samples};
+use doodle_testkit::{doodle, samples};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -82,8 +82,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 replay,
                 look: motion_doodle::render::film::Look {
                     skinning: match skinning {
-                        crate::Skinning::Dqs => motion_doodle::render::Skinning::Dqs,
-                        crate::Skinning::Lbs => motion_doodle::render::Skinning::Lbs,
+                        crate::Skinning::Dqs => motion_doodle::figure::Skinning::Dqs,
+                        crate::Skinning::Lbs => motion_doodle::figure::Skinning::Lbs,
                     },
                     follow,
                     onion: onion.unwrap_or(0),
@@ -128,8 +128,8 @@ fn info(path: &Path) -> Result<(), Failure> {
 
 /// A clip file (`.clip.ron`, `.clip.json`): its duration and tracks.
 fn clip_info(path: &Path) -> Result<(), Failure> {
-    use motion_doodle::curves::{AnyTrack, Clip};
-    let clip = Clip::load(path).map_err(Failure::bad_input)?;
+    use motion_doodle::curves::AnyTrack;
+    let clip = export::load_clip(path).map_err(Failure::bad_input)?;
     let mut out = format!(
         "{}: a clip (keyframes), format version 1\n  duration   {:.3} s\n  tracks     {}\n",
         path.display(),
@@ -324,7 +324,13 @@ fn export(path: &Path, output: &Path, options: &ExportOptions) -> Result<(), Fai
 fn render(path: &Path, output: &Path, job: &RenderJob) -> Result<(), Failure> {
     let failure = |e: job::JobError| Failure {
         status: if e.is_bad_input() { 2 } else { 1 },
-        message: e.to_string(),
+        message: match &e {
+            // A keyframe name is pointed at the command that writes it.
+            job::JobError::UnknownFormat { path } if export::Format::of(path).is_some() => {
+                format!("{e}; use doodle export for keyframes")
+            }
+            _ => e.to_string(),
+        },
     };
     job::check(output, job).map_err(failure)?;
     let sketch = Sketch::load(path)?;

@@ -10,9 +10,9 @@
 mod common;
 
 use common::{doodle, sample};
+use doodle_testkit::doodle::{DoodleSpec, Gesture, draw};
+use doodle_testkit::hand::{Hand, Rng};
 use motion_doodle::sketch::{MotionKind, Sketch, Stroke};
-use motion_doodle::testkit::doodle::{DoodleSpec, Gesture, draw};
-use motion_doodle::testkit::hand::{Hand, Rng};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -631,7 +631,7 @@ fn a_character_drawn_in_the_window_reads_as_drawn() {
     let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
     app.key("c");
     app.wait_line("mode character");
-    let drawn = motion_doodle::testkit::character::CharacterSpec::new(200.0)
+    let drawn = doodle_testkit::character::CharacterSpec::new(200.0)
         .at(glam::Vec2::new(640.0, 600.0))
         .draw();
     for (k, stroke) in drawn.strokes.iter().enumerate() {

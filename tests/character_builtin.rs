@@ -2,9 +2,9 @@
 //! the same inference as a drawn one; 160 px tall, pelvis 80 px above the
 //! ground, facing right; placed as `skeleton.md` says.
 
+use doodle_testkit::character::draw_builtin;
 use motion_doodle::character::{BUILTIN_SKETCH, Bone, Character, Facing, Joint, builtin_sketch};
 use motion_doodle::sketch::{Sketch, parse};
-use motion_doodle::testkit::character::draw_builtin;
 
 #[test]
 fn the_builtin_reads_as_the_spec_says() {

@@ -3,9 +3,9 @@
 //! character reads, and a character that does not read is refused with
 //! exit 2 while the file still loads.
 
+use doodle_testkit::{CharacterSpec, Details, Malformation};
 use motion_doodle::character::Joint;
 use motion_doodle::sketch::{Link, Sketch};
-use motion_doodle::testkit::{CharacterSpec, Details, Malformation};
 use serde_json::Value;
 
 mod common;

@@ -4,9 +4,9 @@
 //! right (every link, H within 5%, the facing, every detail on its link);
 //! each miss is printed.
 
+use doodle_testkit::character::ORDERS;
+use doodle_testkit::{CharacterSpec, Rng};
 use motion_doodle::character::Character;
-use motion_doodle::testkit::character::ORDERS;
-use motion_doodle::testkit::{CharacterSpec, Rng};
 
 #[test]
 fn the_corpus_reads() {

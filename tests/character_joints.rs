@@ -3,9 +3,9 @@
 //! so on), the bones from joint to joint, masses and centre of mass where
 //! the strokes are.
 
+use doodle_testkit::{CharacterSpec, DrawnJoints, Rng};
 use glam::Vec2;
 use motion_doodle::character::{Bone, Character, Joint, screen_angle};
-use motion_doodle::testkit::{CharacterSpec, DrawnJoints, Rng};
 
 /// The truth's joints by name, near side.
 fn named(t: &DrawnJoints) -> [(Joint, Vec2); 10] {

@@ -2,9 +2,9 @@
 //! canvas): the rest pose gives the rest joints, bones keep their lengths,
 //! a joint turns only what hangs from it, and bound strokes follow.
 
+use doodle_testkit::{CharacterSpec, Details, Rng};
 use glam::Vec2;
 use motion_doodle::character::{Bone, Character, Joint, Pose, turn};
-use motion_doodle::testkit::{CharacterSpec, Details, Rng};
 use std::f32::consts::FRAC_PI_2;
 
 fn close(a: Vec2, b: Vec2) -> bool {

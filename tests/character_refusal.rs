@@ -1,9 +1,9 @@
 //! Characters the inference cannot read are refused with a typed error
 //! saying which link is missing or doubtful, and nothing panics.
 
+use doodle_testkit::{CharacterSpec, Malformation, Rng};
 use motion_doodle::character::{Character, CharacterError, Doubt};
 use motion_doodle::sketch::{Link, Links, Sample, Stroke};
-use motion_doodle::testkit::{CharacterSpec, Malformation, Rng};
 use proptest::prelude::*;
 
 fn specs(seed: u64, n: usize) -> Vec<CharacterSpec> {

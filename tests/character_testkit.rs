@@ -2,9 +2,9 @@
 //! it draws is a valid sketch timed like a hand, and its truth says what
 //! was drawn.
 
+use doodle_testkit::character::{ORDERS, order_from_index};
+use doodle_testkit::{CharacterSpec, Details, Malformation, Rng};
 use motion_doodle::sketch::{Link, Sketch};
-use motion_doodle::testkit::character::{ORDERS, order_from_index};
-use motion_doodle::testkit::{CharacterSpec, Details, Malformation, Rng};
 use std::collections::HashSet;
 
 #[test]

@@ -190,21 +190,25 @@ fn invalid_tracks_are_errors_not_panics() {
 
 #[test]
 fn save_and_load_by_extension() {
+    use motion_doodle::export::{ClipFileError, load_clip};
     let dir = tempfile::tempdir().unwrap();
     let clip = sample_clip();
-    for name in ["walk.clip.ron", "walk.clip.json"] {
+    for (name, format) in [
+        ("walk.clip.ron", ClipFormat::Ron),
+        ("walk.clip.json", ClipFormat::Json),
+    ] {
         let path = dir.path().join(name);
-        clip.save(&path).unwrap();
-        assert_eq!(Clip::load(&path).unwrap(), clip);
+        std::fs::write(&path, clip.to_string_as(format).unwrap()).unwrap();
+        assert_eq!(load_clip(&path).unwrap(), clip);
     }
     let gif = dir.path().join("walk.gif");
-    assert!(matches!(clip.save(&gif), Err(ClipError::Extension(_))));
+    assert!(matches!(load_clip(&gif), Err(ClipFileError::Extension(_))));
     let missing = dir.path().join("none.clip.ron");
-    let err = Clip::load(&missing).unwrap_err();
+    let err = load_clip(&missing).unwrap_err();
     assert!(err.to_string().contains("none.clip.ron"), "{err}");
     let broken = dir.path().join("broken.clip.json");
     std::fs::write(&broken, "{").unwrap();
-    let err = Clip::load(&broken).unwrap_err();
+    let err = load_clip(&broken).unwrap_err();
     assert!(
         err.to_string().contains("broken.clip.json") && err.to_string().contains("line 1"),
         "{err}"

@@ -4,10 +4,10 @@
 use std::f64::consts::FRAC_1_SQRT_2;
 
 use glam::{DVec2, Quat, Vec2, Vec3};
-use motion_doodle::curves::rotation::{
-    MAX_KEY_STEP, euler_from_quat, nlerp, planar_quat_keys, planar_track_to_quat, quat_from_euler,
-    slerp, unwrap_angles,
+use motion_doodle::curves::planar::{
+    MAX_KEY_STEP, planar_quat_keys, planar_track_to_quat, unwrap_angles,
 };
+use motion_doodle::curves::rotation::{euler_from_quat, nlerp, quat_from_euler, slerp};
 use motion_doodle::curves::{
     ArcLength, AxisAngle, BSpline, CatmullRom, CubicBez, CubicBezierEasing, CubicHermite, Curve,
     DualQuat, EaseFamily, EaseMode, Easing, Interp, Key, Nurbs, Parameterization, SlerpPath,

@@ -1,7 +1,6 @@
 //! `doodle export` to the clip formats and the baked CSV: every sample,
 //! files that load again, byte-identical on a second run, and clear errors.
 
-use motion_doodle::curves::Clip;
 use std::path::{Path, PathBuf};
 
 mod common;
@@ -50,7 +49,7 @@ fn every_sample_exports_to_every_clip_format_and_loads_again() {
                 "{name}.{ext} differs on a second run"
             );
             if ext.starts_with("clip") {
-                let clip = Clip::load(&out).unwrap();
+                let clip = motion_doodle::export::load_clip(&out).unwrap();
                 assert!(clip.duration > 0.0, "{name}");
                 assert!(
                     clip.tracks.contains_key("root.position")
@@ -64,7 +63,9 @@ fn every_sample_exports_to_every_clip_format_and_loads_again() {
                 assert_eq!(rows.len() % 18, 0, "{name}: 17 joints and com per frame");
                 assert!(rows[17].starts_with("0,0.000000,com,"), "{}", rows[17]);
                 let frames = rows.len() / 18;
-                let clip = Clip::load(&dir.path().join(format!("{name}.clip.ron"))).unwrap();
+                let clip =
+                    motion_doodle::export::load_clip(&dir.path().join(format!("{name}.clip.ron")))
+                        .unwrap();
                 assert_eq!(
                     frames,
                     (clip.duration as f64 * 30.0 + 1e-9).floor() as usize + 1,
@@ -124,7 +125,10 @@ fn speed_scales_every_duration() {
         "-o",
         normal.to_str().unwrap(),
     ]);
-    let (a, b) = (Clip::load(&normal).unwrap(), Clip::load(&out).unwrap());
+    let (a, b) = (
+        motion_doodle::export::load_clip(&normal).unwrap(),
+        motion_doodle::export::load_clip(&out).unwrap(),
+    );
     assert!(
         (b.duration - 2.0 * a.duration).abs() < 1.0 / 60.0,
         "{} vs {}",

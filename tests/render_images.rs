@@ -9,12 +9,13 @@
 
 use glam::Vec2;
 use image::{Rgba, RgbaImage};
+use motion_doodle::figure::sample::{outlined_arm, stick_figure, walk_pose};
+use motion_doodle::figure::skin::skin_point;
+use motion_doodle::figure::{DualQuat, Mesh, MeshOptions, Palette, Pose, Rig, Rigid2, Skinning};
 use motion_doodle::render::headless::Offscreen;
-use motion_doodle::render::sample::{outlined_arm, stick_figure, walk_pose};
-use motion_doodle::render::skin::skin_point;
 use motion_doodle::render::{
-    Background, Camera, DualQuat, Figure, Frame, Mesh, MeshHandle, MeshOptions, Palette, Pose,
-    RenderError, Rig, Rigid2, Skinning, TrailDraw, View, gpu::onion_skin, output,
+    Background, Camera, Figure, Frame, MeshHandle, RenderError, TrailDraw, View, gpu::onion_skin,
+    output,
 };
 use motion_doodle::sketch::{Sample, Stroke};
 use std::path::PathBuf;

@@ -4,9 +4,10 @@
 
 use glam::Vec2;
 use motion_doodle::character::Character;
-use motion_doodle::render::film::{pose_of, rig_of};
-use motion_doodle::render::skin::skin_point;
-use motion_doodle::render::{DualQuat, Mesh, MeshOptions, Palette, Skinning, View};
+use motion_doodle::figure::skin::skin_point;
+use motion_doodle::figure::{DualQuat, Mesh, MeshOptions, Palette, Skinning};
+use motion_doodle::figure::{pose_of, rig_of};
+use motion_doodle::render::View;
 use motion_doodle::segment::read_sketch;
 use motion_doodle::sketch::Sketch;
 use motion_doodle::synth::{Settings, pose_at, synthesize};

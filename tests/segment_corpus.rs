@@ -3,11 +3,11 @@
 //! both directions, mixed sequences of 1 to 8 gestures. Prints the accuracy,
 //! every confusion, and the height and distance errors.
 
+use doodle_testkit::GestureTruth;
+use doodle_testkit::doodle;
+use doodle_testkit::score::{Step, align};
 use motion_doodle::segment::{Motion, read_strokes};
 use motion_doodle::sketch::{Direction, MotionKind};
-use motion_doodle::testkit::GestureTruth;
-use motion_doodle::testkit::doodle;
-use motion_doodle::testkit::score::{Step, align};
 use std::collections::BTreeMap;
 
 struct Tally {

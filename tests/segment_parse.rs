@@ -1,8 +1,8 @@
 //! `doodle parse` on the samples and on edited and multi-stroke sketches.
 
+use doodle_testkit::samples;
 use motion_doodle::segment::{apply_edits, read_sketch, read_strokes};
 use motion_doodle::sketch::{Direction, Edit, Facing, MotionKind, Sample, Sketch, Stroke};
-use motion_doodle::testkit::samples;
 
 mod common;
 use common::doodle;

@@ -2,11 +2,11 @@
 //! answer without panicking, final motions never change once reported, and
 //! a whole doodle reads the same however it is fed.
 
+use doodle_testkit::Rng;
+use doodle_testkit::doodle::{self, Variety};
 use glam::Vec2;
 use motion_doodle::segment::{Motion, Reader, read_strokes};
 use motion_doodle::sketch::{Facing, Sample};
-use motion_doodle::testkit::Rng;
-use motion_doodle::testkit::doodle::{self, Variety};
 use proptest::prelude::*;
 
 fn sane(m: &Motion) -> Result<(), String> {

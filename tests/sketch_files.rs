@@ -287,7 +287,7 @@ fn saving_leaves_no_temp_file_and_replaces_the_old_one() {
 
 #[test]
 fn the_samples_are_what_the_test_kit_draws() {
-    for s in motion_doodle::testkit::samples::doodle_samples() {
+    for s in doodle_testkit::samples::doodle_samples() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("sketches/{}.ron", s.name));
         let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
@@ -299,7 +299,7 @@ fn the_samples_are_what_the_test_kit_draws() {
     let picture = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/gestures.svg");
     assert!(
         std::fs::read_to_string(picture).unwrap_or_default()
-            == motion_doodle::testkit::picture::gestures_svg(),
+            == doodle_testkit::picture::gestures_svg(),
         "docs/gestures.svg is stale: run `cargo run --example make_sketches`"
     );
 }

@@ -3,14 +3,14 @@
 //! feet above the ground, landings where the doodle lands, apex heights,
 //! flips through their loops, durations, determinism. Prints each figure.
 
+use doodle_testkit::doodle;
+use doodle_testkit::samples;
 use glam::Vec2;
 use motion_doodle::character::{Character, Joint};
 use motion_doodle::export::{Baked, bake};
 use motion_doodle::segment::{Motion, read_sketch};
 use motion_doodle::sketch::{Direction, MotionKind, Sketch};
 use motion_doodle::synth::{Settings, Span, synthesize};
-use motion_doodle::testkit::doodle;
-use motion_doodle::testkit::samples;
 
 const FPS: f64 = 60.0;
 

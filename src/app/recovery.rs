@@ -51,7 +51,8 @@ pub fn save(sketch: &Sketch, path: Option<&Path>) -> Result<PathBuf, RecoveryErr
     if let Some(dir) = target.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(fail)?;
     }
-    crate::atomic::write(&target, crate::sketch::write_ron(sketch).as_bytes()).map_err(fail)?;
+    crate::sketch::atomic::write(&target, crate::sketch::write_ron(sketch).as_bytes())
+        .map_err(fail)?;
     Ok(target)
 }
 

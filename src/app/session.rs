@@ -1,21 +1,19 @@
 //! The sketch being drawn and everything read from it, kept up to date
 //! sample by sample: the window's state without the window.
 //!
-//! A [`Session`] owns the [`Sketch`], the stroke under the pen, the undo
-//! history and the live reading: a [`Reader`] fed each motion sample as it
-//! arrives and a [`Synth`] that each newly final motion is appended to
-//! ([`Synth::append`]), so the character starts performing a gesture as
-//! soon as it is read. The live reading is the file's reading: samples go
-//! to the reader exactly as [`segment::read_sketch`] feeds them (taps are
-//! not read), and every change that is not a new sample (undo, an edit, a
-//! new character stroke) rebuilds it all through the same calls as
-//! [`synth::animate`].
+//! A [`Session`] owns the document (the [`Sketch`]), the undo history and
+//! the stroke under the pen. Everything read from the sketch is one
+//! [`Pipeline`], fed each motion sample as it arrives, so the character
+//! starts performing a gesture as soon as it is read. [`synth::animate`]
+//! is the same pipeline fed the whole file, so the live reading is the
+//! file's reading by construction; every change that is not a new sample
+//! (undo, an edit, a new character stroke) starts a new pipeline.
 
 use crate::character::{Character, CharacterError};
 use crate::curves::Clip;
-use crate::segment::{self, Motion, Reader};
+use crate::segment::Motion;
 use crate::sketch::{Edit, Link, Links, Sample, Sketch, Stroke};
-use crate::synth::{self, Animation, Settings, Synth};
+use crate::synth::{self, Animation, Pipeline, Settings};
 use std::path::PathBuf;
 
 /// What a stroke draws.
@@ -27,20 +25,16 @@ pub enum Mode {
     Motion,
 }
 
-/// The live reading of the doodle and the clip made from it.
-struct Live {
-    character: Result<Character, CharacterError>,
-    /// None while the character cannot be read.
-    reader: Option<Reader>,
-    synth: Option<Synth>,
-    /// How many of the reader's final motions the synth has.
-    appended: usize,
-    /// The final motions, the file's edits applied.
-    motions: Vec<Motion>,
-    orphans: Vec<usize>,
-    /// What the synth was made with.
-    settings: Option<Settings>,
-    clip: Clip,
+/// The sketch's pipeline, or why its character cannot be read.
+type Live = Result<Pipeline, CharacterError>;
+
+/// A new pipeline fed all of `sketch`'s doodle, left open for the next
+/// stroke.
+fn read(sketch: &Sketch) -> Live {
+    let mut pipeline = Pipeline::new(sketch)?;
+    pipeline.feed(&sketch.motion);
+    pipeline.update();
+    Ok(pipeline)
 }
 
 /// The stroke under the pen.
@@ -60,6 +54,8 @@ pub struct Session {
     undo: Vec<Sketch>,
     redo: Vec<Sketch>,
     live: Live,
+    /// The pipeline's clip, taken when it changes.
+    clip: Clip,
     /// Bumped whenever the clip, the character or the finished strokes
     /// change, so the window knows to rebuild what it drew from them.
     generation: u64,
@@ -69,8 +65,11 @@ impl Session {
     /// A session on `sketch`, saved to `path` when there is one. It opens in
     /// Motion mode: the first stroke animates the character at once.
     pub fn new(sketch: Sketch, path: Option<PathBuf>) -> Session {
-        let live = Live::read(&sketch);
+        let live = read(&sketch);
         Session {
+            clip: live
+                .as_ref()
+                .map_or_else(|_| Clip::new(0.0), Pipeline::clip),
             sketch,
             path,
             dirty: false,
@@ -115,50 +114,38 @@ impl Session {
 
     /// The character, or why the drawn one cannot be read.
     pub fn character(&self) -> Result<&Character, &CharacterError> {
-        self.live.character.as_ref()
+        self.live.as_ref().map(Pipeline::character)
     }
 
     /// The final motions read so far (edits applied).
     pub fn motions(&self) -> &[Motion] {
-        &self.live.motions
+        self.live.as_ref().map_or(&[], Pipeline::motions)
     }
 
     /// The gesture under the pen, not final yet.
     pub fn tentative(&self) -> Option<Motion> {
-        self.live.reader.as_ref().and_then(Reader::tentative)
+        self.live.as_ref().ok().and_then(Pipeline::tentative)
     }
 
     /// The clip so far.
     pub fn clip(&self) -> &Clip {
-        &self.live.clip
+        &self.clip
     }
 
     /// The synthesizer's settings (clip time of a sketch time).
     pub fn settings(&self) -> Option<Settings> {
-        let character = self.live.character.as_ref().ok()?;
-        Some(Settings::for_sketch(&self.sketch, character))
+        self.live.as_ref().ok().map(Pipeline::settings)
     }
 
     /// The motions' places in the clip.
     pub fn spans(&self) -> &[synth::Span] {
-        self.live.synth.as_ref().map_or(&[], |s| s.spans())
+        self.live.as_ref().map_or(&[], Pipeline::spans)
     }
 
     /// The live state as an [`Animation`], for export and for comparing
     /// with [`synth::animate`] of the saved file.
     pub fn animation(&self) -> Option<Animation> {
-        let character = self.live.character.as_ref().ok()?.clone();
-        let reader = self.live.reader.as_ref()?;
-        let mut reading = reader.reading();
-        reading.tentative = None;
-        reading.motions = self.live.motions.clone();
-        Some(Animation {
-            settings: Settings::for_sketch(&self.sketch, &character),
-            character,
-            reading,
-            orphans: self.live.orphans.clone(),
-            clip: self.live.clip.clone(),
-        })
+        self.live.as_ref().ok().map(Pipeline::animation)
     }
 
     /// The stroke under the pen, if any.
@@ -216,7 +203,7 @@ impl Session {
         if pen.mode != Mode::Motion {
             return;
         }
-        let Some(reader) = self.live.reader.as_mut() else {
+        let Ok(pipeline) = self.live.as_mut() else {
             return;
         };
         // A tap (one sample) is not read, so the first sample waits for
@@ -224,10 +211,10 @@ impl Session {
         match pen.stroke.points.len() {
             1 => {}
             2 => {
-                reader.push(pen.stroke.points[0]);
-                reader.push(sample);
+                pipeline.push(pen.stroke.points[0]);
+                pipeline.push(sample);
             }
-            _ => reader.push(sample),
+            _ => pipeline.push(sample),
         }
         self.take_new_motions();
     }
@@ -246,14 +233,14 @@ impl Session {
             Mode::Motion => {
                 let read = pen.stroke.points.len() > 1;
                 self.sketch.motion.push(pen.stroke);
-                if read && let Some(reader) = self.live.reader.as_mut() {
-                    reader.lift();
+                if read && let Ok(pipeline) = self.live.as_mut() {
+                    pipeline.lift();
                     self.take_new_motions();
                 }
             }
             Mode::Character => {
                 self.sketch.character.push(pen.stroke);
-                self.live = Live::read(&self.sketch);
+                self.rebuild();
             }
         }
         self.changed();
@@ -263,7 +250,7 @@ impl Session {
     /// Drops the stroke under the pen (a cancelled touch).
     pub fn pen_cancel(&mut self) {
         if self.pen.take().is_some() {
-            self.live = Live::read(&self.sketch);
+            self.rebuild();
             self.generation += 1;
         }
     }
@@ -288,7 +275,7 @@ impl Session {
             return false;
         };
         to.push(std::mem::replace(&mut self.sketch, sketch));
-        self.live = Live::read(&self.sketch);
+        self.rebuild();
         self.changed();
         true
     }
@@ -296,7 +283,7 @@ impl Session {
     /// Undoes the last gesture: the doodle cut back to the touch-down where
     /// it began (strokes after it removed).
     pub fn cut_last_gesture(&mut self) -> bool {
-        let Some(at) = self.live.reader_motions().last().map(|m| m.t0) else {
+        let Some(at) = self.read_motions().last().map(|m| m.t0) else {
             return false;
         };
         self.remember();
@@ -305,7 +292,7 @@ impl Session {
         }
         // A stroke cut to one sample would be a tap: drop it.
         self.sketch.motion.retain(|s| s.points.len() > 1);
-        self.live = Live::read(&self.sketch);
+        self.rebuild();
         self.changed();
         true
     }
@@ -326,7 +313,7 @@ impl Session {
             None if !empty => self.sketch.edits.push(edit),
             None => {}
         }
-        self.live = Live::read(&self.sketch);
+        self.rebuild();
         self.changed();
     }
 
@@ -337,7 +324,7 @@ impl Session {
 
     /// The motions as read, before edits (their `t0` names an edit).
     pub fn read_motions(&self) -> &[Motion] {
-        self.live.reader_motions()
+        self.live.as_ref().map_or(&[], Pipeline::read_motions)
     }
 
     /// Says that character stroke `stroke` draws `link`: the person's
@@ -345,7 +332,7 @@ impl Session {
     /// link before takes the clicked stroke's old link, so the seven stay
     /// distinct.
     pub fn assign_link(&mut self, stroke: usize, link: Link) -> bool {
-        let Ok(character) = self.live.character.as_ref() else {
+        let Ok(character) = self.character() else {
             return false;
         };
         if character.builtin || stroke >= self.sketch.character.len() {
@@ -359,7 +346,7 @@ impl Session {
         links.set(link, stroke);
         self.remember();
         self.sketch.links = Some(links);
-        self.live = Live::read(&self.sketch);
+        self.rebuild();
         self.changed();
         true
     }
@@ -369,7 +356,7 @@ impl Session {
         if speed.is_finite() && speed > 0.0 && speed != self.sketch.speed {
             self.remember();
             self.sketch.speed = speed;
-            self.live = Live::read(&self.sketch);
+            self.rebuild();
             self.changed();
         }
     }
@@ -390,131 +377,32 @@ impl Session {
         self.generation += 1;
     }
 
-    /// The synthesizer's settings with the stroke under the pen counted in:
-    /// the doodle's first sample may be the pen's.
-    fn live_settings(&self, character: &Character) -> Settings {
-        match (&self.pen, self.sketch.doodle_start()) {
-            (Some(pen), None) if pen.mode == Mode::Motion => {
-                let mut sketch = self.sketch.clone();
-                sketch.motion = vec![pen.stroke.clone()];
-                Settings::for_sketch(&sketch, character)
-            }
-            _ => Settings::for_sketch(&self.sketch, character),
-        }
+    /// A new pipeline for the whole sketch.
+    fn rebuild(&mut self) {
+        self.live = read(&self.sketch);
+        self.clip = self
+            .live
+            .as_ref()
+            .map_or_else(|_| Clip::new(0.0), Pipeline::clip);
     }
 
-    /// Hands the reader's newly final motions to the synthesizer.
+    /// Synthesizes the pipeline's newly final motions.
     fn take_new_motions(&mut self) {
-        let (Some(reader), Ok(character)) =
-            (self.live.reader.as_ref(), self.live.character.as_ref())
-        else {
-            return;
-        };
-        if reader.motions().len() == self.live.appended {
-            return;
-        }
-        let settings = self.live_settings(character);
-        let live = &mut self.live;
-        let (Some(reader), Ok(character)) = (live.reader.as_ref(), live.character.as_ref()) else {
-            return;
-        };
-        let read = reader.motions();
-        if live.settings != Some(settings) {
-            // The doodle's first motion: clip time starts at its first
-            // sample, and the character stands there.
-            live.synth = None;
-        }
-        live.settings = Some(settings);
-        if self.sketch.edits.is_empty() {
-            let synth = live
-                .synth
-                .get_or_insert_with(|| Synth::new(character, settings));
-            for m in &read[live.appended..] {
-                synth.append(m);
-            }
-            live.motions.extend_from_slice(&read[live.appended..]);
-        } else {
-            // An edit may move every later motion: synthesize them all.
-            let mut motions = read.to_vec();
-            live.orphans = segment::apply_edits(&mut motions, &self.sketch.edits).orphans;
-            live.synth = Some(synth::synthesize(character, settings, &motions));
-            live.motions = motions;
-        }
-        live.appended = read.len();
-        if let Some(synth) = &live.synth {
-            live.clip = synth.clip();
-        }
-        self.generation += 1;
-    }
-}
-
-impl Live {
-    /// Everything read from `sketch` afresh, as [`synth::animate`] reads it.
-    fn read(sketch: &Sketch) -> Live {
-        let character = Character::from_sketch(sketch);
-        let Ok(c) = character.as_ref() else {
-            return Live {
-                character,
-                reader: None,
-                synth: None,
-                appended: 0,
-                motions: Vec::new(),
-                orphans: Vec::new(),
-                settings: None,
-                clip: Clip::new(0.0),
-            };
-        };
-        let reader = reader_of(sketch, c);
-        let mut motions = reader.motions().to_vec();
-        let orphans = segment::apply_edits(&mut motions, &sketch.edits).orphans;
-        let settings = Settings::for_sketch(sketch, c);
-        let synth = synth::synthesize(c, settings, &motions);
-        Live {
-            settings: Some(settings),
-            appended: reader.motions().len(),
-            clip: synth.clip(),
-            character,
-            reader: Some(reader),
-            synth: Some(synth),
-            motions,
-            orphans,
+        if let Ok(pipeline) = self.live.as_mut()
+            && pipeline.update()
+        {
+            self.clip = pipeline.clip();
+            self.generation += 1;
         }
     }
-
-    fn reader_motions(&self) -> &[Motion] {
-        self.reader.as_ref().map_or(&[], Reader::motions)
-    }
-}
-
-/// A reader fed the sketch's doodle as [`segment::read_strokes`] feeds it,
-/// left open for the next stroke.
-fn reader_of(sketch: &Sketch, character: &Character) -> Reader {
-    let mut order: Vec<&Stroke> = sketch
-        .motion
-        .iter()
-        .filter(|s| s.points.len() > 1)
-        .collect();
-    order.sort_by(|a, b| {
-        a.start()
-            .unwrap_or(0.0)
-            .total_cmp(&b.start().unwrap_or(0.0))
-    });
-    let mut reader = Reader::new(character.height, character.facing, sketch.ground);
-    for stroke in order {
-        for &s in &stroke.points {
-            reader.push(s);
-        }
-        reader.lift();
-    }
-    reader
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sketch::{Direction, Facing, MotionKind};
-    use crate::testkit::doodle::{DoodleSpec, Gesture, draw};
-    use crate::testkit::hand::{Hand, Rng};
+    use doodle_testkit::doodle::{DoodleSpec, Gesture, draw};
+    use doodle_testkit::hand::{Hand, Rng};
     use glam::Vec2;
 
     /// A doodle of walk, jump, walk from the built-in character's feet.
@@ -666,7 +554,7 @@ mod tests {
 
     /// Draws a character stroke by stroke in Character mode.
     fn draw_character(session: &mut Session) -> Vec<Stroke> {
-        let drawn = crate::testkit::character::CharacterSpec::new(160.0).draw();
+        let drawn = doodle_testkit::character::CharacterSpec::new(160.0).draw();
         session.mode = Mode::Character;
         draw_into(session, &drawn.strokes);
         session.mode = Mode::Motion;

@@ -1,0 +1,571 @@
+//! Keyframe tracks: keys `(time, value, interpolation)`, sampled at any time.
+//!
+//! Each key says how the segment *from it to the next key* is interpolated
+//! ([`Interp`]): held, linear, cubic Hermite with auto-clamped tangents,
+//! Catmull–Rom, or a named [`Easing`]. A cubic segment from `(t₀, v₀, m₀)`
+//! to `(t₁, v₁, m₁)` is the Hermite cubic in `u = (t − t₀)/Δt` with tangents
+//! `m·Δt` (tangents are stored per second, so they survive retiming).
+//!
+//! Missing tangents are computed once when the track is built and stored in
+//! the keys, so export writes what playback uses:
+//!
+//! - next to a **Hermite** segment, auto-clamped (Fritsch–Carlson, see
+//!   [`monotone`](super::monotone)): flat at a local extremum, never
+//!   overshooting between two keys;
+//! - otherwise next to a **Catmull–Rom** segment, `(v₊ − v₋)/(t₊ − t₋)`
+//!   (Catmull & Rom 1974, the non-uniform cardinal form; at the first and
+//!   last key the one-sided chord `(v₁ − v₀)/(t₁ − t₀)`, which on uniform
+//!   keys is Bevy's mirrored-end rule).
+//!
+//! Sampling: segments are cached as power-basis coefficients (one Horner
+//! evaluation a sample). [`Track::sample`] finds the segment in O(1) when
+//! the keys are uniformly spaced (detected at build) and by binary search
+//! otherwise; a [`TrackCursor`] remembers its segment, so playback at
+//! increasing times costs O(1) a sample. Before the first key the track
+//! holds the first value, after the last the last; a NaN time gives the
+//! first value.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use glam::{Quat, Vec2, Vec3};
+
+use super::easing::Easing;
+use super::hermite::{CubicHermite, horner};
+use super::monotone;
+use super::rotation::{SlerpPath, slerp};
+use super::space::VectorSpace;
+
+/// How the segment from a key to the next is interpolated.
+///
+/// ```
+/// use doodle_curves::Interp;
+/// let i: Interp = ron::from_str(r#"Ease("back-out")"#)?;
+/// assert_eq!(ron::to_string(&i)?, r#"Ease("back-out")"#);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub enum Interp {
+    /// Hold this key's value until the next key.
+    Constant,
+    /// Straight to the next value (slerp for rotations).
+    Linear,
+    /// Cubic Hermite through the keys' tangents (auto-clamped by default).
+    #[default]
+    Hermite,
+    /// Cubic Hermite with Catmull–Rom tangents.
+    CatmullRom,
+    /// `lerp(v₀, v₁, s(u))` with a named easing `s`.
+    Ease(Easing),
+}
+
+/// One key.
+///
+/// ```
+/// use doodle_curves::{Interp, Key};
+/// let k = Key::new(0.5, 2.0_f32, Interp::Linear);
+/// assert_eq!(k.tangent, None); // computed when a track is built, if needed
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Key<T> {
+    /// Time in seconds.
+    pub time: f32,
+    /// Value at that time.
+    pub value: T,
+    /// How the segment to the next key is interpolated.
+    pub interp: Interp,
+    /// `dv/dt` at this key, per second; `None` to let the track compute it.
+    #[serde(default = "none", skip_serializing_if = "Option::is_none")]
+    pub tangent: Option<T>,
+}
+
+fn none<T>() -> Option<T> {
+    None
+}
+
+impl<T> Key<T> {
+    /// A key whose tangent (if it needs one) is computed by the track.
+    pub fn new(time: f32, value: T, interp: Interp) -> Self {
+        Self {
+            time,
+            value,
+            interp,
+            tangent: None,
+        }
+    }
+}
+
+/// What a track can hold: a vector space over f32 with two hooks for
+/// rotations.
+///
+/// ```
+/// use glam::Quat;
+/// use doodle_curves::TrackValue;
+/// let q = Quat::from_xyzw(0.0, 0.0, 0.0, 2.0).finish();
+/// assert_eq!(q, Quat::IDENTITY);
+/// ```
+pub trait TrackValue: VectorSpace<Scalar = f32> {
+    /// Whether `Linear` is the straight line `v₀ + u(v₁ − v₀)` (so it can be
+    /// cached as a polynomial). False for quaternions, which slerp.
+    const LINEAR_IS_LERP: bool = true;
+    /// Applied to every sampled value (quaternions are normalised).
+    #[inline]
+    fn finish(self) -> Self {
+        self
+    }
+    /// `Linear` interpolation when it is not a straight line.
+    #[inline]
+    fn interpolate(a: Self, b: Self, u: f32) -> Self {
+        a.lerp_to(b, u)
+    }
+    /// A key value made consistent with the previous one (quaternions are
+    /// normalised and put in the previous key's hemisphere, so cubic and
+    /// linear segments take the short way).
+    #[inline]
+    fn align(self, _prev: Option<Self>) -> Self {
+        self
+    }
+}
+
+impl TrackValue for f32 {}
+impl TrackValue for Vec2 {}
+impl TrackValue for Vec3 {}
+
+impl TrackValue for Quat {
+    const LINEAR_IS_LERP: bool = false;
+    #[inline]
+    fn finish(self) -> Self {
+        let n = self.length();
+        if n > 1e-12 {
+            self * (1.0 / n)
+        } else {
+            Quat::IDENTITY
+        }
+    }
+    fn interpolate(a: Self, b: Self, u: f32) -> Self {
+        slerp(a, b, u, SlerpPath::Shortest)
+    }
+    fn align(self, prev: Option<Self>) -> Self {
+        // Leave already-unit keys bit for bit (renormalising moves them by
+        // an ulp, and a load → save round trip must be exact).
+        let q = if (self.length_squared() - 1.0).abs() <= 1e-6 {
+            self
+        } else {
+            self.finish()
+        };
+        match prev {
+            Some(p) if p.dot(q) < 0.0 => -q,
+            _ => q,
+        }
+    }
+}
+
+/// Why a track could not be built.
+///
+/// ```
+/// use doodle_curves::{Interp, Track, TrackError};
+/// let err = Track::from_values(&[1.0, 1.0], &[0.0_f32, 1.0], Interp::Linear).unwrap_err();
+/// assert_eq!(err, TrackError::NotIncreasing { index: 1 });
+/// assert_eq!(err.to_string(), "key 1 is not after key 0");
+/// ```
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum TrackError {
+    /// No keys.
+    #[error("a track needs at least one key")]
+    Empty,
+    /// A time, value or tangent is NaN or infinite.
+    #[error("key {index} has a non-finite time, value or tangent")]
+    NonFinite {
+        /// The key.
+        index: usize,
+    },
+    /// Key times must strictly increase.
+    #[error("key {index} is not after key {prev}", prev = index - 1)]
+    NotIncreasing {
+        /// The first key not after its predecessor.
+        index: usize,
+    },
+    /// Mismatched input lengths.
+    #[error("{times} times but {values} values")]
+    Length {
+        /// Number of times.
+        times: usize,
+        /// Number of values.
+        values: usize,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum SegKind {
+    /// Horner on the coefficients (constant, straight lines, Hermite,
+    /// Catmull–Rom).
+    Cubic,
+    /// `T::interpolate(c[0], c[1], u)` (slerp).
+    Interpolate,
+    /// `lerp(c[0], c[1], s(u))` with the start key's easing.
+    Ease,
+}
+
+/// Where a segment starts and how fast its `u = (t − t0)·inv_dt` runs.
+/// Kept apart from the coefficients so searches touch 8 bytes a key.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Span {
+    t0: f32,
+    inv_dt: f32,
+}
+
+/// A keyframe track.
+///
+/// ```
+/// use doodle_curves::{Interp, Key, Track};
+/// let track = Track::new(vec![
+///     Key::new(0.0, 0.0_f32, Interp::Hermite),
+///     Key::new(1.0, 1.0, Interp::Hermite),
+///     Key::new(2.0, 0.0, Interp::Hermite),
+/// ])?;
+/// assert_eq!(track.sample(1.0), 1.0);
+/// assert!(track.sample(0.5) <= 1.0); // auto-clamped: no overshoot
+/// assert_eq!(track.keys()[1].tangent, Some(0.0)); // flat at the peak, stored
+/// let mut cursor = track.cursor();
+/// assert_eq!(cursor.sample(0.25), track.sample(0.25));
+/// # Ok::<(), doodle_curves::TrackError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track<T: TrackValue> {
+    keys: Vec<Key<T>>,
+    /// Per segment: power-basis coefficients in its `u ∈ [0, 1)`.
+    coeffs: Vec<[T; 4]>,
+    /// Per key: its time and its segment's `1/Δt` (0 for the last key).
+    spans: Vec<Span>,
+    /// Per segment, or empty when every segment is cubic (the common
+    /// case, then sampling never branches on the kind).
+    kinds: Vec<SegKind>,
+    /// First and last key: `(time, value)`, held outside the keys.
+    first: (f32, T),
+    last: (f32, T),
+    /// `Some(1/Δt)` when keys are uniformly spaced.
+    uniform: Option<f32>,
+}
+
+/// Keys count as uniform when each is within this fraction of a step of
+/// `t₀ + i·Δt` (a lookup is then corrected by one segment at most).
+const UNIFORM_TOLERANCE: f32 = 1e-3;
+
+impl<T: TrackValue> Track<T> {
+    /// Builds a track: checks the keys (at least one, finite, strictly
+    /// increasing times), aligns rotations, computes missing tangents and
+    /// caches the segments.
+    pub fn new(mut keys: Vec<Key<T>>) -> Result<Self, TrackError> {
+        if keys.is_empty() {
+            return Err(TrackError::Empty);
+        }
+        for (i, k) in keys.iter().enumerate() {
+            let tangent_ok = k.tangent.is_none_or(|m| m.is_finite_all());
+            if !k.time.is_finite() || !k.value.is_finite_all() || !tangent_ok {
+                return Err(TrackError::NonFinite { index: i });
+            }
+            if i > 0 && k.time <= keys[i - 1].time {
+                return Err(TrackError::NotIncreasing { index: i });
+            }
+        }
+        for i in 0..keys.len() {
+            let prev = i.checked_sub(1).map(|j| keys[j].value);
+            keys[i].value = keys[i].value.align(prev);
+        }
+        fill_tangents(&mut keys);
+        let (kinds, coeffs): (Vec<SegKind>, Vec<[T; 4]>) =
+            keys.windows(2).map(|w| segment(&w[0], &w[1])).unzip();
+        let kinds = if kinds.iter().all(|&k| k == SegKind::Cubic) {
+            Vec::new()
+        } else {
+            kinds
+        };
+        let spans = (0..keys.len())
+            .map(|i| Span {
+                t0: keys[i].time,
+                inv_dt: keys
+                    .get(i + 1)
+                    .map_or(0.0, |b| 1.0 / (b.time - keys[i].time)),
+            })
+            .collect();
+        let uniform = uniform_step(&keys);
+        let (a, b) = (&keys[0], &keys[keys.len() - 1]);
+        Ok(Self {
+            first: (a.time, a.value),
+            last: (b.time, b.value),
+            keys,
+            coeffs,
+            spans,
+            kinds,
+            uniform,
+        })
+    }
+
+    /// A track through `values` at `times`, every key with `interp`.
+    pub fn from_values(times: &[f32], values: &[T], interp: Interp) -> Result<Self, TrackError> {
+        if times.len() != values.len() {
+            return Err(TrackError::Length {
+                times: times.len(),
+                values: values.len(),
+            });
+        }
+        Self::new(
+            times
+                .iter()
+                .zip(values)
+                .map(|(&t, &v)| Key::new(t, v, interp))
+                .collect(),
+        )
+    }
+
+    /// A Catmull–Rom track through `values` at `times`.
+    pub fn catmull_rom(times: &[f32], values: &[T]) -> Result<Self, TrackError> {
+        Self::from_values(times, values, Interp::CatmullRom)
+    }
+
+    /// The keys, with their computed tangents.
+    pub fn keys(&self) -> &[Key<T>] {
+        &self.keys
+    }
+
+    /// Time of the first key.
+    pub fn start(&self) -> f32 {
+        self.keys[0].time
+    }
+
+    /// Time of the last key.
+    pub fn end(&self) -> f32 {
+        self.keys[self.keys.len() - 1].time
+    }
+
+    /// Whether the keys were found uniformly spaced (O(1) random access).
+    pub fn is_uniform(&self) -> bool {
+        self.uniform.is_some()
+    }
+
+    /// The value at time `t`.
+    #[inline]
+    pub fn sample(&self, t: f32) -> T {
+        match self.locate(t) {
+            Ok(i) => self.eval(i, t),
+            Err(v) => v,
+        }
+    }
+
+    /// A cursor for sampling at (mostly) increasing times.
+    pub fn cursor(&self) -> TrackCursor<'_, T> {
+        TrackCursor {
+            track: self,
+            index: 0,
+            // An empty window: the first sample seeks.
+            t0: f32::INFINITY,
+            t1: f32::NEG_INFINITY,
+            inv_dt: 0.0,
+            c: [T::ZERO; 4],
+            kind: SegKind::Cubic,
+        }
+    }
+
+    /// The segment containing `t`, or the held value outside the keys.
+    #[inline]
+    fn locate(&self, t: f32) -> Result<usize, T> {
+        // Comparisons are written so that NaN fails them all: NaN holds
+        // the first value.
+        if let Some(inv) = self.uniform {
+            let x = (t - self.first.0) * inv;
+            if x >= 0.0 && t < self.last.0 {
+                let n = self.coeffs.len();
+                // x ∈ [0, n]: an i32 conversion is exact and cheaper than
+                // the saturating f32 → usize one.
+                let mut i = (x as i32 as usize).min(n - 1);
+                // Key times are only nearly uniform: at most one step off.
+                // (i > 0 and i + 1 < n hold by t ≥ start and t < end.)
+                if t < self.spans[i].t0 {
+                    i -= 1;
+                } else if t >= self.spans[i + 1].t0 {
+                    i += 1;
+                }
+                return Ok(i);
+            }
+        } else if t >= self.first.0 && t < self.last.0 {
+            return Ok(self.spans.partition_point(|s| s.t0 <= t) - 1);
+        }
+        Err(if t >= self.last.0 {
+            self.last.1
+        } else {
+            self.first.1
+        })
+    }
+
+    fn kind(&self, i: usize) -> SegKind {
+        self.kinds.get(i).copied().unwrap_or(SegKind::Cubic)
+    }
+
+    #[inline]
+    fn eval(&self, i: usize, t: f32) -> T {
+        let s = self.spans[i];
+        let u = (t - s.t0) * s.inv_dt;
+        if self.kinds.is_empty() {
+            horner(&self.coeffs[i], u).finish()
+        } else {
+            self.eval_kind(self.kind(i), &self.coeffs[i], i, u)
+        }
+    }
+
+    /// A segment that may not be cubic.
+    fn eval_kind(&self, kind: SegKind, c: &[T; 4], i: usize, u: f32) -> T {
+        match kind {
+            SegKind::Cubic => horner(c, u).finish(),
+            SegKind::Interpolate => T::interpolate(c[0], c[1], u),
+            SegKind::Ease => {
+                let e = match self.keys[i].interp {
+                    Interp::Ease(e) => e.eval(u),
+                    _ => u,
+                };
+                c[0].lerp_to(c[1], e).finish()
+            }
+        }
+    }
+}
+
+/// Uniform step detection: `Some(1/Δt)` if every key is within
+/// [`UNIFORM_TOLERANCE`] steps of `t₀ + i·Δt`.
+fn uniform_step<T>(keys: &[Key<T>]) -> Option<f32> {
+    let n = keys.len();
+    if n < 2 {
+        return None;
+    }
+    let t0 = keys[0].time as f64;
+    let dt = (keys[n - 1].time as f64 - t0) / (n - 1) as f64;
+    let tol = dt * UNIFORM_TOLERANCE as f64;
+    keys.iter()
+        .enumerate()
+        .all(|(i, k)| (k.time as f64 - (t0 + i as f64 * dt)).abs() <= tol)
+        .then_some((1.0 / dt) as f32)
+}
+
+/// Fills `None` tangents by the rules in the module docs.
+fn fill_tangents<T: TrackValue>(keys: &mut [Key<T>]) {
+    let n = keys.len();
+    if n < 2 {
+        return;
+    }
+    let ts: Vec<f32> = keys.iter().map(|k| k.time).collect();
+    let vs: Vec<T> = keys.iter().map(|k| k.value).collect();
+    let mono = monotone::tangents(&ts, &vs);
+    for i in 0..n {
+        if keys[i].tangent.is_some() {
+            continue;
+        }
+        let before = i.checked_sub(1).map(|j| keys[j].interp);
+        let after = (i + 1 < n).then_some(keys[i].interp);
+        let touches = |x: Interp| before == Some(x) || after == Some(x);
+        keys[i].tangent = if touches(Interp::Hermite) {
+            Some(mono[i])
+        } else if touches(Interp::CatmullRom) {
+            let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+            Some((vs[b] - vs[a]) * (1.0 / (ts[b] - ts[a])))
+        } else {
+            None
+        };
+    }
+}
+
+fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> (SegKind, [T; 4]) {
+    let dt = b.time - a.time;
+    let zero = T::ZERO;
+    match a.interp {
+        Interp::Constant => (SegKind::Cubic, [a.value, zero, zero, zero]),
+        Interp::Linear if T::LINEAR_IS_LERP => {
+            (SegKind::Cubic, [a.value, b.value - a.value, zero, zero])
+        }
+        Interp::Linear => (SegKind::Interpolate, [a.value, b.value, zero, zero]),
+        Interp::Ease(_) => (SegKind::Ease, [a.value, b.value, zero, zero]),
+        Interp::Hermite | Interp::CatmullRom => {
+            let m0 = a.tangent.unwrap_or(zero) * dt;
+            let m1 = b.tangent.unwrap_or(zero) * dt;
+            (
+                SegKind::Cubic,
+                CubicHermite::new(a.value, b.value, m0, m1).coefficients(),
+            )
+        }
+    }
+}
+
+/// Samples a track at increasing times in O(1) each: it keeps the current
+/// segment (a copy, so the common case touches nothing else), steps to the
+/// next one, and jumps (O(1) on uniform keys, galloping search otherwise)
+/// when time skips ahead. Going back in time searches again.
+///
+/// ```
+/// use doodle_curves::Track;
+/// let times: Vec<f32> = (0..10).map(|i| i as f32 * 0.1).collect();
+/// let values: Vec<f32> = times.iter().map(|t| t * t).collect();
+/// let track = Track::catmull_rom(&times, &values)?;
+/// let mut cursor = track.cursor();
+/// for k in 0..100 {
+///     let t = k as f32 * 0.01;
+///     assert_eq!(cursor.sample(t), track.sample(t));
+/// }
+/// # Ok::<(), doodle_curves::TrackError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct TrackCursor<'a, T: TrackValue> {
+    track: &'a Track<T>,
+    index: usize,
+    /// The current segment, copied: `[t0, t1)`, its rate and coefficients.
+    t0: f32,
+    t1: f32,
+    inv_dt: f32,
+    c: [T; 4],
+    kind: SegKind,
+}
+
+impl<T: TrackValue> TrackCursor<'_, T> {
+    /// The value at time `t`.
+    #[inline]
+    pub fn sample(&mut self, t: f32) -> T {
+        if t >= self.t0 && t < self.t1 {
+            let u = (t - self.t0) * self.inv_dt;
+            if self.kind == SegKind::Cubic {
+                return horner(&self.c, u).finish();
+            }
+            return self.track.eval_kind(self.kind, &self.c, self.index, u);
+        }
+        self.seek(t)
+    }
+
+    fn seek(&mut self, t: f32) -> T {
+        let track = self.track;
+        let spans = &track.spans;
+        let n = track.coeffs.len();
+        let forward = t >= self.t1 && self.t1 >= track.first.0 && t < track.last.0;
+        let next = self.index + 1;
+        let i = if forward && t < spans[next + 1].t0 {
+            // Playback's usual case: the very next segment.
+            next
+        } else if forward && track.uniform.is_none() {
+            // Skipping ahead: gallop (1, 2, 4, … segments) and bisect the
+            // last gap, O(log gap).
+            let (mut lo, mut step) = (next, 1);
+            while lo + step < n && spans[lo + step].t0 <= t {
+                lo += step;
+                step *= 2;
+            }
+            let hi = (lo + step).min(n);
+            lo + spans[lo..hi].partition_point(|s| s.t0 <= t) - 1
+        } else {
+            match track.locate(t) {
+                Err(v) => return v,
+                Ok(i) => i,
+            }
+        };
+        self.index = i;
+        self.t0 = spans[i].t0;
+        self.t1 = spans[i + 1].t0;
+        self.inv_dt = spans[i].inv_dt;
+        self.c = track.coeffs[i];
+        self.kind = track.kind(i);
+        track.eval(i, t)
+    }
+}

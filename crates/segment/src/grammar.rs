@@ -1,0 +1,575 @@
+//! The parse: from the last landing, the next gesture of the vocabulary.
+//!
+//! The curve is cut into *regions* by its height over the baseline (the
+//! running ground line through the touch-downs): on the ground (`G`), up in
+//! the air (`U`) and dipping below (`D`). A gesture is one of these patterns,
+//! read like a regular expression over the regions, with the sizes of
+//! `gestures.md` deciding among the kinds that share a pattern:
+//!
+//! ```text
+//! shuffle         G            a run along the ground, L ≥ 0.3 H
+//! pause           G·hold       the pen held still on the ground
+//! arc             G? U G       walk, tiptoe, hop, jump, leap, flips (loops),
+//!                              jump_in_place (L < 0.2 H, h ≥ 0.3 H)
+//! stomp           G? U G? D G  a walk-like arc straight into a V
+//! stomp_in_place  G? D G       a V on its own
+//! ```
+//!
+//! A gesture is final once the pen has gone `final_after` H past its
+//! landing; everything the parse looks at lies before that point, so the
+//! answer cannot change as more is drawn.
+
+use super::Params;
+use super::features::{self, Loops};
+use super::prep::{Hold, Point, index_at};
+use doodle_sketch::{Direction, Facing, MotionKind};
+use glam::Vec2;
+
+/// What the parse sees.
+pub(crate) struct Context<'a> {
+    pub pts: &'a [Point],
+    /// Holds not yet read, in order.
+    pub holds: &'a [Hold],
+    pub ongoing_hold: Option<Hold>,
+    /// The character's height H, px.
+    pub h: f32,
+    pub facing: Facing,
+    pub p: &'a Params,
+    /// How far the pen has drawn, px of arc length.
+    pub pen_s: f32,
+    pub ended: bool,
+    /// Whether to name the gesture under the pen (costs a classification;
+    /// the reader asks only when someone looks).
+    pub tentative: bool,
+    /// Set by a pending parse: the pen's arc length at which the answer may
+    /// change without anything else happening (a landing's finality).
+    pub check_at: std::cell::Cell<f32>,
+}
+
+/// A gesture found by the parse, by indices into the points.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Gesture {
+    pub kind: MotionKind,
+    pub direction: Direction,
+    /// Take-off and landing points.
+    pub a: usize,
+    pub b: usize,
+    pub t0: f64,
+    pub t1: f64,
+    pub x0: f32,
+    pub x1: f32,
+    pub height: f32,
+    pub dip: f32,
+    pub loops: u32,
+    pub apex: usize,
+    pub loop_window: Option<(usize, usize)>,
+    /// The y of the ground line at the landing.
+    pub base: f32,
+}
+
+pub(crate) enum Step {
+    /// A final gesture; the next parse starts at its landing.
+    Final(Gesture),
+    /// Nothing final yet; what is under the pen, if anything.
+    Pending(Option<Gesture>),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Label {
+    Ground,
+    Up,
+    Down,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Region {
+    label: Label,
+    start: usize,
+    end: usize,
+    closed: bool,
+    /// Some point within the touch band: the pen really met the ground.
+    touch: bool,
+    /// Highest (U) or deepest (D, negative) height.
+    peak: f32,
+}
+
+impl Context<'_> {
+    fn sz(&self, multiple: f32) -> f32 {
+        multiple * self.h
+    }
+
+    /// Not final yet; names the gesture under the pen if asked to.
+    fn pending(&self, tentative: impl FnOnce() -> Option<Gesture>) -> Step {
+        Step::Pending(if self.tentative { tentative() } else { None })
+    }
+
+    /// The next gesture from point `from`, with the ground line there at
+    /// y = `base`.
+    pub fn next(&self, from: usize, base: f32) -> Step {
+        if from >= self.pts.len() {
+            return Step::Pending(None);
+        }
+        let (heights, mut regions) = self.regions(from, base);
+        // A tiny arc is part of what it touches: relabel and parse again.
+        for _ in 0..8 {
+            match self.parse(from, &heights, &regions) {
+                Parsed::Step(Step::Final(mut g)) => {
+                    // The ground line where the gesture lands, for the next:
+                    // the touch-down itself, as the doodle drifts.
+                    let h = heights[g.b - from];
+                    g.base = self.pts[g.b].pos.y
+                        + if h.abs() < self.sz(self.p.air) {
+                            0.0
+                        } else {
+                            h
+                        };
+                    return Step::Final(g);
+                }
+                Parsed::Step(step) => return step,
+                Parsed::Ground(i) => {
+                    regions[i].label = Label::Ground;
+                    regions = merge(regions);
+                }
+            }
+        }
+        Step::Pending(None)
+    }
+
+    /// Heights over the running baseline, and the regions they form.
+    fn regions(&self, from: usize, mut base: f32) -> (Vec<f32>, Vec<Region>) {
+        let p = self.p;
+        let touch = self.sz(p.touch);
+        let mut heights = Vec::with_capacity(self.pts.len() - from);
+        let mut regions: Vec<Region> = Vec::new();
+        for i in from..self.pts.len() {
+            let (h, label) = step_label(self.pts, i, &mut base, self.h, p);
+            heights.push(h);
+            match regions.last_mut() {
+                Some(r) if r.label == label => {
+                    r.end = i;
+                    r.touch |= h.abs() < touch;
+                    r.peak = if label == Label::Down {
+                        r.peak.min(h)
+                    } else {
+                        r.peak.max(h)
+                    };
+                }
+                _ => regions.push(Region {
+                    label,
+                    start: i,
+                    end: i,
+                    closed: true,
+                    touch: h.abs() < touch,
+                    peak: h,
+                }),
+            }
+        }
+        if let Some(last) = regions.last_mut() {
+            last.closed = self.ended;
+        }
+        // Bumps too low to be arcs and dips too shallow to be a V are
+        // ground; so is a brush past the ground inside an excursion.
+        let (min_arc, dip) = (self.sz(p.min_arc), self.sz(p.dip));
+        for r in regions.iter_mut().filter(|r| r.closed) {
+            if (r.label == Label::Up && r.peak < min_arc)
+                || (r.label == Label::Down && -r.peak < dip)
+            {
+                r.label = Label::Ground;
+            }
+        }
+        let regions = merge(regions);
+        (heights, regions)
+    }
+
+    fn parse(&self, from: usize, heights: &[f32], regions: &[Region]) -> Parsed {
+        let h_of = |i: usize| heights[i - from];
+        let r0 = regions[0];
+        let mut k = 0;
+        let mut a = from;
+        if r0.label == Label::Ground {
+            if let Some(step) = self.ground_run(from, r0, regions.len() > 1, &h_of) {
+                return Parsed::Step(step);
+            }
+            if regions.len() == 1 {
+                return Parsed::Step(Step::Pending(None));
+            }
+            a = self.takeoff(&h_of, r0, regions[1].label == Label::Up);
+            k = 1;
+        }
+        let r1 = regions[k];
+        match r1.label {
+            Label::Up => self.arc(a, k, regions, &h_of),
+            Label::Down => Parsed::Step(self.stomp_in_place(a, k, regions, &h_of)),
+            Label::Ground => Parsed::Step(Step::Pending(None)),
+        }
+    }
+
+    /// The first region is on the ground: a pause or a shuffle, or None
+    /// when the ground run is only the take-off of what follows.
+    fn ground_run(
+        &self,
+        from: usize,
+        r0: Region,
+        followed: bool,
+        h_of: &dyn Fn(usize) -> f32,
+    ) -> Option<Step> {
+        let pts = self.pts;
+        let shuffle = self.sz(self.p.shuffle);
+        // A hold that began on this ground run is a pause, after a shuffle
+        // if the pen slid far enough first. A hold still going on is only
+        // ever tentative.
+        let began_here = |h: &Hold| h.t0 <= pts[r0.end].t + 1e-9 || !followed;
+        let (hold, ongoing) = match self.holds.first().filter(|h| began_here(h)) {
+            Some(h) => (Some(*h), false),
+            None => (self.ongoing_hold.filter(|_| !followed), true),
+        };
+        if let Some(hold) = hold {
+            let at = index_at(pts, hold.t0).max(from);
+            if pts[at].s - pts[from].s >= shuffle {
+                return Some(self.finish(self.gesture(MotionKind::Shuffle, from, at, 0.0, None)));
+            }
+            let b = index_at(pts, hold.t1).max(from);
+            let mut g = self.gesture(MotionKind::Pause, b, b, 0.0, None);
+            g.direction = Direction::InPlace;
+            (g.t0, g.t1, g.x0, g.x1) = (hold.t0, hold.t1, hold.pos.x, hold.pos.x);
+            return Some(if ongoing {
+                self.pending(|| Some(g))
+            } else {
+                self.finish(g)
+            });
+        }
+        if r0.closed {
+            let a = self.takeoff(h_of, r0, true);
+            if pts[a].s - pts[from].s >= shuffle {
+                return Some(self.finish(self.gesture(MotionKind::Shuffle, from, a, 0.0, None)));
+            }
+            return None;
+        }
+        let last = r0.end;
+        Some(self.pending(|| {
+            (pts[last].s - pts[from].s >= shuffle)
+                .then(|| self.gesture(MotionKind::Shuffle, from, last, 0.0, None))
+        }))
+    }
+
+    /// An excursion up from take-off `a`: regions[k] is the U.
+    fn arc(&self, a: usize, k: usize, regions: &[Region], h_of: &dyn Fn(usize) -> f32) -> Parsed {
+        let up = regions[k];
+        let last = self.pts.len() - 1;
+        let Some(r2) = regions.get(k + 1).copied() else {
+            if !up.closed {
+                // Still in the air.
+                return Parsed::Step(self.pending(|| self.classify_arc(a, last)));
+            }
+            // Lifted in the air.
+            return match self.classify_arc(a, last) {
+                None => Parsed::Ground(k),
+                Some(g) => Parsed::Step(self.finish(g)),
+            };
+        };
+        let landing = match r2.label {
+            Label::Ground => self.landing(h_of, r2),
+            _ => Some(r2.start),
+        };
+        let Some(b) = landing else {
+            return Parsed::Step(self.pending(|| self.classify_arc(a, last)));
+        };
+        // Nothing about this gesture is final before the pen is far enough
+        // past its landing: name it only then (or when asked).
+        let final_at = self.pts[b].s + self.sz(self.p.final_after);
+        if !self.ended && self.pen_s < final_at {
+            self.check_at.set(self.check_at.get().min(final_at));
+            return Parsed::Step(self.pending(|| self.classify_arc(a, b)));
+        }
+        let Some(arc) = self.classify_arc(a, b) else {
+            return Parsed::Ground(k);
+        };
+        let walk_like = matches!(arc.kind, MotionKind::Walk | MotionKind::Tiptoe);
+        // A V straight out of a walk-like landing makes it a stomp.
+        let dip = match r2.label {
+            Label::Down => Some(k + 1),
+            _ => regions
+                .get(k + 2)
+                .filter(|r| r.label == Label::Down)
+                .filter(|r| self.pts[r.start].s - self.pts[b].s < self.sz(self.p.final_after))
+                .map(|_| k + 2),
+        };
+        if let (true, Some(d)) = (walk_like, dip) {
+            return Parsed::Step(self.stomp(arc, d, regions, h_of));
+        }
+        Parsed::Step(self.finish(arc))
+    }
+
+    /// A walk-like arc landing in the V of regions[d].
+    fn stomp(
+        &self,
+        arc: Gesture,
+        d: usize,
+        regions: &[Region],
+        h_of: &dyn Fn(usize) -> f32,
+    ) -> Step {
+        let last = self.pts.len() - 1;
+        let end = regions.get(d + 1).and_then(|r| self.landing(h_of, *r));
+        let b = match end {
+            Some(b) => b,
+            None if self.ended => last,
+            None => {
+                return self.pending(|| {
+                    let mut g = arc;
+                    g.kind = MotionKind::Stomp;
+                    Some(g)
+                });
+            }
+        };
+        let (dip, _) = features::deepest(self.pts, arc.b, b);
+        let mut g = self.gesture(MotionKind::Stomp, arc.a, b, arc.height, None);
+        g.direction = arc.direction;
+        g.apex = arc.apex;
+        g.dip = dip;
+        self.finish(g)
+    }
+
+    /// A V on its own from take-off `a`: regions[k] is the D.
+    fn stomp_in_place(
+        &self,
+        a: usize,
+        k: usize,
+        regions: &[Region],
+        h_of: &dyn Fn(usize) -> f32,
+    ) -> Step {
+        let last = self.pts.len() - 1;
+        let b = match regions.get(k + 1).and_then(|r| self.landing(h_of, *r)) {
+            Some(b) => b,
+            None if self.ended => last,
+            None => return self.pending(|| Some(self.v(a, last))),
+        };
+        self.finish(self.v(a, b))
+    }
+
+    fn v(&self, a: usize, b: usize) -> Gesture {
+        let mut g = self.gesture(MotionKind::StompInPlace, a, b, 0.0, None);
+        g.direction = Direction::InPlace;
+        g.dip = features::deepest(self.pts, a, b).0;
+        g
+    }
+
+    /// Names an arc from `a` to `b` by its sizes, or None for an arc too
+    /// small to be a gesture.
+    fn classify_arc(&self, a: usize, b: usize) -> Option<Gesture> {
+        use MotionKind::*;
+        let p = self.p;
+        let pts = self.pts;
+        let l = (pts[b].pos.x - pts[a].pos.x).abs();
+        let (h, apex) = features::apex(pts, a, b);
+        let turn = features::turning(pts, a, b);
+        let loops = features::loops(&turn);
+        let in_place = l < self.sz(p.in_place);
+        let kind = if let Some(Loops { clockwise, .. }) = loops {
+            // The loop's sense is the way the body turns (gestures.md).
+            if clockwise == (self.facing == Facing::Right) {
+                FrontFlip
+            } else {
+                BackFlip
+            }
+        } else if in_place {
+            if h < self.sz(p.spike) {
+                return None;
+            }
+            JumpInPlace
+        } else if h >= p.tall * l {
+            if l <= self.sz(p.jump) { Hop } else { Jump }
+        } else if l > self.sz(p.leap) {
+            Leap
+        } else if l <= self.sz(p.tiptoe) && pointed(pts, a, b, apex) {
+            Tiptoe
+        } else {
+            Walk
+        };
+        let mut g = self.gesture(kind, a, b, h, loops);
+        g.apex = apex;
+        if in_place && kind != FrontFlip && kind != BackFlip || kind == JumpInPlace {
+            g.direction = Direction::InPlace;
+        }
+        if loops.is_some() && in_place {
+            g.direction = Direction::InPlace;
+        }
+        Some(g)
+    }
+
+    fn gesture(
+        &self,
+        kind: MotionKind,
+        a: usize,
+        b: usize,
+        height: f32,
+        loops: Option<Loops>,
+    ) -> Gesture {
+        let pts = self.pts;
+        let travel = pts[b].pos.x - pts[a].pos.x;
+        let direction = if travel * self.facing.sign() >= 0.0 {
+            Direction::Forward
+        } else {
+            Direction::Backward
+        };
+        Gesture {
+            kind,
+            direction,
+            a,
+            b,
+            t0: pts[a].t,
+            t1: pts[b].t,
+            x0: pts[a].pos.x,
+            x1: pts[b].pos.x,
+            height,
+            dip: 0.0,
+            loops: loops.map_or(0, |l| l.count),
+            apex: a,
+            loop_window: loops.map(|l| (a + l.window.0, a + l.window.1)),
+            base: pts[b].pos.y,
+        }
+    }
+
+    /// Final once the pen has gone far enough past the landing, or lifted.
+    fn finish(&self, g: Gesture) -> Step {
+        let final_at = self.pts[g.b].s + self.sz(self.p.final_after);
+        if self.ended || self.pen_s >= final_at {
+            Step::Final(g)
+        } else {
+            self.check_at.set(self.check_at.get().min(final_at));
+            self.pending(|| Some(g))
+        }
+    }
+
+    /// The touch-down where an excursion comes back to ground region `r`:
+    /// the first point where the pen stops coming down (or crosses the
+    /// baseline), once the point after it is drawn.
+    fn landing(&self, h_of: &dyn Fn(usize) -> f32, r: Region) -> Option<usize> {
+        if r.label != Label::Ground {
+            return None;
+        }
+        if h_of(r.start) < 0.0 {
+            return self.rise_out(h_of, r);
+        }
+        let (eps, touch) = (self.sz(0.002), self.sz(self.p.touch));
+        for i in r.start..=r.end {
+            if h_of(i) <= 0.0 {
+                let better = i > r.start && h_of(i - 1).abs() < h_of(i).abs();
+                return Some(if better { i - 1 } else { i });
+            }
+            if i < r.end {
+                if h_of(i) < touch && h_of(i + 1) > h_of(i) - eps {
+                    return Some(i);
+                }
+            } else if r.closed || self.ended {
+                return Some(i);
+            }
+        }
+        None
+    }
+
+    /// Where the pen, coming up out of a dip, is back on the ground: the
+    /// first point at the baseline, or where it stops rising.
+    fn rise_out(&self, h_of: &dyn Fn(usize) -> f32, r: Region) -> Option<usize> {
+        let (eps, touch) = (self.sz(0.002), self.sz(self.p.touch));
+        for i in r.start..=r.end {
+            if h_of(i) >= 0.0 {
+                let better = i > r.start && h_of(i - 1).abs() < h_of(i).abs();
+                return Some(if better { i - 1 } else { i });
+            }
+            if i < r.end {
+                if h_of(i).abs() < touch && h_of(i + 1) < h_of(i) + eps {
+                    return Some(i);
+                }
+            } else if r.closed || self.ended {
+                return Some(i);
+            }
+        }
+        None
+    }
+
+    /// The take-off from ground region `r` into what follows: the last point
+    /// before the pen starts to rise (or to dip) for good.
+    fn takeoff(&self, h_of: &dyn Fn(usize) -> f32, r: Region, rising: bool) -> usize {
+        let eps = self.sz(0.002);
+        let sign = if rising { 1.0 } else { -1.0 };
+        let mut i = r.end;
+        while i > r.start && sign * h_of(i - 1) < sign * h_of(i) - eps && sign * h_of(i) > 0.0 {
+            i -= 1;
+        }
+        i
+    }
+}
+
+/// A pointed arc is two near-straight strokes meeting at a sharp apex: most
+/// of its turning at the apex, and halves that hardly bow. One score of the
+/// two, its threshold fitted on the test kit's walks and tiptoes (they part
+/// at about −0.57 and +0.46).
+fn pointed(pts: &[Point], a: usize, b: usize, apex: usize) -> bool {
+    features::pointedness(pts, a, b, apex) - 10.0 * features::half_bow(pts, a, b, apex) >= -0.1
+}
+
+/// The height of point i over the running ground line `base`, and its
+/// label; moves `base` with the ground where the pen runs along it, slowly,
+/// so a take-off never drags it up.
+pub(crate) fn step_label(
+    pts: &[Point],
+    i: usize,
+    base: &mut f32,
+    h: f32,
+    p: &Params,
+) -> (f32, Label) {
+    let pt = pts[i];
+    let height = *base - pt.pos.y;
+    let along = i > 0 && {
+        let d = pt.pos - pts[i - 1].pos;
+        d.y.abs() < 0.3 * d.x.abs()
+    };
+    if height.abs() < p.touch * h && along {
+        *base += 0.2 * (pt.pos.y - *base);
+    }
+    let label = if height >= p.air * h {
+        Label::Up
+    } else if height <= -p.air * h * 2.0 / 3.0 {
+        Label::Down
+    } else {
+        Label::Ground
+    };
+    (height, label)
+}
+
+enum Parsed {
+    Step(Step),
+    /// Region i is too small to be a gesture: read it as ground.
+    Ground(usize),
+}
+
+/// Joins neighbouring regions of one label.
+fn merge(regions: Vec<Region>) -> Vec<Region> {
+    let mut out: Vec<Region> = Vec::with_capacity(regions.len());
+    for r in regions {
+        if let Some(last) = out.last_mut()
+            && last.label == r.label
+        {
+            last.end = r.end;
+            last.closed = r.closed;
+            last.touch |= r.touch;
+            last.peak = if r.label == Label::Down {
+                last.peak.min(r.peak)
+            } else {
+                last.peak.max(r.peak)
+            };
+            continue;
+        }
+        out.push(r);
+    }
+    out
+}
+
+/// The centre of a gesture's first loop: its x, and its height above the
+/// gesture's baseline.
+pub(crate) fn loop_centre(pts: &[Point], g: &Gesture) -> Option<Vec2> {
+    g.loop_window.map(|(i, j)| {
+        let c = features::centroid(pts, i, j);
+        Vec2::new(c.x, features::above(pts[g.a].pos, pts[g.b].pos, c))
+    })
+}

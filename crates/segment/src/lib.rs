@@ -1,0 +1,155 @@
+//! The segmenter: a motion doodle read as motions, after Thorne, Burke and
+//! van de Panne (SIGGRAPH 2004), section 4.
+//!
+//! The paper reads the doodle in three stages, and so does this module:
+//!
+//! 1. **tokenise** ([`prep`], [`corners`], [`tokens`]): the pen's samples are
+//!    cleaned of duplicates and jitter, resampled to even arc-length spacing
+//!    (keeping the pen's time at every point) and lightly smoothed; the
+//!    curve is split where the pen touches the ground and at the corners of
+//!    the IPAN99 detector (Chetverikov and Szabó 1999), and each piece is
+//!    classified: a line (along the ground, up, down, oblique), an arc (up or
+//!    down), a loop (by its total turning, with its sense), or a pen hold;
+//! 2. **parse** ([`grammar`]): the pieces between two touch-downs form one
+//!    gesture, matched against the patterns of the vocabulary;
+//! 3. **identify**: the gesture's sizes against the character's height H
+//!    pick the motion of `gestures.md`, with its direction taken against the
+//!    way the character faces.
+//!
+//! [`Reader`] does this while the pen moves: fed sample by sample, it reports
+//! each motion as final once the pen has gone 0.1 H past its landing (or
+//! lifted), and the gesture under the pen as tentative. Reading a whole file
+//! is feeding it sample by sample, so the two always agree.
+
+pub mod corners;
+mod edits;
+mod features;
+mod grammar;
+pub mod prep;
+mod reader;
+pub mod tokens;
+
+pub use edits::{EditReport, apply_edits};
+pub use reader::{Reader, Reading, read_sketch, read_strokes};
+pub use tokens::{Token, TokenKind};
+
+use doodle_sketch::{Direction, MotionKind};
+use glam::Vec2;
+use serde::Serialize;
+
+/// The reference sizes of `gestures.md`, in multiples of H, and the
+/// tolerances of the reader. The defaults are the specification's; they are
+/// gathered here so that tuning against real drawing touches one place.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// Resampling step along the curve.
+    pub step: f32,
+    /// A sample closer than this to the last one kept is jitter.
+    pub jitter: f32,
+    /// Above this height over the baseline the pen is off the ground.
+    pub air: f32,
+    /// A touch-down comes within this height of the baseline.
+    pub touch: f32,
+    /// A dip at least this deep below the baseline is a stomp's V.
+    pub dip: f32,
+    /// An arc at least this high is a gesture, lower it is the ground's
+    /// waver (a shuffle stays within 0.1 H).
+    pub min_arc: f32,
+    /// A gesture is final once the pen has gone this far past its landing.
+    pub final_after: f32,
+    /// Take-off and landing closer than this: in place.
+    pub in_place: f32,
+    /// A jump in place rises at least this high.
+    pub spike: f32,
+    /// A shuffle is at least this long.
+    pub shuffle: f32,
+    /// Walk / leap boundary, and hop / jump boundary, on L.
+    pub leap: f32,
+    pub jump: f32,
+    /// Tiptoe steps are at most this long.
+    pub tiptoe: f32,
+    /// Tall arcs (hop, jump) rise at least this fraction of their length.
+    pub tall: f32,
+    /// A pen held within `hold_radius` for `hold_time` seconds is a pause.
+    pub hold_radius: f32,
+    pub hold_time: f64,
+    /// A new stroke starting further than this from where the last ended
+    /// is walked to.
+    pub walk_to: f32,
+    /// IPAN99: arm lengths and the widest opening angle of a corner.
+    pub corner_min: f32,
+    pub corner_max: f32,
+    pub corner_angle: f32,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            step: 0.02,
+            jitter: 0.006,
+            air: 0.06,
+            touch: 0.03,
+            dip: 0.08,
+            min_arc: 0.07,
+            final_after: 0.1,
+            in_place: 0.2,
+            spike: 0.3,
+            shuffle: 0.3,
+            leap: 1.2,
+            jump: 0.6,
+            tiptoe: 0.7,
+            tall: 0.6,
+            hold_radius: 0.025,
+            hold_time: 0.25,
+            walk_to: 0.2,
+            corner_min: 0.02,
+            corner_max: 0.05,
+            corner_angle: 150f32.to_radians(),
+        }
+    }
+}
+
+/// One motion read from the doodle: a gesture of `gestures.md` with what it
+/// carries into the animation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Motion {
+    pub kind: MotionKind,
+    pub direction: Direction,
+    /// Sketch times of take-off and landing.
+    pub t0: f64,
+    pub t1: f64,
+    /// x of take-off and landing.
+    pub x0: f32,
+    pub x1: f32,
+    /// |x1 − x0|.
+    pub distance: f32,
+    /// The apex above the gesture's baseline (0 for shuffle,
+    /// stomp_in_place and pause); for flips the top of the loop.
+    pub height: f32,
+    /// Loops of a flip (0 otherwise).
+    pub loops: u32,
+    /// Whether an edit of the file changed this motion.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub edited: bool,
+    /// Where and when the doodle is highest: (sketch time, x).
+    #[serde(skip)]
+    pub apex: (f64, f32),
+    /// The centre of a flip's loop: its x, and its height above the
+    /// gesture's baseline (px).
+    #[serde(skip)]
+    pub loop_centre: Option<Vec2>,
+    /// A stomp's dip below the baseline, px.
+    #[serde(skip)]
+    pub dip: f32,
+    /// The pen's progress over the gesture: (sketch time, arc length from
+    /// take-off, px), increasing in both. The synthesizer's timing curve.
+    #[serde(skip)]
+    pub progress: Vec<(f64, f32)>,
+}
+
+impl Motion {
+    /// The motion's duration in seconds of sketch time.
+    pub fn duration(&self) -> f64 {
+        self.t1 - self.t0
+    }
+}

@@ -1,0 +1,410 @@
+//! [`Reader`]: the doodle read while it is drawn.
+
+use super::grammar::{self, Context, Gesture, Label, Step};
+use super::prep::{Point, Prep};
+use super::tokens::{self, Token};
+use super::{Motion, Params};
+use doodle_sketch::{Direction, Facing, MotionKind, Sample, Sketch, Stroke};
+use glam::Vec2;
+
+/// What has been read so far: the final motions with their tokens, and the
+/// gesture under the pen.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Reading {
+    pub motions: Vec<Motion>,
+    pub tokens: Vec<Token>,
+    /// The gesture being drawn, as it reads now; it may still change.
+    pub tentative: Option<Motion>,
+}
+
+/// Reads a doodle sample by sample.
+///
+/// ```
+/// use doodle_segment::Reader;
+/// use doodle_sketch::{Facing, Sample};
+/// let mut reader = Reader::new(160.0, Facing::Right, 600.0);
+/// // A walk step: a low arc from x = 100 to x = 200, drawn in 0.4 s.
+/// for i in 0..=48 {
+///     let u = i as f32 / 48.0;
+///     let y = 600.0 - 40.0 * (std::f32::consts::PI * u).sin();
+///     reader.push(Sample::new(100.0 + 100.0 * u, y, i as f64 / 120.0));
+/// }
+/// let reading = reader.finish();
+/// assert_eq!(reading.motions.len(), 1);
+/// assert_eq!(reading.motions[0].kind.as_str(), "walk");
+/// ```
+#[derive(Clone, Debug)]
+pub struct Reader {
+    h: f32,
+    facing: Facing,
+    ground: f32,
+    params: Params,
+    reading: Reading,
+    stroke: Option<Current>,
+    /// Where and when the last stroke ended.
+    last_end: Option<(Vec2, f64)>,
+}
+
+/// The stroke being drawn.
+#[derive(Clone, Debug)]
+struct Current {
+    prep: Prep,
+    /// Where the next parse starts: the last final landing, and the ground
+    /// line's y there (None: the stroke's first point).
+    from: usize,
+    base: Option<f32>,
+    /// Holds already read.
+    holds_read: usize,
+    /// The labels of the points since `from`, followed as they come, so
+    /// that the parse runs only where its answer can change: where the pen
+    /// meets or leaves the ground, while it is on the ground, when a hold
+    /// begins or ends, and when it passes a landing's finality point.
+    tracked: usize,
+    track_base: f32,
+    track_label: Option<Label>,
+    check_at: f32,
+    holds_seen: (usize, bool),
+    ended: bool,
+}
+
+impl Current {
+    /// Follows the new points; true when one of them may change the parse.
+    fn track(&mut self, h: f32, p: &Params) -> bool {
+        let pts = &self.prep.points;
+        let mut changed = false;
+        while self.tracked < pts.len() {
+            let (_, label) = grammar::step_label(pts, self.tracked, &mut self.track_base, h, p);
+            changed |= self.track_label != Some(label) || label == Label::Ground;
+            self.track_label = Some(label);
+            self.tracked += 1;
+        }
+        let holds = (self.prep.holds.len(), self.prep.ongoing_hold().is_some());
+        changed |= holds != self.holds_seen;
+        self.holds_seen = holds;
+        changed | (self.prep.pen_s() >= self.check_at) | self.ended
+    }
+
+    /// Starts following afresh from the last landing.
+    fn restart(&mut self, from: usize, base: f32) {
+        self.from = from;
+        self.base = Some(base);
+        self.tracked = from;
+        self.track_base = base;
+        self.track_label = None;
+    }
+}
+
+impl Reader {
+    /// A reader for a character of standing height `h` px facing `facing`,
+    /// standing on the ground line at y = `ground`.
+    pub fn new(h: f32, facing: Facing, ground: f32) -> Self {
+        Reader::with_params(h, facing, ground, Params::default())
+    }
+
+    pub fn with_params(h: f32, facing: Facing, ground: f32, params: Params) -> Self {
+        let h = if h.is_finite() && h > 1.0 { h } else { 160.0 };
+        Reader {
+            h,
+            facing,
+            ground,
+            params,
+            reading: Reading::default(),
+            stroke: None,
+            last_end: None,
+        }
+    }
+
+    /// The next sample of the stroke being drawn; the first sample after a
+    /// [`lift`](Reader::lift) starts a new stroke.
+    pub fn push(&mut self, s: Sample) {
+        if !(s.x.is_finite() && s.y.is_finite() && s.t.is_finite()) {
+            return;
+        }
+        if self.stroke.is_none() {
+            self.start_stroke(s);
+        }
+        if let Some(cur) = self.stroke.as_mut() {
+            cur.prep.push(s);
+        }
+        self.advance();
+    }
+
+    /// The pen lifts: the stroke ends and everything in it is final.
+    pub fn lift(&mut self) {
+        let Some(cur) = self.stroke.as_mut() else {
+            return;
+        };
+        cur.prep.finish();
+        cur.ended = true;
+        self.advance();
+        if let Some(cur) = self.stroke.take()
+            && let Some(p) = cur.prep.points.last()
+        {
+            self.last_end = Some((p.pos, cur.prep.latest()));
+        }
+    }
+
+    /// The ground line the character stands on.
+    pub fn ground(&self) -> f32 {
+        self.ground
+    }
+
+    /// What has been read so far, the gesture under the pen included.
+    pub fn reading(&self) -> Reading {
+        Reading {
+            tentative: self.tentative(),
+            ..self.reading.clone()
+        }
+    }
+
+    /// Ends the stroke being drawn and returns everything read.
+    pub fn finish(mut self) -> Reading {
+        self.lift();
+        self.reading
+    }
+
+    fn start_stroke(&mut self, s: Sample) {
+        let p = self.params;
+        let h = self.h;
+        // The pen up between two strokes is a pause; a stroke that starts
+        // further away is walked to in that time (sketch-format.md).
+        if let Some((end, t_end)) = self.last_end {
+            let gap = (s.t - t_end).max(0.0);
+            let d = s.x - end.x;
+            if d.abs() > p.walk_to * h {
+                self.walk_between(end.x, s.x, t_end, t_end + gap);
+            } else if gap > 0.0 {
+                let mut m = Motion::pause(end.x, t_end, s.t.max(t_end));
+                m.height = 0.0;
+                self.reading.motions.push(m);
+            }
+        }
+        let prep = Prep::new(p.step * h, p.jitter * h, p.hold_radius * h, p.hold_time);
+        self.stroke = Some(Current {
+            prep,
+            from: 0,
+            base: None,
+            holds_read: 0,
+            tracked: 0,
+            track_base: s.y,
+            track_label: None,
+            check_at: f32::INFINITY,
+            holds_seen: (0, false),
+            ended: false,
+        });
+    }
+
+    /// Steps of at most 0.8 H from x0 to x1 over the pen-up time.
+    fn walk_between(&mut self, x0: f32, x1: f32, t0: f64, t1: f64) {
+        let n = ((x1 - x0).abs() / (0.8 * self.h)).ceil().max(1.0) as usize;
+        let travel = (x1 - x0).signum();
+        let direction = if travel * self.facing.sign() >= 0.0 {
+            Direction::Forward
+        } else {
+            Direction::Backward
+        };
+        for i in 0..n {
+            let (u0, u1) = (i as f32 / n as f32, (i + 1) as f32 / n as f32);
+            let (ta, tb) = (t0 + (t1 - t0) * u0 as f64, t0 + (t1 - t0) * u1 as f64);
+            let (xa, xb) = (x0 + (x1 - x0) * u0, x0 + (x1 - x0) * u1);
+            let step = (xb - xa).abs();
+            self.reading.motions.push(Motion {
+                kind: MotionKind::Walk,
+                direction,
+                t0: ta,
+                t1: tb,
+                x0: xa,
+                x1: xb,
+                distance: step,
+                height: 0.15 * step,
+                loops: 0,
+                edited: false,
+                apex: (0.5 * (ta + tb), 0.5 * (xa + xb)),
+                loop_centre: None,
+                dip: 0.0,
+                progress: vec![(ta, 0.0), (tb, step)],
+            });
+        }
+    }
+
+    /// Parses from the last landing as far as the pen allows.
+    fn advance(&mut self) {
+        let (h, p) = (self.h, self.params);
+        let Some(cur) = self.stroke.as_mut() else {
+            return;
+        };
+        if !cur.track(h, &p) {
+            return;
+        }
+        cur.check_at = f32::INFINITY;
+        loop {
+            let pts = &cur.prep.points;
+            let Some(first) = pts.first() else { break };
+            let cx = context(cur, h, self.facing, &p, false);
+            match cx.next(cur.from, cur.base.unwrap_or(first.pos.y)) {
+                Step::Final(g) => {
+                    let holds_before = cur.holds_read;
+                    // Holds that ended within this gesture are read with it.
+                    while cur
+                        .prep
+                        .holds
+                        .get(cur.holds_read)
+                        .is_some_and(|h| h.t1 <= g.t1 + 1e-9)
+                    {
+                        cur.holds_read += 1;
+                    }
+                    if g.b <= cur.from && cur.holds_read == holds_before {
+                        // No progress: nothing more to read now.
+                        break;
+                    }
+                    self.reading.tokens.extend(tokens::of(pts, &g, h, &p));
+                    let mut m = motion(pts, &g);
+                    // A motion starts no earlier than the last one ended
+                    // (a pause's end falls between resampled points).
+                    if let Some(prev) = self.reading.motions.last() {
+                        m.start_at(prev.t1);
+                    }
+                    self.reading.motions.push(m);
+                    cur.restart(g.b, g.base);
+                    cur.track(h, &p);
+                }
+                Step::Pending(_) => {
+                    cur.check_at = cx.check_at.get();
+                    break;
+                }
+            }
+        }
+    }
+
+    /// The final motions read so far.
+    pub fn motions(&self) -> &[Motion] {
+        &self.reading.motions
+    }
+
+    /// The tokens of the final motions.
+    pub fn tokens(&self) -> &[Token] {
+        &self.reading.tokens
+    }
+
+    /// The gesture under the pen as it reads now; it may still change.
+    pub fn tentative(&self) -> Option<Motion> {
+        let cur = self.stroke.as_ref()?;
+        let first = cur.prep.points.first()?;
+        let cx = context(cur, self.h, self.facing, &self.params, true);
+        match cx.next(cur.from, cur.base.unwrap_or(first.pos.y)) {
+            Step::Pending(Some(g)) | Step::Final(g) => Some(motion(&cur.prep.points, &g)),
+            Step::Pending(None) => None,
+        }
+    }
+}
+
+fn context<'a>(
+    cur: &'a Current,
+    h: f32,
+    facing: Facing,
+    p: &'a Params,
+    tentative: bool,
+) -> Context<'a> {
+    Context {
+        pts: &cur.prep.points,
+        holds: &cur.prep.holds[cur.holds_read..],
+        ongoing_hold: cur.prep.ongoing_hold(),
+        h,
+        facing,
+        p,
+        pen_s: cur.prep.pen_s(),
+        ended: cur.ended,
+        tentative,
+        check_at: std::cell::Cell::new(f32::INFINITY),
+    }
+}
+
+impl Motion {
+    /// Moves the start to `t` if it lies before it.
+    fn start_at(&mut self, t: f64) {
+        if self.t0 >= t {
+            return;
+        }
+        self.t0 = t.min(self.t1);
+        let keep: Vec<(f64, f32)> = self
+            .progress
+            .iter()
+            .copied()
+            .filter(|p| p.0 > self.t0)
+            .collect();
+        let s0 = self
+            .progress
+            .iter()
+            .rev()
+            .find(|p| p.0 <= self.t0)
+            .map_or(0.0, |p| p.1);
+        self.progress = std::iter::once((self.t0, s0)).chain(keep).collect();
+    }
+
+    fn pause(x: f32, t0: f64, t1: f64) -> Motion {
+        Motion {
+            kind: MotionKind::Pause,
+            direction: Direction::InPlace,
+            t0,
+            t1,
+            x0: x,
+            x1: x,
+            distance: 0.0,
+            height: 0.0,
+            loops: 0,
+            edited: false,
+            apex: (t0, x),
+            loop_centre: None,
+            dip: 0.0,
+            progress: vec![(t0, 0.0), (t1, 0.0)],
+        }
+    }
+}
+
+/// The motion a gesture carries into the animation.
+fn motion(pts: &[Point], g: &Gesture) -> Motion {
+    if g.kind == MotionKind::Pause {
+        return Motion::pause(g.x0, g.t0, g.t1);
+    }
+    let s0 = pts[g.a].s;
+    Motion {
+        kind: g.kind,
+        direction: g.direction,
+        t0: g.t0,
+        t1: g.t1,
+        x0: g.x0,
+        x1: g.x1,
+        distance: (g.x1 - g.x0).abs(),
+        height: g.height,
+        loops: g.loops,
+        edited: false,
+        apex: (pts[g.apex].t, pts[g.apex].pos.x),
+        loop_centre: grammar::loop_centre(pts, g),
+        dip: g.dip,
+        progress: pts[g.a..=g.b].iter().map(|p| (p.t, p.s - s0)).collect(),
+    }
+}
+
+/// Reads motion strokes as one doodle, in time order; one-sample strokes
+/// (taps) are ignored.
+pub fn read_strokes(strokes: &[Stroke], h: f32, facing: Facing, ground: f32) -> Reading {
+    let mut order: Vec<&Stroke> = strokes.iter().filter(|s| s.points.len() > 1).collect();
+    order.sort_by(|a, b| {
+        a.start()
+            .unwrap_or(0.0)
+            .total_cmp(&b.start().unwrap_or(0.0))
+    });
+    let mut reader = Reader::new(h, facing, ground);
+    for stroke in order {
+        for &s in &stroke.points {
+            reader.push(s);
+        }
+        reader.lift();
+    }
+    reader.finish()
+}
+
+/// Reads a sketch's doodle for a character of height `h` facing `facing`.
+pub fn read_sketch(sketch: &Sketch, h: f32, facing: Facing) -> Reading {
+    read_strokes(&sketch.motion, h, facing, sketch.ground)
+}

@@ -1,0 +1,436 @@
+//! The synthesizer: motions become keyframes and timing curves.
+//!
+//! Given the character's skeleton and the motions read from the doodle, it
+//! plans each motion from where the last one left the body ([`plan`]): on
+//! the ground the pelvis follows the pen's own progress, the stance foot
+//! stays planted and the legs are solved by two-link IK ([`ik`]) so nothing
+//! slides; airborne motions crouch, fly ballistically through the drawn
+//! apex in the drawn time (g = 8h / T²) and land where the doodle lands;
+//! flips turn a whole turn per loop about the centre of mass. The upper
+//! body comes from the pose library ([`library`], `assets/poses.ron`).
+//!
+//! The result is a [`Clip`]: the root's position and rotation and one angle
+//! per joint, keyed at [`Settings::rate`] with auto-clamped Hermite
+//! interpolation and the tangents stored in the keys (a pause's flat),
+//! constant keys for the gaps between motions, angles unwrapped so a flip keeps its whole turn. Each key's
+//! tangent comes from its own motion, so [`Synth::append`] never changes
+//! the clip before the end of the previous motion: the window animates
+//! while the doodle is still being drawn, and appending motions one by one
+//! gives the same clip as synthesizing them at once.
+//!
+//! Clip time is sketch time minus the doodle's first sample, times the
+//! file's `speed`.
+
+mod body;
+pub mod ik;
+pub mod library;
+mod pipeline;
+mod plan;
+mod sampler;
+
+pub use body::wrap;
+pub use pipeline::{Animation, Pipeline, animate};
+pub use sampler::{Sampler, pose_at};
+
+use body::{Anatomy, Body, FootGoal};
+use doodle_character::{Bone, Character, Joint, Side};
+use doodle_curves::{AnyTrack, Clip, Interp, Key, Track};
+use doodle_segment::Motion;
+use doodle_sketch::{MotionKind, Sketch};
+use glam::{Quat, Vec2};
+use plan::{Plan, State};
+
+/// Names of the clip's tracks.
+pub mod tracks {
+    /// The pelvis position, canvas px (y down): a Vec2 track.
+    pub const ROOT_POSITION: &str = "root.position";
+    /// The root's turn from rest, radians, counter-clockwise on screen,
+    /// unwrapped: a scalar track.
+    pub const ROOT_ANGLE: &str = "root.angle";
+    /// The same turn as a rotation about +z, keys at most 120° apart.
+    pub const ROOT_ROTATION: &str = "root.rotation";
+}
+
+/// The track of a bone's angle is named by the joint it turns at (the
+/// torso's is the root's).
+pub fn angle_track(bone: Bone) -> Option<&'static str> {
+    (bone != Bone::Torso).then(|| bone.start().as_str())
+}
+
+/// How to synthesize.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// The ground line's y.
+    pub ground: f32,
+    /// Sketch time of clip time 0 (the doodle's first sample).
+    pub origin: f64,
+    /// Where the character stands at clip time 0 (its ankles' x).
+    pub start_x: f32,
+    /// The file's `speed`: a factor on all durations.
+    pub speed: f64,
+    /// Keys per second.
+    pub rate: f32,
+}
+
+impl Settings {
+    /// The settings a sketch implies.
+    pub fn for_sketch(sketch: &Sketch, character: &Character) -> Settings {
+        let start = sketch.doodle_start();
+        Settings {
+            ground: sketch.ground,
+            origin: start.map_or(0.0, |s| s.t),
+            start_x: start.map_or_else(
+                || {
+                    let pose = character.standing(sketch.canvas, sketch.ground);
+                    character.skeleton.forward(&pose).joint(Joint::NearAnkle).x
+                },
+                |s| s.x,
+            ),
+            speed: sketch.speed,
+            rate: 60.0,
+        }
+    }
+
+    /// A sketch time as clip time.
+    pub fn clip_time(&self, t: f64) -> f32 {
+        ((t - self.origin) * self.speed) as f32
+    }
+}
+
+/// Seconds over which a motion's start is blended from where the last one
+/// left the body ([`Carry`]).
+const CARRY: f32 = 0.1;
+
+/// Where a new motion's first body differs from the body the clip stands
+/// in (a crouch that starts deeper, a pelvis a little behind), the
+/// difference of pelvis and turn, added at the motion's start and faded out
+/// over [`CARRY`] seconds: an inertialization-style transition, applied to
+/// the body before IK, so a planted foot stays planted and nothing changes
+/// where the two already agree. (Carrying a free foot's ankle as well was
+/// tried: it pushed feet near the ground below it, up to 10 px.)
+#[derive(Clone, Copy, Debug, Default)]
+struct Carry {
+    pelvis: Vec2,
+    turn: f32,
+}
+
+impl Carry {
+    fn between(last: &Body, first: &Body) -> Carry {
+        Carry {
+            pelvis: last.pelvis - first.pelvis,
+            turn: last.turn - first.turn,
+        }
+    }
+
+    /// `body` at `since` seconds into its motion, carried.
+    fn apply(&self, mut body: Body, since: f32) -> Body {
+        let x = (since / CARRY).clamp(0.0, 1.0);
+        let fade = 1.0 - x * x * (3.0 - 2.0 * x);
+        if fade <= 0.0 {
+            return body;
+        }
+        body.pelvis += self.pelvis * fade;
+        body.turn += self.turn * fade;
+        body
+    }
+}
+
+/// A motion's place in the clip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    pub kind: MotionKind,
+    pub start: f32,
+    pub end: f32,
+}
+
+/// Keys of one track being built.
+#[derive(Clone, Debug, Default)]
+struct Keys<T> {
+    keys: Vec<Key<T>>,
+}
+
+/// The synthesizer; see the module docs.
+#[derive(Clone, Debug)]
+pub struct Synth {
+    rig: Anatomy,
+    settings: Settings,
+    state: State,
+    spans: Vec<Span>,
+    position: Keys<Vec2>,
+    angle: Keys<f32>,
+    joints: Vec<(Bone, Keys<f32>)>,
+    /// The body at the end of the clip so far.
+    last_body: Body,
+}
+
+impl Synth {
+    pub fn new(character: &Character, settings: Settings) -> Synth {
+        let rig = Anatomy::new(
+            &character.skeleton,
+            character.height,
+            character.facing.sign(),
+            settings.ground,
+        );
+        let pelvis = rig.pelvis_over(settings.start_x);
+        let toe = rig.toe_for(settings.start_x, 0.0);
+        let state = State {
+            t: 0.0,
+            pelvis,
+            turn: 0.0,
+            upper: library::Library::builtin().gait(MotionKind::Pause).at(0.0),
+            feet: [plan::Foot::Planted { toe, heel: 0.0 }; 2],
+            heel: 0.0,
+            lead: Side::Far,
+        };
+        let mut synth = Synth {
+            rig,
+            settings,
+            state,
+            spans: Vec::new(),
+            position: Keys::default(),
+            angle: Keys::default(),
+            joints: Bone::ALL
+                .into_iter()
+                .filter(|&b| b != Bone::Torso)
+                .map(|b| (b, Keys::default()))
+                .collect(),
+            last_body: Body {
+                pelvis,
+                turn: 0.0,
+                upper: state.upper,
+                swing: Side::Near,
+                feet: [FootGoal::Free {
+                    ankle: Vec2::ZERO,
+                    pitch: 0.0,
+                }; 2],
+            },
+        };
+        // Clip time 0: standing.
+        let plan_body = plan::Plan::new(&synth.rig, &STANDING, state, 0.0, 0.0);
+        let body = plan_body.body(0.0);
+        synth.last_body = body;
+        synth.push_samples(&[(0.0, synth.rig.pose(&body))], Interp::Hermite, false);
+        synth
+    }
+
+    /// The motions' places in the clip so far.
+    pub fn spans(&self) -> &[Span] {
+        &self.spans
+    }
+
+    /// Extends the clip by one motion (never changing it before the end of
+    /// the previous one).
+    pub fn append(&mut self, motion: &Motion) {
+        let s = self.settings;
+        let start = s.clip_time(motion.t0).max(self.state.t);
+        let end = s.clip_time(motion.t1).max(start + 1.0 / s.rate.max(1.0));
+        if start > self.state.t + 1e-6 {
+            // A gap: hold the pose until the motion starts.
+            self.hold_last();
+        }
+        let plan = Plan::new(&self.rig, motion, self.state, start, end);
+        // Keys on the clip's own grid of 1 / rate (so frames at the rate, or
+        // at any divisor of it, fall on keys), plus the motion's ends.
+        let rate = s.rate.max(1.0);
+        let first = (start * rate).floor() as i64 + 1;
+        let last = (end * rate).ceil() as i64 - 1;
+        let mut times = vec![start];
+        times.extend(
+            (first..=last)
+                .map(|k| k as f32 / rate)
+                .filter(|&t| t > start + 1e-4 && t < end - 1e-4),
+        );
+        times.push(end);
+        // A pause too is Hermite: it holds its pose with flat tangents, and
+        // what settles during it (the carried pelvis, the upper body
+        // blending in) moves smoothly instead of in steps.
+        let interp = Interp::Hermite;
+        // A pose that is not finite (a degenerate skeleton) keeps the last
+        // good one: the clip must always be valid.
+        // The body carried over from where the last motion left it (see
+        // `Carry`), so no joint jumps where one motion meets the next.
+        let carry = Carry::between(&self.last_body, &plan.body(start));
+        let body_at = |t: f32| carry.apply(plan.body(t), t - start);
+        let mut last = self.rig.pose(&body_at(start));
+        self.last_body = body_at(end);
+        let samples: Vec<(f32, doodle_character::Pose)> = times
+            .into_iter()
+            .map(|t| {
+                let pose = self.rig.pose(&body_at(t));
+                if pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite()) {
+                    last = pose;
+                }
+                (t, last)
+            })
+            .collect();
+        let end_state = plan.end();
+        drop(plan);
+        self.push_samples(&samples, interp, true);
+        self.state = end_state;
+        self.spans.push(Span {
+            kind: motion.kind,
+            start,
+            end,
+        });
+    }
+
+    /// The clip so far.
+    pub fn clip(&self) -> Clip {
+        let duration = self.state.t;
+        let mut clip = Clip::new(duration);
+        let track = |keys: &[Key<f32>]| {
+            AnyTrack::Scalar(Track::new(keys.to_vec()).expect("keys are in time order"))
+        };
+        clip.tracks.insert(
+            tracks::ROOT_POSITION.into(),
+            AnyTrack::Vec2(Track::new(self.position.keys.clone()).expect("keys are in time order")),
+        );
+        clip.tracks
+            .insert(tracks::ROOT_ANGLE.into(), track(&self.angle.keys));
+        let rotation: Vec<Key<Quat>> = self
+            .angle
+            .keys
+            .iter()
+            .map(|k| {
+                let interp = match k.interp {
+                    Interp::Constant => Interp::Constant,
+                    _ => Interp::Linear,
+                };
+                Key::new(k.time, Quat::from_rotation_z(k.value), interp)
+            })
+            .collect();
+        clip.tracks.insert(
+            tracks::ROOT_ROTATION.into(),
+            AnyTrack::Quat(Track::new(rotation).expect("keys are in time order")),
+        );
+        for (bone, keys) in &self.joints {
+            if let Some(name) = angle_track(*bone) {
+                clip.tracks.insert(name.into(), track(&keys.keys));
+            }
+        }
+        clip
+    }
+
+    /// Holds the last key's values until the next key: its segment becomes
+    /// constant (the segments before it are unchanged).
+    fn hold_last(&mut self) {
+        if let Some(k) = self.position.keys.last_mut() {
+            k.interp = Interp::Constant;
+        }
+        if let Some(k) = self.angle.keys.last_mut() {
+            k.interp = Interp::Constant;
+        }
+        for (_, keys) in &mut self.joints {
+            if let Some(k) = keys.keys.last_mut() {
+                k.interp = Interp::Constant;
+            }
+        }
+    }
+
+    /// Appends the samples of one motion as keys: angles unwrapped against
+    /// the previous key, tangents by finite differences within the motion.
+    /// The first sample is skipped when a key stands at its time already.
+    fn push_samples(
+        &mut self,
+        samples: &[(f32, doodle_character::Pose)],
+        interp: Interp,
+        skip_first: bool,
+    ) {
+        let skip = usize::from(
+            skip_first
+                && self
+                    .position
+                    .keys
+                    .last()
+                    .zip(samples.first())
+                    .is_some_and(|(k, s)| (k.time - s.0).abs() < 1e-6),
+        );
+        let times: Vec<f32> = samples.iter().map(|s| s.0).collect();
+        let positions: Vec<Vec2> = samples.iter().map(|s| s.1.root).collect();
+        append(&mut self.position.keys, &times, &positions, interp, skip);
+        let unwrap = |keys: &Keys<f32>, raw: Vec<f32>| -> Vec<f32> {
+            let mut prev = keys.keys.last().map(|k| k.value);
+            raw.into_iter()
+                .map(|v| {
+                    let v = match prev {
+                        Some(p) => p + wrap(v - p),
+                        None => v,
+                    };
+                    prev = Some(v);
+                    v
+                })
+                .collect()
+        };
+        let root: Vec<f32> = samples.iter().map(|s| s.1.angle(Bone::Torso)).collect();
+        let root = unwrap_from(&self.angle, root, skip);
+        append(&mut self.angle.keys, &times, &root, interp, skip);
+        for (bone, keys) in &mut self.joints {
+            let raw: Vec<f32> = samples.iter().map(|s| s.1.angle(*bone)).collect();
+            let values = unwrap(keys, raw);
+            append(&mut keys.keys, &times, &values, interp, skip);
+        }
+    }
+}
+
+/// The root's angle is already continuous (flips add whole turns); only
+/// the first value is aligned with the last key.
+fn unwrap_from(keys: &Keys<f32>, raw: Vec<f32>, _skip: usize) -> Vec<f32> {
+    let Some(last) = keys.keys.last().map(|k| k.value) else {
+        return raw;
+    };
+    let Some(&first) = raw.first() else {
+        return raw;
+    };
+    let shift = last + wrap(first - last) - first;
+    raw.into_iter().map(|v| v + shift).collect()
+}
+
+/// Appends keys for `values` at `times` from index `skip`, each with its
+/// tangent auto-clamped within these samples (Fritsch–Carlson: no
+/// overshoot between keys; one-sided at the ends), so a key's tangent never
+/// depends on a later motion.
+fn append<T>(keys: &mut Vec<Key<T>>, times: &[f32], values: &[T], interp: Interp, skip: usize)
+where
+    T: doodle_curves::TrackValue,
+{
+    let tangents = doodle_curves::monotone::tangents(times, values);
+    for i in skip..values.len() {
+        keys.push(Key {
+            time: times[i],
+            value: values[i],
+            interp,
+            tangent: Some(if interp == Interp::Constant {
+                T::ZERO
+            } else {
+                tangents[i]
+            }),
+        });
+    }
+}
+
+/// A stand-in motion for the pose at clip time 0.
+static STANDING: std::sync::LazyLock<Motion> = std::sync::LazyLock::new(|| Motion {
+    kind: MotionKind::Pause,
+    direction: doodle_sketch::Direction::InPlace,
+    t0: 0.0,
+    t1: 0.0,
+    x0: 0.0,
+    x1: 0.0,
+    distance: 0.0,
+    height: 0.0,
+    loops: 0,
+    edited: false,
+    apex: (0.0, 0.0),
+    loop_centre: None,
+    dip: 0.0,
+    progress: Vec::new(),
+});
+
+/// Synthesizes every motion at once: the same as appending them one by one.
+pub fn synthesize(character: &Character, settings: Settings, motions: &[Motion]) -> Synth {
+    let mut synth = Synth::new(character, settings);
+    for m in motions {
+        synth.append(m);
+    }
+    synth
+}

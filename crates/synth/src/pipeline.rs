@@ -1,0 +1,197 @@
+//! The whole pipeline in one type, fed sample by sample: the character,
+//! the [`Reader`] of the doodle, the file's edits and the [`Synth`].
+//!
+//! [`animate`] is a [`Pipeline`] fed every stroke of the file and then
+//! finished, and the window's session feeds the same type each sample as
+//! the pen moves. So the live reading *is* the file reading by
+//! construction, not because two copies are kept in step.
+//!
+//! ```text
+//! Sample ──push──► Reader ──final motions──► edits ──append──► Synth ──► Clip
+//! ```
+
+use super::{Settings, Span, Synth, synthesize};
+use doodle_character::{Character, CharacterError};
+use doodle_curves::Clip;
+use doodle_segment::{self as segment, Motion, Reader, Reading};
+use doodle_sketch::{Edit, Sample, Sketch, Stroke};
+
+/// What a sketch animates as.
+#[derive(Clone, Debug)]
+pub struct Animation {
+    pub character: Character,
+    /// Motions (edits applied) and tokens.
+    pub reading: Reading,
+    /// Indices into the sketch's `edits` whose motion no longer exists:
+    /// kept in the file, not applied; the caller reports them.
+    pub orphans: Vec<usize>,
+    pub settings: Settings,
+    pub clip: Clip,
+}
+
+/// Reads and synthesizes `sketch`: a [`Pipeline`] fed the whole doodle,
+/// then finished. Fails only when its character cannot be read.
+pub fn animate(sketch: &Sketch) -> Result<Animation, CharacterError> {
+    let mut pipeline = Pipeline::new(sketch)?;
+    pipeline.feed(&sketch.motion);
+    Ok(pipeline.finish())
+}
+
+/// A sketch's pipeline, fed its doodle one sample at a time; see the
+/// module docs.
+#[derive(Clone, Debug)]
+pub struct Pipeline {
+    character: Character,
+    reader: Reader,
+    edits: Vec<Edit>,
+    /// Clip time 0 and the character's first place come from the doodle's
+    /// first sample: `started` is false until there is one.
+    settings: Settings,
+    started: bool,
+    /// The synthesizer of `motions`; None before the first final motion.
+    synth: Option<Synth>,
+    /// How many of the reader's final motions `motions` holds.
+    taken: usize,
+    /// The final motions, the file's edits applied.
+    motions: Vec<Motion>,
+    orphans: Vec<usize>,
+}
+
+impl Pipeline {
+    /// The pipeline of `sketch`'s character, ground, speed and edits, with
+    /// nothing of its doodle read yet (see [`feed`](Pipeline::feed)).
+    pub fn new(sketch: &Sketch) -> Result<Pipeline, CharacterError> {
+        let character = Character::from_sketch(sketch)?;
+        let reader = Reader::new(character.height, character.facing, sketch.ground);
+        Ok(Pipeline {
+            settings: Settings::for_sketch(sketch, &character),
+            started: sketch.doodle_start().is_some(),
+            character,
+            reader,
+            edits: sketch.edits.clone(),
+            synth: None,
+            taken: 0,
+            motions: Vec::new(),
+            orphans: Vec::new(),
+        })
+    }
+
+    /// The next sample of the stroke being drawn; the first after a
+    /// [`lift`](Pipeline::lift) starts a new stroke. Nothing is
+    /// synthesized until [`update`](Pipeline::update).
+    pub fn push(&mut self, sample: Sample) {
+        if !self.started {
+            self.settings.origin = sample.t;
+            self.settings.start_x = sample.x;
+            self.started = true;
+        }
+        self.reader.push(sample);
+    }
+
+    /// The pen lifts: everything in the stroke is final.
+    pub fn lift(&mut self) {
+        self.reader.lift();
+    }
+
+    /// Feeds whole strokes as a file holds them: in time order, each
+    /// lifted at its end; one-sample strokes (taps) are not read.
+    pub fn feed(&mut self, strokes: &[Stroke]) {
+        let mut order: Vec<&Stroke> = strokes.iter().filter(|s| s.points.len() > 1).collect();
+        order.sort_by(|a, b| {
+            a.start()
+                .unwrap_or(0.0)
+                .total_cmp(&b.start().unwrap_or(0.0))
+        });
+        for stroke in order {
+            for &s in &stroke.points {
+                self.push(s);
+            }
+            self.lift();
+        }
+    }
+
+    /// Hands the reader's newly final motions to the synthesizer; returns
+    /// whether there were any. Without edits each is appended; an edit may
+    /// move every later motion, so with edits all are synthesized again.
+    pub fn update(&mut self) -> bool {
+        let read = self.reader.motions();
+        if read.len() == self.taken {
+            return false;
+        }
+        if self.edits.is_empty() {
+            let synth = self
+                .synth
+                .get_or_insert_with(|| Synth::new(&self.character, self.settings));
+            for m in &read[self.taken..] {
+                synth.append(m);
+            }
+            self.motions.extend_from_slice(&read[self.taken..]);
+        } else {
+            let mut motions = read.to_vec();
+            self.orphans = segment::apply_edits(&mut motions, &self.edits).orphans;
+            self.synth = Some(synthesize(&self.character, self.settings, &motions));
+            self.motions = motions;
+        }
+        self.taken = read.len();
+        true
+    }
+
+    pub fn character(&self) -> &Character {
+        &self.character
+    }
+
+    /// The synthesizer's settings (clip time of a sketch time).
+    pub fn settings(&self) -> Settings {
+        self.settings
+    }
+
+    /// The final motions synthesized so far, edits applied.
+    pub fn motions(&self) -> &[Motion] {
+        &self.motions
+    }
+
+    /// The final motions as read, before edits (their `t0` names an edit).
+    pub fn read_motions(&self) -> &[Motion] {
+        self.reader.motions()
+    }
+
+    /// The gesture under the pen, not final yet.
+    pub fn tentative(&self) -> Option<Motion> {
+        self.reader.tentative()
+    }
+
+    /// The motions' places in the clip.
+    pub fn spans(&self) -> &[Span] {
+        self.synth.as_ref().map_or(&[], Synth::spans)
+    }
+
+    /// The clip of the motions synthesized so far.
+    pub fn clip(&self) -> Clip {
+        self.synth
+            .as_ref()
+            .map_or_else(|| Clip::new(0.0), Synth::clip)
+    }
+
+    /// What has been synthesized so far, as an [`Animation`] (the gesture
+    /// under the pen left out).
+    pub fn animation(&self) -> Animation {
+        let mut reading = self.reader.reading();
+        reading.tentative = None;
+        reading.motions = self.motions.clone();
+        Animation {
+            character: self.character.clone(),
+            reading,
+            orphans: self.orphans.clone(),
+            settings: self.settings,
+            clip: self.clip(),
+        }
+    }
+
+    /// Ends the stroke being drawn, synthesizes what it made final, and
+    /// returns the whole animation.
+    pub fn finish(mut self) -> Animation {
+        self.lift();
+        self.update();
+        self.animation()
+    }
+}

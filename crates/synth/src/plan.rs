@@ -1,0 +1,751 @@
+//! One motion planned over its clip time: where the body is at each moment,
+//! fitted to what the doodle carries (landing x, apex height, the pen's
+//! timing), starting from where the last motion left the body.
+
+use super::body::{Anatomy, Body, FootGoal};
+use super::library::{Gait, Library, Upper};
+use doodle_character::{Joint, Side};
+use doodle_curves::{TimingCurve, TimingFn};
+use doodle_segment::Motion;
+use doodle_sketch::MotionKind;
+use glam::Vec2;
+use std::f32::consts::{PI, TAU};
+
+/// Where a motion leaves the body, for the next to start from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    pub t: f32,
+    pub pelvis: Vec2,
+    pub turn: f32,
+    pub upper: Upper,
+    /// Each foot (near, far): planted, or in the air after pushing off.
+    pub feet: [Foot; 2],
+    /// The heel lift the last motion stood with.
+    pub heel: f32,
+    /// The foot that landed last: the next step swings the other.
+    pub lead: Side,
+}
+
+/// Where a foot was left.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Foot {
+    Planted {
+        toe: Vec2,
+        heel: f32,
+    },
+    /// In the air, the foot pitched by `pitch` (kept, so the next motion
+    /// starts with the foot as this one left it).
+    Air {
+        ankle: Vec2,
+        pitch: f32,
+    },
+}
+
+impl Foot {
+    pub fn ankle(&self, rig: &Anatomy) -> Vec2 {
+        match *self {
+            Foot::Planted { toe, heel } => rig.ankle_for(toe, heel),
+            Foot::Air { ankle, .. } => ankle,
+        }
+    }
+
+    /// As a goal: where it is.
+    fn goal(&self) -> FootGoal {
+        match *self {
+            Foot::Planted { toe, heel } => FootGoal::Planted { toe, heel },
+            Foot::Air { ankle, pitch } => FootGoal::Free { ankle, pitch },
+        }
+    }
+}
+
+/// The time a full crouch or landing absorb takes (less time, less dip).
+const DIP_TIME: f32 = 0.12;
+
+/// Seconds over which a long step's stance heel rises before push-off.
+const HEEL_OFF: f32 = 0.15;
+
+/// The fewest seconds a released stance foot takes to lift off.
+const RELEASE_LIFT: f32 = 0.1;
+
+fn idx(side: Side) -> usize {
+    match side {
+        Side::Near => 0,
+        Side::Far => 1,
+    }
+}
+
+fn other(side: Side) -> Side {
+    match side {
+        Side::Near => Side::Far,
+        Side::Far => Side::Near,
+    }
+}
+
+fn smooth(x: f32) -> f32 {
+    let x = x.clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
+/// The heel lift, degrees, at which the stance foot of a long step pushes
+/// off rather than rise further on its toe.
+const RELEASE_HEEL: f32 = 55.0;
+
+/// The parts of a flip's flight in which the legs fold into the tuck and
+/// after which they unfold for landing.
+const FOLD: f32 = 0.15;
+const UNFOLD: f32 = 0.8;
+
+/// How long a new motion takes to blend from the last one's upper body.
+const BLEND: f32 = 0.12;
+
+/// One motion, planned.
+pub struct Plan<'a> {
+    rig: &'a Anatomy,
+    gait: &'a Gait,
+    motion: &'a Motion,
+    start: State,
+    /// Clip times.
+    pub t0: f32,
+    pub t1: f32,
+    /// The pen's progress over the motion, from its own timing.
+    timing: Option<TimingCurve>,
+    /// Ankle x where the motion lands (the doodle's x1).
+    x1: f32,
+    /// Travel direction, +1 or −1.
+    dir: f32,
+    swing: Side,
+    /// Pelvis x at the end of a step.
+    pelvis_end: f32,
+    /// For a long step: when the stance foot can no longer reach the
+    /// ground and pushes off (the step becomes a run), as u.
+    release: f32,
+}
+
+impl<'a> Plan<'a> {
+    /// `t0`, `t1`: the motion's clip times.
+    pub fn new(rig: &'a Anatomy, motion: &'a Motion, start: State, t0: f32, t1: f32) -> Plan<'a> {
+        let gait = Library::builtin().gait(motion.kind);
+        let timing = TimingCurve::from_samples(
+            &motion
+                .progress
+                .iter()
+                .map(|&(t, s)| (t, s as f64))
+                .collect::<Vec<_>>(),
+            2,
+        )
+        .ok();
+        let x1 = motion.x1;
+        let from_x = start.pelvis.x - rig.pelvis_over_ankle.x;
+        let dir = if (x1 - from_x).abs() > 1e-3 {
+            (x1 - from_x).signum()
+        } else {
+            rig.fwd
+        };
+        let swing = other(start.lead);
+        // A step ends with the pelvis between the feet, but never farther
+        // from the landing foot than the leg reaches.
+        let stance_ankle = start.feet[idx(start.lead)].ankle(rig).x;
+        let mid = 0.5 * (stance_ankle + x1);
+        let reach = 0.9
+            * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * 0.85)
+                .max(0.0)
+                .sqrt();
+        let off = (mid - x1).clamp(-reach, reach);
+        let mut plan = Plan {
+            rig,
+            gait,
+            motion,
+            start,
+            t0,
+            t1: t1.max(t0 + 1e-3),
+            timing,
+            x1,
+            dir,
+            swing,
+            pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
+            release: f32::INFINITY,
+        };
+        plan.release = plan.find_release();
+        plan
+    }
+
+    /// The first moment of a step at which the stance foot, heel raised as
+    /// far as it goes, is out of the leg's reach.
+    fn find_release(&self) -> f32 {
+        use MotionKind::*;
+        if !matches!(self.motion.kind, Walk | Tiptoe | Stomp) {
+            return f32::INFINITY;
+        }
+        let Foot::Planted { toe, .. } = self.start.feet[idx(self.start.lead)] else {
+            return 0.0;
+        };
+        let ankle = self.rig.ankle_for(toe, RELEASE_HEEL.to_radians());
+        // A little short of full reach, so the foot it releases can still
+        // follow its lift (a target out of reach would drag the toe).
+        let reach = (self.rig.thigh + self.rig.shin) * 0.98;
+        (0..=100)
+            .map(|i| i as f32 / 100.0)
+            .find(|&u| {
+                let t = self.t0 + u * (self.t1 - self.t0);
+                let hip = self.pelvis_at(u, t) + self.rig.hip;
+                hip.distance(ankle) > reach
+            })
+            .unwrap_or(f32::INFINITY)
+    }
+
+    /// The pelvis of a step at u.
+    fn pelvis_at(&self, u: f32, t: f32) -> Vec2 {
+        let s = self.progress(u);
+        let x = if self.motion.kind == MotionKind::StompInPlace {
+            self.start.pelvis.x
+        } else {
+            self.start.pelvis.x + (self.pelvis_end - self.start.pelvis.x) * s
+        };
+        Vec2::new(x, self.stand_y() + self.upper(u, t).bob * self.rig.h)
+    }
+
+    /// The motion's progress at clip time t: the pen's own where it has one.
+    fn progress(&self, u: f32) -> f32 {
+        let s = match &self.timing {
+            Some(tc) => tc.s(u as f64) as f32,
+            None => smooth(u),
+        };
+        if s.is_finite() {
+            s.clamp(0.0, 1.0)
+        } else {
+            smooth(u)
+        }
+    }
+
+    /// The upper body at u, blended in from where the last motion left it.
+    fn upper(&self, u: f32, t: f32) -> Upper {
+        let own = self.gait.at(u);
+        let blend = smooth((t - self.t0) / BLEND);
+        self.start.upper.lerp(own, blend)
+    }
+
+    fn stand_y(&self) -> f32 {
+        self.rig.ground - self.rig.stand
+    }
+
+    /// The body at clip time t.
+    pub fn body(&self, t: f32) -> Body {
+        let u = ((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0);
+        use MotionKind::*;
+        match self.motion.kind {
+            Walk | Tiptoe | Stomp | StompInPlace => self.step(u, t),
+            Shuffle => self.shuffle(u, t),
+            Pause => self.hold(),
+            Hop | Jump | Leap | JumpInPlace => self.flight(u, t),
+            FrontFlip | BackFlip => self.flip(u, t),
+        }
+    }
+
+    /// The state the motion ends in.
+    pub fn end(&self) -> State {
+        let b = self.body(self.t1);
+        let heel = self.gait.heel;
+        let feet = b.feet.map(|f| match f {
+            FootGoal::Planted { toe, heel } => Foot::Planted { toe, heel },
+            FootGoal::Free { ankle, pitch } => Foot::Air { ankle, pitch },
+            FootGoal::Tucked { .. } => Foot::Planted {
+                toe: self.rig.toe_for(self.x1, heel),
+                heel,
+            },
+        });
+        let lead = match self.motion.kind {
+            MotionKind::Walk
+            | MotionKind::Tiptoe
+            | MotionKind::Stomp
+            | MotionKind::StompInPlace
+            | MotionKind::Leap => self.swing,
+            _ => self.start.lead,
+        };
+        State {
+            t: self.t1,
+            pelvis: b.pelvis,
+            turn: b.turn,
+            upper: b.upper,
+            feet,
+            heel,
+            lead,
+        }
+    }
+
+    /// The heel lift at t: from the last motion's to this one's.
+    fn heel(&self, t: f32) -> f32 {
+        let blend = smooth((t - self.t0) / (2.0 * BLEND));
+        self.start.heel + (self.gait.heel - self.start.heel) * blend
+    }
+
+    /// The body not turning (all but a flip's flight).
+    fn upright(&self, pelvis: Vec2, upper: Upper, feet: [FootGoal; 2]) -> Body {
+        Body {
+            pelvis,
+            turn: self.start.turn,
+            upper,
+            swing: self.swing,
+            feet,
+        }
+    }
+
+    /// A foot as it started (a planted one's heel following the blend).
+    fn planted(&self, side: Side, t: f32) -> FootGoal {
+        match self.start.feet[idx(side)] {
+            // From the heel it stood on, to this motion's.
+            Foot::Planted { toe, heel } => {
+                let blend = smooth((t - self.t0) / (2.0 * BLEND));
+                FootGoal::Planted {
+                    toe,
+                    heel: heel + (self.gait.heel - heel) * blend,
+                }
+            }
+            air => air.goal(),
+        }
+    }
+
+    /// How a foot was pitched when the motion started: a planted foot by
+    /// its heel lift, a foot in the air as it was left.
+    fn start_pitch(&self, side: Side) -> f32 {
+        match self.start.feet[idx(side)] {
+            Foot::Planted { heel, .. } => heel,
+            Foot::Air { pitch, .. } => pitch,
+        }
+    }
+
+    fn start_ankle(&self, side: Side) -> Vec2 {
+        self.start.feet[idx(side)].ankle(self.rig)
+    }
+
+    fn hold(&self) -> Body {
+        self.upright(
+            self.start.pelvis,
+            self.start.upper,
+            self.start.feet.map(|f| f.goal()),
+        )
+    }
+
+    /// A step on the ground: the stance foot stays planted, the swing foot
+    /// travels to the landing x with its toe lifted, the pelvis follows the
+    /// pen's progress.
+    fn step(&self, u: f32, t: f32) -> Body {
+        let rig = self.rig;
+        let s = self.progress(u);
+        let upper = self.upper(u, t);
+        let kind = self.motion.kind;
+        let in_place = kind == MotionKind::StompInPlace;
+        let pelvis = self.pelvis_at(u, t);
+        // The swing foot: from where it was to the landing.
+        let heel = self.heel(t);
+        let from = self.start_ankle(self.swing);
+        // The swing foot leaves pitched as the last motion left it (a
+        // raised heel, a released foot's toe-down).
+        let from_pitch = self.start_pitch(self.swing);
+        let to_x = if in_place { from.x } else { self.x1 };
+        // The toe rises with the drawn height, at most to the knee; a stomp
+        // lifts high early and strikes down late.
+        let drawn = if self.motion.height > 0.0 {
+            self.motion.height
+        } else {
+            0.15 * rig.h
+        };
+        // (A step drawn in less than DIP_TIME lifts its foot less: a knee
+        // cannot rise and stamp in a few hundredths of a second.)
+        let lift = (self.gait.lift * drawn * self.within(1.0))
+            .min(rig.knee_h - rig.ankle_h)
+            .max(0.0);
+        let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
+        let arc = if stomping {
+            (PI * s.clamp(0.0, 1.0).powf(0.6)).sin()
+        } else {
+            (PI * s).sin()
+        };
+        let x = from.x + (to_x - from.x) * smooth(s);
+        // Down to the ground at the end (on its toe, for a raised heel): its
+        // height blends from where it took off to where it lands.
+        let land_y = rig.ankle_for(rig.toe_for(to_x, heel), heel).y;
+        let base_y = from.y + (land_y - from.y) * smooth(s);
+        let swing_goal = if s >= 1.0 {
+            FootGoal::Planted {
+                toe: rig.toe_for(to_x, heel),
+                heel,
+            }
+        } else {
+            FootGoal::Free {
+                ankle: Vec2::new(x, base_y - lift * arc),
+                pitch: from_pitch + (heel - from_pitch) * smooth(s),
+            }
+        };
+        let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
+        feet[idx(self.swing)] = swing_goal;
+        if self.release.is_finite() && u < self.release {
+            // Heel-off: before a long step's stance foot pushes off, its heel
+            // rises to the push-off's over HEEL_OFF seconds, so the release
+            // starts from where the foot already is.
+            let ramp = (HEEL_OFF / (self.t1 - self.t0)).min(self.release).max(1e-3);
+            let k = smooth(((u - (self.release - ramp)) / ramp).clamp(0.0, 1.0));
+            if let FootGoal::Planted { heel, .. } = &mut feet[idx(self.start.lead)] {
+                *heel = heel.max(RELEASE_HEEL.to_radians() * k);
+            }
+        }
+        if u >= self.release {
+            // A long step: the stance foot pushes off and lifts.
+            let stance = self.start.lead;
+            let heel = RELEASE_HEEL.to_radians();
+            let ankle = match self.start.feet[idx(stance)] {
+                Foot::Planted { toe, .. } => rig.ankle_for(toe, heel),
+                Foot::Air { ankle, .. } => ankle,
+            };
+            // Straight up off the toe first, then after the body. The lift
+            // takes what is left of the step but never less than
+            // RELEASE_LIFT seconds: a release near the step's end must not
+            // snap the foot up between two keys.
+            let duration = self.t1 - self.t0;
+            let lift_time = ((1.0 - self.release) * duration).max(RELEASE_LIFT);
+            let since = (u - self.release) * duration / lift_time;
+            // (Eased out: the toe leaves at once, then slows.)
+            let v = since.min(1.0);
+            let up = 0.25 * rig.h * v * (2.0 - v);
+            let along = self.dir * 0.1 * rig.h * since * since;
+            feet[idx(stance)] = FootGoal::Free {
+                ankle: ankle + Vec2::new(along, -up),
+                pitch: heel,
+            };
+        }
+        self.upright(pelvis, upper, feet)
+    }
+
+    /// Both feet slide along the ground with the pelvis (backward: the
+    /// moonwalk, its heels lifting in turn).
+    fn shuffle(&self, u: f32, t: f32) -> Body {
+        let rig = self.rig;
+        let s = self.progress(u);
+        let upper = self.upper(u, t);
+        let lead_ankle = self.start_ankle(self.start.lead).x;
+        let shift = (self.x1 - lead_ankle) * s;
+        let backward = self.dir * rig.fwd < 0.0;
+        let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
+        for (i, f) in feet.iter_mut().enumerate() {
+            if let FootGoal::Free { ankle, .. } = f {
+                // A foot left in the air comes down as the shuffle starts.
+                let down = rig.toe_for(ankle.x, 0.0);
+                *f = FootGoal::Planted {
+                    toe: down,
+                    heel: 0.0,
+                };
+            }
+            if let FootGoal::Planted { toe, heel } = f {
+                toe.x += shift;
+                if backward {
+                    let phase = if i == 0 { 0.0 } else { PI };
+                    *heel += 30f32.to_radians() * (TAU * s + phase).sin().max(0.0) * (PI * s).sin();
+                }
+            }
+        }
+        let pelvis = Vec2::new(
+            self.start.pelvis.x + shift,
+            self.stand_y() + upper.bob * rig.h,
+        );
+        self.upright(pelvis, upper, feet)
+    }
+
+    /// Which feet push off and land: both for a jump, the lead for a hop,
+    /// the lead off and the other down for a leap.
+    fn flight_feet(&self) -> (Vec<Side>, Vec<Side>) {
+        match self.motion.kind {
+            MotionKind::Hop => (vec![self.start.lead], vec![self.start.lead]),
+            MotionKind::Leap => (vec![self.start.lead], vec![self.swing]),
+            _ => (vec![Side::Near, Side::Far], vec![Side::Near, Side::Far]),
+        }
+    }
+
+    /// Where each foot pushes off: for a two-footed take-off the other
+    /// foot first gathers beside the lead one; a foot that does not push
+    /// off stays where it was.
+    fn pushoff(&self, side: Side) -> Vec2 {
+        let (off, _) = self.flight_feet();
+        if off.len() == 2 {
+            self.start_ankle(self.start.lead)
+        } else {
+            self.start_ankle(side)
+        }
+    }
+
+    /// Where each foot comes down: the landing feet at x1, the other a
+    /// little behind it (a leap's trailing foot, a hop's free foot).
+    fn touchdown(&self, side: Side) -> Vec2 {
+        let (_, on) = self.flight_feet();
+        let x = if on.contains(&side) {
+            self.x1
+        } else {
+            self.x1 - self.dir * 0.08 * self.rig.h
+        };
+        Vec2::new(x, self.rig.ground - self.rig.ankle_h)
+    }
+
+    /// How much of a crouch or an absorb fits a phase taking `part` of the
+    /// motion: all of it in [`DIP_TIME`] seconds or more, less in a shorter
+    /// one (a quickly drawn hop dips less), so the knees never fold and
+    /// unfold within a key or two.
+    fn within(&self, part: f32) -> f32 {
+        (part * (self.t1 - self.t0) / DIP_TIME).clamp(0.0, 1.0)
+    }
+
+    /// Crouch, push off, fly ballistically through the drawn apex (the
+    /// pelvis rising by the drawn height, g = 8h / T²), land and absorb.
+    fn flight(&self, u: f32, t: f32) -> Body {
+        let rig = self.rig;
+        let g = self.gait;
+        let upper = self.upper(u, t);
+        let (a, b) = (g.takeoff, 1.0 - g.landing);
+        let (off, on) = self.flight_feet();
+        let stand = self.stand_y();
+        // The pelvis gathers over the push-off foot as it crouches, but no
+        // faster than a body moves (2 H/s): a quickly drawn hop that starts
+        // with the pelvis elsewhere takes off from nearer where it is.
+        let over = self.pushoff(off[0]).x + rig.pelvis_over_ankle.x;
+        let reach = 2.0 * rig.h * a * (self.t1 - self.t0);
+        let lo = Vec2::new(
+            self.start.pelvis.x + (over - self.start.pelvis.x).clamp(-reach, reach),
+            stand,
+        );
+        let td = rig.pelvis_over(self.x1);
+        let free = |ankle: Vec2| FootGoal::Free { ankle, pitch: 0.0 };
+        let down = |ankle: Vec2| FootGoal::Planted {
+            toe: rig.toe_for(ankle.x, 0.0),
+            heel: 0.0,
+        };
+        // How far a foot not on the ground is drawn up.
+        let tuck = Vec2::new(0.0, (g.tuck_knee / PI) * 0.5 * (rig.stand - rig.ankle_h));
+        let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
+        let pelvis = if u < a {
+            // Crouch and push off: the pelvis dips and rises; a foot that
+            // gathers to the other steps there first; a free foot lifts.
+            let v = u / a;
+            for side in [Side::Near, Side::Far] {
+                let (from, to) = (self.start_ankle(side), self.pushoff(side));
+                if !off.contains(&side) {
+                    // A foot left in the air levels out as it tucks.
+                    feet[idx(side)] = FootGoal::Free {
+                        ankle: from - tuck * smooth(v),
+                        pitch: self.start_pitch(side) * (1.0 - smooth(v)),
+                    };
+                } else if from.distance(to) > 0.5 {
+                    let k = (v / 0.6).min(1.0);
+                    let arc = Vec2::new(0.0, 0.1 * rig.h * (PI * k).sin());
+                    feet[idx(side)] = if k < 1.0 {
+                        FootGoal::Free {
+                            ankle: from.lerp(to, smooth(k)) - arc,
+                            pitch: self.start_pitch(side) * (1.0 - smooth(k)),
+                        }
+                    } else {
+                        down(to)
+                    };
+                }
+            }
+            let p = self.start.pelvis.lerp(lo, smooth(v));
+            Vec2::new(
+                p.x,
+                p.y + g.crouch * self.within(a) * rig.h * (PI * v).sin(),
+            )
+        } else if u <= b {
+            let w = (u - a) / (b - a);
+            let rise = 4.0 * self.motion.height * w * (1.0 - w);
+            for side in [Side::Near, Side::Far] {
+                let mut from = self.pushoff(side);
+                if !off.contains(&side) {
+                    from -= tuck;
+                }
+                let mut to = self.touchdown(side);
+                if !on.contains(&side) {
+                    to -= tuck;
+                }
+                let split = if self.motion.kind == MotionKind::Leap {
+                    let sign = if on.contains(&side) { 1.0 } else { -1.0 };
+                    sign * self.dir * g.split * rig.h * (PI * w).sin().powi(2)
+                } else {
+                    0.0
+                };
+                let lift = Vec2::new(split, -rise) - tuck * (PI * w).sin();
+                // Along at no speed at the ends: off and down without sliding.
+                feet[idx(side)] = free(from.lerp(to, smooth(w)) + lift);
+            }
+            Vec2::new(lo.x + (td.x - lo.x) * w, stand - rise)
+        } else {
+            // Land and absorb; the other foot comes down through it.
+            let v = (u - b) / (1.0 - b);
+            for side in [Side::Near, Side::Far] {
+                let at = self.touchdown(side);
+                feet[idx(side)] = if on.contains(&side) || v >= 1.0 {
+                    down(at)
+                } else {
+                    free(at - tuck * (1.0 - smooth(v)))
+                };
+            }
+            Vec2::new(
+                td.x,
+                td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin(),
+            )
+        };
+        self.upright(pelvis, upper, feet)
+    }
+
+    /// A jump that turns a whole turn per loop about the centre of mass,
+    /// the centre of mass passing through the drawn loop's centre.
+    fn flip(&self, u: f32, t: f32) -> Body {
+        let g = self.gait;
+        let (a, b) = (g.takeoff, 1.0 - g.landing);
+        if u < a {
+            return self.flight(u, t);
+        }
+        if u > b {
+            // Landed: upright, with the whole turn kept (the clip's angles
+            // are unwrapped; dropping the turn here would spin the body
+            // back through 2π between two keys).
+            return Body {
+                turn: self.flip_turn(1.0),
+                ..self.flight(u, t)
+            };
+        }
+        let w = (u - a) / (b - a);
+        let body = self.flip_body(w);
+        // Where the centre of mass is, then the pelvis that puts it there.
+        let placed = Body {
+            pelvis: self.com_path(w) - self.com_of(&body),
+            ..body
+        };
+        if (FOLD..=UNFOLD).contains(&w) {
+            return placed;
+        }
+        // Leaving the ground the feet go from where they pushed off to the
+        // tuck, and coming down from the tuck to the landing spot, starting
+        // and ending at rest: they leave and touch without sliding.
+        let leaving = w < FOLD;
+        let (at, k) = if leaving {
+            (FOLD, 1.0 - smooth(w / FOLD))
+        } else {
+            (UNFOLD, smooth((w - UNFOLD) / (1.0 - UNFOLD)))
+        };
+        let ground = |s: Side| {
+            if leaving {
+                self.pushoff(s)
+            } else {
+                self.touchdown(s)
+            }
+        };
+        let tucked = self.flip_body(at);
+        let tucked = Body {
+            pelvis: self.com_path(at) - self.com_of(&tucked),
+            ..tucked
+        };
+        let posed = self.rig.skeleton.forward(&self.rig.pose(&tucked));
+        let mut feet = placed.feet;
+        for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
+            let ankle = posed.joint(if side == Side::Near {
+                Joint::NearAnkle
+            } else {
+                Joint::FarAnkle
+            });
+            // The foot turns with it: flat on the ground (k = 1), as the
+            // tuck holds it against the shin at the fold (k = 0), where the
+            // tuck's foot angle, root + fwd·(hip − knee), is a pitch of
+            // −fwd·turn − hip + knee (`Body` angles).
+            let tuck_pitch = match tucked.feet[i] {
+                // (Wrapped: after a whole turn flat is flat again.)
+                FootGoal::Tucked { hip, knee } => {
+                    super::wrap(-self.rig.fwd * placed.turn - hip + knee)
+                }
+                _ => 0.0,
+            };
+            feet[i] = FootGoal::Free {
+                ankle: ankle.lerp(ground(side), k),
+                pitch: tuck_pitch * (1.0 - k),
+            };
+        }
+        Body { feet, ..placed }
+    }
+
+    /// The flip's body at flight time w, the pelvis at the origin.
+    fn flip_body(&self, w: f32) -> Body {
+        let g = self.gait;
+        let (a, b) = (g.takeoff, 1.0 - g.landing);
+        let u = a + (b - a) * w;
+        let t = self.t0 + u * (self.t1 - self.t0);
+        let turn = self.flip_turn(w);
+        let tuck = smooth((PI * w).sin().max(0.0) * 1.6);
+        let folded = FootGoal::Tucked {
+            hip: g.tuck_hip * tuck,
+            knee: g.tuck_knee * tuck,
+        };
+        Body {
+            pelvis: Vec2::ZERO,
+            turn,
+            upper: self.upper(u, t),
+            swing: self.swing,
+            feet: [folded, folded],
+        }
+    }
+
+    /// The root's turn at flight time w of a flip: a whole turn per loop,
+    /// eased in and out.
+    fn flip_turn(&self, w: f32) -> f32 {
+        let loops = self.motion.loops.max(1) as f32;
+        // Front flips turn the way the character faces (clockwise on screen
+        // for one facing right: a negative angle).
+        let sense = if self.motion.kind == MotionKind::FrontFlip {
+            -self.rig.fwd
+        } else {
+            self.rig.fwd
+        };
+        self.start.turn + sense * TAU * loops * smooth(w.clamp(0.0, 1.0))
+    }
+
+    /// The centre of mass of `body` relative to its pelvis.
+    fn com_of(&self, body: &Body) -> Vec2 {
+        let at_origin = Body {
+            pelvis: Vec2::ZERO,
+            ..*body
+        };
+        self.rig.skeleton.forward(&self.rig.pose(&at_origin)).com
+    }
+
+    /// The centre of mass in a flip's flight: from standing over the
+    /// take-off feet to standing over the landing, a parabola through the
+    /// loop's centre (its height above the ground as drawn).
+    fn com_path(&self, w: f32) -> Vec2 {
+        let rig = self.rig;
+        // The flight starts with the pelvis over the take-off feet and ends
+        // over the landing (as `flight` has it), in the flip's own body.
+        let lift_off = self.pushoff(self.flight_feet().0[0]);
+        let lo = Vec2::new(lift_off.x + rig.pelvis_over_ankle.x, self.stand_y());
+        let td = rig.pelvis_over(self.x1);
+        let c0 = lo + self.com_of(&self.flip_body(0.0));
+        let c1 = td + self.com_of(&self.flip_body(1.0));
+        let (xc, hc) = match self.motion.loop_centre {
+            Some(c) => (c.x, c.y),
+            None => (0.5 * (c0.x + c1.x), self.motion.height * 0.7),
+        };
+        // Through the loop's centre at the moment of flight whose chord
+        // point is nearest it (so the bump is mostly upward), kept away
+        // from the ends so take-off and landing stay gentle.
+        let centre = Vec2::new(xc, rig.ground - hc);
+        let chord = |w: f32| c0.lerp(c1, w);
+        let d = c1 - c0;
+        let wc = if d.length_squared() > 1.0 {
+            ((centre - c0).dot(d) / d.length_squared()).clamp(0.3, 0.7)
+        } else {
+            0.5
+        };
+        let miss = centre - chord(wc);
+        // Upward, a ballistic parabola; sideways (and down, for a low loop)
+        // a bump that starts and ends at rest, so the feet leave and reach
+        // the ground without sliding or going through it.
+        let up = (miss.y / (wc * (1.0 - wc))).min(0.0) * w * (1.0 - w);
+        let bump = ((PI * w).sin() / (PI * wc).sin()).powi(2);
+        let side = miss.x * bump;
+        // A loop drawn lower than the body stands: the tucked body sinks to
+        // it in mid-flight, leaving and reaching the ground at rest.
+        let dip = miss.y.max(0.0) * bump;
+        chord(w) + Vec2::new(side, up + dip)
+    }
+}

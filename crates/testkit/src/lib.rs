@@ -1,0 +1,26 @@
+//! Test doodles and test characters drawn like a hand, each with its truth.
+//!
+//! Every stage's tests, the benchmarks and the sample sketches in
+//! `sketches/` are made with this module, so that what a reader is asked to
+//! read is always what a person might draw, and what it should read is
+//! known exactly.
+//!
+//! - [`hand`]: a seeded pen that times and samples a path like a hand.
+//! - [`character`]: seven-link characters, well formed or not.
+//! - [`doodle`]: every gesture of the vocabulary, and sequences of them.
+//! - [`cheat_sheet`]: the window's gesture pictures, drawn by that hand.
+
+pub mod character;
+pub mod cheat_sheet;
+pub mod doodle;
+pub mod hand;
+pub mod picture;
+pub mod samples;
+pub mod score;
+
+pub use character::{
+    CharacterSpec, CharacterTruth, Details, DrawnCharacter, DrawnJoints, Malformation, Proportions,
+    Stance,
+};
+pub use doodle::{Doodle, DoodleSpec, Gesture, GestureTruth, Variety};
+pub use hand::{Hand, Pen, Rng, Slant};
