@@ -14,8 +14,6 @@ use std::path::{Path, PathBuf};
 
 /// The largest sketch file read: 64 MiB.
 pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
-/// The most samples a sketch may hold.
-pub const MAX_SAMPLES: usize = 10_000_000;
 
 /// The file as written: the sketch with its version.
 #[derive(Serialize, Deserialize)]

@@ -16,10 +16,8 @@ mod vocab;
 
 pub mod atomic;
 
-pub use file::{
-    LoadError, LoadProblem, MAX_FILE_BYTES, MAX_SAMPLES, SaveError, parse, parse_bytes, write_ron,
-};
-pub use validate::{Layer, Place, Violation};
+pub use file::{LoadError, LoadProblem, MAX_FILE_BYTES, SaveError, parse, parse_bytes, write_ron};
+pub use validate::{Layer, MAX_SAMPLES, Place, Violation};
 pub use vocab::{Direction, Facing, Link, MotionKind};
 
 use serde::{Deserialize, Serialize};

@@ -6,6 +6,9 @@
 //! what a sketch built in memory (by the window, by a test) goes through.
 
 use super::{Canvas, Sample, Sketch, Stroke};
+
+/// The most samples a sketch may hold.
+pub const MAX_SAMPLES: usize = 10_000_000;
 use serde::{Deserialize, Deserializer};
 use std::fmt;
 
@@ -174,13 +177,10 @@ pub(super) fn check(sketch: &Sketch) -> Result<(), Violation> {
         ));
     }
     let samples = sketch.sample_count();
-    if samples > super::MAX_SAMPLES {
+    if samples > MAX_SAMPLES {
         return Err(violation(
             Place::Sketch,
-            format!(
-                "{samples} samples; a sketch holds at most {}",
-                super::MAX_SAMPLES
-            ),
+            format!("{samples} samples; a sketch holds at most {}", MAX_SAMPLES),
         ));
     }
     check_strokes(sketch)?;
