@@ -30,7 +30,10 @@ fn ink(p: &image::Rgba<u8>) -> bool {
 #[test]
 fn three_js_plays_the_glb_where_the_csv_says() {
     if skip() {
-        eprintln!("DOODLE_SKIP_BROWSER=1: skipped");
+        common::say_skipped(
+            "three_js_plays_the_glb_where_the_csv_says",
+            "DOODLE_SKIP_BROWSER=1 (no Chromium on this machine)",
+        );
         return;
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));

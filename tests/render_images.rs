@@ -7,6 +7,8 @@
 //! pictures in `tests/reference/`; a mismatch saves the picture and its
 //! difference under `target/render-diff/`.
 
+mod common;
+
 use glam::Vec2;
 use image::{Rgba, RgbaImage};
 use motion_doodle::figure::sample::{outlined_arm, stick_figure, walk_pose};
@@ -26,7 +28,7 @@ fn gpu(width: u32, height: u32) -> Option<Offscreen> {
     match Offscreen::new(width, height) {
         Ok(o) => Some(o),
         Err(e) if std::env::var_os("DOODLE_SKIP_GPU").is_some() => {
-            eprintln!("note: GPU test skipped, DOODLE_SKIP_GPU is set ({e})");
+            common::say_skipped("a GPU test", &format!("DOODLE_SKIP_GPU is set ({e})"));
             None
         }
         Err(e) => panic!(

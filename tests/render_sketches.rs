@@ -23,13 +23,9 @@ fn doodle(args: &[&str]) -> (i32, String) {
     (code, err)
 }
 
-fn gpu_skipped() -> bool {
-    std::env::var_os("DOODLE_SKIP_GPU").is_some()
-}
-
 #[test]
 fn every_sample_renders_to_png() {
-    if gpu_skipped() {
+    if common::gpu_skipped("every_sample_renders_to_png") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -78,7 +74,14 @@ fn mp4_without_ffmpeg_is_a_clear_error() {
         .arg("-version")
         .output()
         .is_ok_and(|o| o.status.success());
-    if has_ffmpeg || gpu_skipped() {
+    if has_ffmpeg {
+        common::say_skipped(
+            "mp4_without_ffmpeg_is_a_clear_error",
+            "ffmpeg is installed here",
+        );
+        return;
+    }
+    if common::gpu_skipped("mp4_without_ffmpeg_is_a_clear_error") {
         return;
     }
     let (code, err) = doodle(&[
@@ -96,7 +99,7 @@ fn mp4_without_ffmpeg_is_a_clear_error() {
 
 #[test]
 fn gifs_and_frame_folders_hold_the_whole_clip() {
-    if gpu_skipped() {
+    if common::gpu_skipped("gifs_and_frame_folders_hold_the_whole_clip") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -153,7 +156,7 @@ fn ink_box(img: &image::RgbaImage) -> (Vec2, Vec2) {
 
 #[test]
 fn the_character_is_drawn_where_the_baked_pose_says() {
-    if gpu_skipped() {
+    if common::gpu_skipped("the_character_is_drawn_where_the_baked_pose_says") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -229,7 +232,7 @@ fn the_character_is_drawn_where_the_baked_pose_says() {
 
 #[test]
 fn the_ground_line_is_where_the_file_says_and_the_far_side_is_lighter() {
-    if gpu_skipped() {
+    if common::gpu_skipped("the_ground_line_is_where_the_file_says_and_the_far_side_is_lighter") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

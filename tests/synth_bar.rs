@@ -295,7 +295,8 @@ fn no_angle_track_jumps_between_consecutive_keys() {
     let mut worst = (0.0f32, String::new());
     let mut bad = Vec::new();
     let mut spikes = Vec::new();
-    for case in cases().iter().take(240) {
+    let cases = cases();
+    for case in &cases {
         let mut case_worst = (0.0f32, String::new());
         let character = Character::from_sketch(&case.sketch).expect("the character reads");
         let mut motions = read_sketch(&case.sketch, character.height, character.facing).motions;
@@ -342,8 +343,9 @@ fn no_angle_track_jumps_between_consecutive_keys() {
         worse(&mut worst, case_worst.0, || case_worst.1.clone());
     }
     println!(
-        "{} of 240 cases turn a joint more than 45° in one key (1/60 s):\n  {}",
+        "{} of {} cases turn a joint more than 45° in one key (1/60 s):\n  {}",
         bad.len(),
+        cases.len(),
         bad.join("\n  ")
     );
     println!(

@@ -1,11 +1,11 @@
-//! The lesson on screen: the selected joint's angle over clip time with
+//! The curves of docs/curves.md on screen: the selected joint's angle over clip time with
 //! its keys marked, the pen-derived timing curve s(t) of the motion under
 //! the playhead, and switches that change how the keys are interpolated
 //! (a view setting: the file and exports keep the clip's own Hermite keys):
 //!
 //! - the joints: Hermite with the synthesizer's tangents, Catmull-Rom,
 //!   linear, or a cubic B-spline with the keys as its control points (which
-//!   it does not pass through: the lesson's approximating spline);
+//!   it does not pass through: an approximating spline, docs/curves.md);
 //! - the root's turn: slerp about the axis out of the screen (uniform
 //!   angular speed) or nlerp (the chord, normalised: faster in the middle
 //!   of a wide step);

@@ -65,3 +65,24 @@ pub fn read_csv(path: &Path) -> Vec<CsvFrame> {
     }
     frames
 }
+
+/// Says on the test run's own stderr that a test did not run, and why.
+/// libtest captures `eprintln!` of a passing test, so this writes past the
+/// capture: the line shows in CI's log beside the `ok`.
+pub fn say_skipped(test: &str, why: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr().lock(), "SKIPPED {test}: {why}");
+}
+
+/// Whether the GPU tests are switched off (`DOODLE_SKIP_GPU`, for a machine
+/// with no Vulkan or GL driver); says so when they are.
+pub fn gpu_skipped(test: &str) -> bool {
+    let skip = std::env::var_os("DOODLE_SKIP_GPU").is_some();
+    if skip {
+        say_skipped(
+            test,
+            "DOODLE_SKIP_GPU is set (no GPU driver on this machine)",
+        );
+    }
+    skip
+}

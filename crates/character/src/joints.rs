@@ -91,7 +91,7 @@ pub(crate) fn place(scene: &Scene, f: &Frame) -> Placed {
 
 /// The toe: the foot's toe end moved across the foot, along its minor
 /// axis, down to the sole line, so that a foot standing on the ground has
-/// its toe on it (`skeleton.md`, Contact).
+/// its toe on it (`docs/skeleton.md`, Contact).
 fn down_to(end: Vec2, minor: Vec2, sole: f32) -> Vec2 {
     let down = if minor.y < 0.0 { -minor } else { minor };
     if down.y > 0.2 {

@@ -8,7 +8,7 @@
 //! links meet, weighs each link by its box's area, and binds every further
 //! stroke (hair, a hand, a hat, a nose) to the link nearest to it. The far
 //! arm and leg are copies of the drawn ones. The result stands on a
-//! [`Skeleton`] named as in `skeleton.md`, with planar forward kinematics.
+//! [`Skeleton`] named as in `docs/skeleton.md`, with planar forward kinematics.
 //!
 //! The built-in character is a sketch file in the repository, read through
 //! the same inference ([`Character::builtin`]).
@@ -52,7 +52,7 @@ pub struct Character {
     /// Every stroke's binding to its bone (limbs twice: near and far).
     pub bindings: Vec<Binding>,
     /// H: the vertical extent of the seven link strokes as drawn, details
-    /// excluded (`skeleton.md`, Height H).
+    /// excluded (`docs/skeleton.md`, Height H).
     pub height: f32,
     /// The way the foot points: from the ankle to the toe.
     pub facing: Facing,
@@ -115,7 +115,7 @@ impl Character {
     }
 
     /// Where the window stands the character before any doodle: at 15% of
-    /// the canvas width, 85% if it faces left (`skeleton.md`, Placement).
+    /// the canvas width, 85% if it faces left (`docs/skeleton.md`, Placement).
     pub fn standing(&self, canvas: Canvas, ground_y: f32) -> Pose {
         let at = match self.facing {
             Facing::Right => 0.15,

@@ -1,4 +1,4 @@
-//! The names of `skeleton.md`: bones, joints and the near and far sides.
+//! The names of `docs/skeleton.md`: bones, joints and the near and far sides.
 //!
 //! One table of names is used everywhere a joint or bone is named (JSON,
 //! CSV, glTF nodes, BVH joints, code); [`Bone::as_str`] and
@@ -39,7 +39,7 @@ macro_rules! names {
             pub const ALL: [$name; [$($text),*].len()] = [$($name::$variant),*];
             pub const COUNT: usize = $name::ALL.len();
 
-            /// The snake_case name of `skeleton.md`.
+            /// The snake_case name of `docs/skeleton.md`.
             pub const fn as_str(self) -> &'static str {
                 match self {
                     $($name::$variant => $text,)*

@@ -249,7 +249,7 @@ impl Skeleton {
 
     /// The rest pose moved so that both ankles are at `x` and the sole (the
     /// foot's lowest point) is on the ground line `ground_y`: the
-    /// character's place at clip time 0 (`skeleton.md`, Placement).
+    /// character's place at clip time 0 (`docs/skeleton.md`, Placement).
     pub fn placement(&self, ground_y: f32, x: f32) -> Pose {
         let ankle = self.rest_joint(Joint::NearAnkle);
         let shift = Vec2::new(x - ankle.x, ground_y - self.sole);

@@ -18,7 +18,7 @@ pub struct Summary {
     pub joints: JointMap,
 }
 
-/// Every joint by its name in `skeleton.md` order, then `com`, beside
+/// Every joint by its name in `docs/skeleton.md` order, then `com`, beside
 /// them as in the baked CSV.
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointMap {

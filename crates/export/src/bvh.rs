@@ -7,7 +7,7 @@
 //! 0°). One frame per frame of the baked CSV, `Frame Time` = 1 / fps.
 //!
 //! Joints where no bone starts (head, wrists, toes) are `JOINT`s too, so a
-//! reader finds every joint of `skeleton.md` by name; each ends in an `End
+//! reader finds every joint of `docs/skeleton.md` by name; each ends in an `End
 //! Site` a tenth of its bone further on, for tools that draw leaf bones.
 
 use super::ExportOptions;

@@ -1,5 +1,5 @@
 //! The joint hierarchy glTF and BVH share (`docs/commands.md`, glTF and
-//! BVH): one node per joint of `skeleton.md`, in [`Joint::ALL`] order
+//! BVH): one node per joint of `docs/skeleton.md`, in [`Joint::ALL`] order
 //! (parents first), in the exports' space.
 //!
 //! # Space
@@ -20,7 +20,7 @@
 //! correct glTF skin (inverse bind matrices are pure translations). Joints
 //! where no bone starts (`head`, the wrists and toes) are leaves that never
 //! turn. The rest pose is the drawn character moved to its place at clip
-//! time 0 (`skeleton.md`, Placement).
+//! time 0 (`docs/skeleton.md`, Placement).
 
 use doodle_character::{Bone, Joint, Pose, Side, Skeleton};
 use glam::{Vec2, Vec3};

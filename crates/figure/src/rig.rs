@@ -13,12 +13,12 @@
 //! [`Rigid2`] angle θ is a rotation about that +z axis: positive θ turns +x
 //! toward +y, which on screen is **clockwise**. An angle measured the y-up
 //! way (counter-clockwise on screen, about the axis out of the screen, as
-//! `skeleton.md` speaks of joints) is −θ here.
+//! `docs/skeleton.md` speaks of joints) is −θ here.
 
 use glam::Vec2;
 
 /// The most bones a rig may have: the size of the per-draw bone array in
-/// `shaders/skin.wgsl`. The skeleton of `skeleton.md` has 12.
+/// `shaders/skin.wgsl`. The skeleton of `docs/skeleton.md` has 12.
 pub const MAX_BONES: usize = 32;
 
 /// A planar rigid transform: rotate by `angle` about the origin, then
@@ -129,7 +129,7 @@ pub enum StrokeKind {
 /// One bone: its name, parent, and its frame at rest.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RigBone {
-    /// As in `skeleton.md` (`torso`, `near_lower_arm`, …); only for
+    /// As in `docs/skeleton.md` (`torso`, `near_lower_arm`, …); only for
     /// messages and export.
     pub name: String,
     /// Index of the parent bone; `None` for the root. A parent must come
@@ -156,7 +156,7 @@ pub struct RigStroke {
 /// A character for the renderer.
 ///
 /// Built from the `character` stage's skeleton like this (one bone per row
-/// of `skeleton.md`, parents first):
+/// of `docs/skeleton.md`, parents first):
 ///
 /// ```text
 /// bones[i] = RigBone { name, parent, rest: Rigid2::bone_frame(from_joint, to_joint) }

@@ -1,5 +1,5 @@
 //! A hand-made stick figure in the names and proportions of
-//! `skeleton.md`: the rig the renderer's tests, benchmark and pictures
+//! `docs/skeleton.md`: the rig the renderer's tests, benchmark and pictures
 //! use, independent of the `character` stage.
 
 use super::rig::{Pose, Rig, RigBone, RigStroke, Rigid2, Side, StrokeKind};
@@ -37,7 +37,7 @@ impl StickJoints {
     }
 }
 
-/// Bone indices of [`stick_figure`], in `skeleton.md`'s names.
+/// Bone indices of [`stick_figure`], in `docs/skeleton.md`'s names.
 pub const BONES: [&str; 12] = [
     "torso",
     "head",

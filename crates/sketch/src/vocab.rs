@@ -1,5 +1,5 @@
 //! The product's vocabulary, as far as a sketch file names it: the seven
-//! links of a drawn character (`skeleton.md`) and the motion kinds and
+//! links of a drawn character (`docs/skeleton.md`) and the motion kinds and
 //! directions an edit may set (`gestures.md`).
 //!
 //! They live in the sketch layer because the file stores them; every later
@@ -170,7 +170,7 @@ impl fmt::Display for Direction {
     }
 }
 
-/// The way a character faces: the way its foot points (`skeleton.md`).
+/// The way a character faces: the way its foot points (`docs/skeleton.md`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Facing {

@@ -287,18 +287,7 @@ impl Synth {
         );
         clip.tracks
             .insert(tracks::ROOT_ANGLE.into(), track(&self.angle.keys));
-        let rotation: Vec<Key<Quat>> = self
-            .angle
-            .keys
-            .iter()
-            .map(|k| {
-                let interp = match k.interp {
-                    Interp::Constant => Interp::Constant,
-                    _ => Interp::Linear,
-                };
-                Key::new(k.time, Quat::from_rotation_z(k.value), interp)
-            })
-            .collect();
+        let rotation = rotation_keys(&self.angle.keys);
         clip.tracks.insert(
             tracks::ROOT_ROTATION.into(),
             AnyTrack::Quat(Track::new(rotation).expect("keys are in time order")),
@@ -426,6 +415,36 @@ static STANDING: std::sync::LazyLock<Motion> = std::sync::LazyLock::new(|| Motio
     progress: Vec::new(),
 });
 
+/// The root's turn as rotations about +z, one key per angle key, with keys
+/// added wherever the turn between two steps more than
+/// [`MAX_KEY_STEP`](doodle_curves::planar::MAX_KEY_STEP): below 180°,
+/// slerp's shortest arc between neighbours is then the turn that was meant
+/// (a fast flip's included). Holds stay holds.
+fn rotation_keys(angles: &[Key<f32>]) -> Vec<Key<Quat>> {
+    use doodle_curves::planar::MAX_KEY_STEP;
+    let mut out = Vec::with_capacity(angles.len());
+    for (i, k) in angles.iter().enumerate() {
+        let interp = match k.interp {
+            Interp::Constant => Interp::Constant,
+            _ => Interp::Linear,
+        };
+        out.push(Key::new(k.time, Quat::from_rotation_z(k.value), interp));
+        let Some(next) = angles.get(i + 1).filter(|_| interp == Interp::Linear) else {
+            continue;
+        };
+        let pieces = ((next.value - k.value).abs() / MAX_KEY_STEP)
+            .ceil()
+            .max(1.0) as usize;
+        for j in 1..pieces {
+            let f = j as f32 / pieces as f32;
+            let angle = k.value + (next.value - k.value) * f;
+            let time = k.time + (next.time - k.time) * f;
+            out.push(Key::new(time, Quat::from_rotation_z(angle), Interp::Linear));
+        }
+    }
+    out
+}
+
 /// Synthesizes every motion at once: the same as appending them one by one.
 pub fn synthesize(character: &Character, settings: Settings, motions: &[Motion]) -> Synth {
     let mut synth = Synth::new(character, settings);
@@ -433,4 +452,27 @@ pub fn synthesize(character: &Character, settings: Settings, motions: &[Motion])
         synth.append(m);
     }
     synth
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use doodle_curves::planar::MAX_KEY_STEP;
+    use std::f32::consts::TAU;
+
+    #[test]
+    fn a_whole_turn_between_two_keys_becomes_rotation_keys_at_most_120_degrees_apart() {
+        let angles = [
+            Key::new(0.0, 0.0, Interp::Hermite),
+            Key::new(0.1, TAU, Interp::Constant),
+            Key::new(0.5, TAU, Interp::Linear),
+        ];
+        let keys = rotation_keys(&angles);
+        assert_eq!(keys.len(), 5, "0°, 120°, 240°, 360°, and the held key");
+        for w in keys.windows(2) {
+            assert!(w[0].value.angle_between(w[1].value) <= MAX_KEY_STEP + 1e-4);
+            assert!(w[0].time < w[1].time);
+        }
+        assert_eq!(keys[3].interp, Interp::Constant, "a hold stays a hold");
+    }
 }

@@ -13,7 +13,7 @@
 //! facing, scaled so the top of the head is `height` above the soles, and
 //! set on the canvas.
 //!
-//! The truth's joints follow the reader's definitions (`skeleton.md`): a
+//! The truth's joints follow the reader's definitions (`docs/skeleton.md`): a
 //! joint where two links meet, the toe at the toe end of the foot on the
 //! sole line, `head` the top of the head.
 

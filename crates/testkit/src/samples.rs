@@ -31,7 +31,7 @@ fn sample_with(
     facing: Facing,
     lift_chance: f64,
 ) -> Sample {
-    // Where the window stands the character (`skeleton.md`, Placement), or
+    // Where the window stands the character (`docs/skeleton.md`, Placement), or
     // mid-canvas for a doodle that starts out backward.
     let at = match (facing, gestures.first().map(|g| g.1)) {
         (_, Some(Direction::Backward)) => 0.6,
