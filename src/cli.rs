@@ -1,11 +1,12 @@
 //! The commands, each a thin function over the library. Errors become a
 //! [`Failure`]: one message and an exit status (2 bad input, 1 otherwise).
 
-use crate::{Cli, Command};
+use crate::{Cli, Command, Quiet};
 use motion_doodle::character::Character;
-use motion_doodle::export::{self, ExportOptions};
+use motion_doodle::export::{self, ExportOptions, Written};
 use motion_doodle::render::job::{self, RenderJob};
 use motion_doodle::segment::{self, Motion};
+use motion_doodle::sketch::bounds::{self, MAX_ONION, MAX_SIDE};
 use motion_doodle::sketch::{Facing, LoadError, Sketch};
 use motion_doodle::synth::{self, Animation};
 use std::fmt::Write as _;
@@ -60,7 +61,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             output,
             fps,
             cubic,
-        }) => export(&file, &output, &ExportOptions { fps, cubic }),
+            quiet: Quiet { quiet },
+        }) => export(&file, &output, &ExportOptions { fps, cubic }).and_then(|w| wrote(&w, quiet)),
         Some(Command::Render {
             file,
             output,
@@ -72,6 +74,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             onion,
             transparent,
             skinning,
+            quiet: Quiet { quiet },
         }) => render(
             &file,
             &output,
@@ -91,7 +94,18 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                     ..Default::default()
                 },
             },
-        ),
+            quiet,
+        )
+        .and_then(|w| wrote(&w, quiet)),
+    }
+}
+
+/// The one line on stdout that says what a command wrote, unless `-q`.
+fn wrote(written: &Written, quiet: bool) -> Result<(), Failure> {
+    if quiet {
+        Ok(())
+    } else {
+        emit(&format!("wrote {written}\n"))
     }
 }
 
@@ -103,18 +117,28 @@ fn window(options: motion_doodle::app::Options) -> Result<(), Failure> {
     })
 }
 
-/// Parses `WxH`, both sides from 1 to 16384.
+/// Parses `WxH`, both sides from 1 to [`MAX_SIDE`].
 pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
     let (w, h) = text
         .split_once(['x', 'X'])
         .ok_or_else(|| format!("size \"{text}\" is not WxH, e.g. 1280x720"))?;
     let side = |s: &str| match s.trim().parse::<u32>() {
-        Ok(v) if (1..=16384).contains(&v) => Ok(v),
+        Ok(v) if (1..=MAX_SIDE).contains(&v) => Ok(v),
         _ => Err(format!(
-            "size \"{text}\": each side is a whole number from 1 to 16384"
+            "size \"{text}\": each side is a whole number from 1 to {MAX_SIDE}"
         )),
     };
     Ok((side(w)?, side(h)?))
+}
+
+/// Parses `--onion N`, N at most [`MAX_ONION`].
+pub fn parse_onion(text: &str) -> Result<u32, String> {
+    let n: u32 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a whole number of ghosts"))?;
+    bounds::check_onion(n).map_err(|_| format!("at most {MAX_ONION} ghosts each side"))?;
+    Ok(n)
 }
 
 fn info(path: &Path) -> Result<(), Failure> {
@@ -309,7 +333,7 @@ fn table(path: &Path, h: f32, facing: Facing, motions: &[Motion]) -> String {
     out
 }
 
-fn export(path: &Path, output: &Path, options: &ExportOptions) -> Result<(), Failure> {
+fn export(path: &Path, output: &Path, options: &ExportOptions) -> Result<Written, Failure> {
     // The request is checked before the sketch is read.
     export::format_of(output).map_err(Failure::bad_input)?;
     export::check_fps(options.fps).map_err(Failure::bad_input)?;
@@ -321,7 +345,7 @@ fn export(path: &Path, output: &Path, options: &ExportOptions) -> Result<(), Fai
     })
 }
 
-fn render(path: &Path, output: &Path, job: &RenderJob) -> Result<(), Failure> {
+fn render(path: &Path, output: &Path, job: &RenderJob, quiet: bool) -> Result<Written, Failure> {
     let failure = |e: job::JobError| Failure {
         status: if e.is_bad_input() { 2 } else { 1 },
         message: e.to_string(),
@@ -331,7 +355,7 @@ fn render(path: &Path, output: &Path, job: &RenderJob) -> Result<(), Failure> {
     let anim = animate(path, &sketch)?;
     let mut bar: Option<indicatif::ProgressBar> = None;
     let result = job::render_file(output, &sketch, &anim, job, &mut |done, all| {
-        bar.get_or_insert_with(|| progress(all))
+        bar.get_or_insert_with(|| progress(all, quiet))
             .set_position(done as u64);
     });
     if let Some(bar) = bar {
@@ -341,10 +365,11 @@ fn render(path: &Path, output: &Path, job: &RenderJob) -> Result<(), Failure> {
 }
 
 /// A progress bar on the terminal for renders of many frames (indicatif
-/// draws nothing when stderr is not a terminal, as in tests and pipes).
-fn progress(frames: usize) -> indicatif::ProgressBar {
+/// draws nothing when stderr is not a terminal, as in tests and pipes), and
+/// none with `-q`.
+fn progress(frames: usize, quiet: bool) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(frames as u64);
-    if frames < 30 {
+    if frames < 30 || quiet {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
     bar.set_style(

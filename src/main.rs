@@ -27,6 +27,15 @@ pub struct Cli {
     restore: bool,
 }
 
+/// `-q`: what export and render print on success.
+#[derive(clap::Args, Debug, Clone, Copy)]
+pub struct Quiet {
+    /// Print nothing on success: no line saying what was written, no
+    /// progress bar (errors and warnings still go to stderr).
+    #[arg(short, long)]
+    quiet: bool,
+}
+
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Replay the drawing at its recorded speed in the window, then loop the
@@ -48,12 +57,14 @@ pub enum Command {
         /// Output file; its extension picks the format.
         #[arg(short, long)]
         output: PathBuf,
-        /// Frames per second of baked keys.
+        /// Frames per second of baked keys, from 1 to 240.
         #[arg(long, default_value_t = 30.0)]
         fps: f64,
         /// glTF: write CUBICSPLINE keys from the clip's own Hermite tracks.
         #[arg(long)]
         cubic: bool,
+        #[command(flatten)]
+        quiet: Quiet,
     },
     /// Pictures, in the format of OUT's extension: .png (one frame), .gif,
     /// .mp4 (through ffmpeg), or a folder of numbered PNG frames.
@@ -68,20 +79,22 @@ pub enum Command {
         /// Clip time in seconds of a PNG frame (default: the middle).
         #[arg(long)]
         at: Option<f64>,
-        /// Picture size, WxH (default: the canvas size).
+        /// Picture size, WxH, each side at most 8192 (default: the canvas
+        /// size).
         #[arg(long, value_parser = cli::parse_size)]
         size: Option<(u32, u32)>,
-        /// Frames per second of animated output.
+        /// Frames per second of animated output, from 1 to 240.
         #[arg(long, default_value_t = 30.0)]
         fps: f64,
         /// Render the drawing as it was made, the pen redrawn.
         #[arg(long)]
         replay: bool,
-        /// Keep the character centred.
+        /// Follow the character along the ground, framed about 3 times its
+        /// height; the ground stays put so a jump's height shows.
         #[arg(long)]
         follow: bool,
-        /// Ghost poses before and after, N each side.
-        #[arg(long, value_name = "N")]
+        /// Ghost poses before and after, N each side (at most 32).
+        #[arg(long, value_name = "N", value_parser = cli::parse_onion)]
         onion: Option<u32>,
         /// Leave the background clear in PNG output.
         #[arg(long)]
@@ -90,6 +103,8 @@ pub enum Command {
         /// blend.
         #[arg(long, value_enum, default_value_t = Skinning::Dqs)]
         skinning: Skinning,
+        #[command(flatten)]
+        quiet: Quiet,
     },
 }
 
@@ -100,6 +115,11 @@ pub enum Skinning {
 }
 
 fn main() -> ExitCode {
+    if let Some((name, value)) = motion_doodle::render::headless::quiet_probe_setting() {
+        // SAFETY: no other thread exists yet, so nothing reads the
+        // environment while it changes.
+        unsafe { std::env::set_var(name, value) };
+    }
     let cli = Cli::parse();
     match cli::run(cli) {
         Ok(()) => ExitCode::SUCCESS,

@@ -149,6 +149,7 @@ fn the_figure_lands_where_the_pose_says() {
         canvas: Vec2::new(320.0, 240.0),
         camera: Camera::Follow {
             centre: pose.bones[0].translation,
+            height: 480.0,
         },
     };
     let img = off.render(&frame(view, &figures)).unwrap();

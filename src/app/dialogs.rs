@@ -269,7 +269,7 @@ impl App {
                 .map_err(|e| e.to_string())
         };
         self.status = match result {
-            Ok(()) => format!("exported {}", path.display()),
+            Ok(written) => format!("exported {written}"),
             Err(e) => e,
         };
         let status = self.status.clone();

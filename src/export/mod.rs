@@ -6,10 +6,14 @@ mod bvh;
 mod csv;
 pub mod gltf;
 pub mod hierarchy;
+mod written;
 
 pub use bvh::write_bvh;
 pub use csv::{Baked, bake, write_csv};
+pub use written::{Holds, Written};
 
+use crate::character::Joint;
+use crate::sketch::bounds::{self, OutOfBounds};
 use crate::synth::Animation;
 use std::path::{Path, PathBuf};
 
@@ -71,8 +75,9 @@ impl Default for ExportOptions {
 pub enum ExportError {
     #[error("{}: doodle export writes {}{hint}", path.display(), Format::NAMES)]
     UnknownFormat { path: PathBuf, hint: &'static str },
-    #[error("--fps {0}: frames per second must be above 0 and at most 1000")]
-    Fps(f64),
+    /// `--fps`, or the clip's length, past its bound.
+    #[error(transparent)]
+    Bounds(#[from] OutOfBounds),
     #[error("{}: cannot write: {source}", path.display())]
     Write {
         path: PathBuf,
@@ -89,7 +94,7 @@ impl ExportError {
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
-            ExportError::UnknownFormat { .. } | ExportError::Fps(_)
+            ExportError::UnknownFormat { .. } | ExportError::Bounds(_)
         )
     }
 }
@@ -111,23 +116,22 @@ pub fn format_of(output: &Path) -> Result<Format, ExportError> {
     })
 }
 
-/// Checks a frame rate for export.
+/// Checks a frame rate for export ([`bounds::check_fps`]).
 pub fn check_fps(fps: f64) -> Result<(), ExportError> {
-    if fps.is_finite() && fps > 0.0 && fps <= 1000.0 {
-        Ok(())
-    } else {
-        Err(ExportError::Fps(fps))
-    }
+    Ok(bounds::check_fps(fps)?)
 }
 
-/// Writes `anim` to `output` in the format its name asks for, atomically.
+/// Writes `anim` to `output` in the format its name asks for, atomically,
+/// and says what it wrote. A clip longer than [`bounds::MAX_CLIP_SECONDS`]
+/// is refused before any work.
 pub fn write_file(
     output: &Path,
     anim: &Animation,
     options: &ExportOptions,
-) -> Result<(), ExportError> {
+) -> Result<Written, ExportError> {
     let format = format_of(output)?;
     check_fps(options.fps)?;
+    bounds::check_clip(anim.clip.duration as f64)?;
     let encode = |message: String| ExportError::Encode {
         path: output.to_owned(),
         message,
@@ -148,8 +152,28 @@ pub fn write_file(
         Format::Gltf => gltf::document(anim, options)?.to_gltf().into(),
         Format::Bvh => write_bvh(anim, options).into(),
     };
-    crate::atomic::write(output, &bytes).map_err(|source| ExportError::Write {
+    let seconds = anim.clip.duration;
+    let holds = match format {
+        Format::ClipRon | Format::ClipJson => Holds::Clip {
+            tracks: anim.clip.tracks.len(),
+            seconds,
+        },
+        Format::Csv | Format::Glb | Format::Gltf | Format::Bvh => Holds::Joints {
+            joints: Joint::COUNT,
+            com: format == Format::Csv,
+            seconds,
+            fps: options.fps,
+            cubic: options.cubic && matches!(format, Format::Glb | Format::Gltf),
+        },
+    };
+    let write_error = |source| ExportError::Write {
         path: output.to_owned(),
         source,
+    };
+    crate::atomic::write(output, &bytes).map_err(write_error)?;
+    Ok(Written {
+        path: output.to_owned(),
+        holds,
+        bytes: bytes.len() as u64,
     })
 }

@@ -3,6 +3,7 @@
 //! the ground, the doodle's trail and the character (with onion-skin ghosts
 //! on request). `doodle render` and the window draw through this.
 
+use super::follow::Follow;
 use super::{
     Background, Camera, Figure, Frame, Mesh, MeshHandle, MeshOptions, Pose, RenderError, Renderer,
     Rig, RigBone, RigStroke, Rigid2, Side, Skinning, StrokeKind, TrailDraw, View,
@@ -73,7 +74,8 @@ pub fn pose_of(skeleton: &Skeleton, pose: &character::Pose) -> Pose {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Look {
     pub skinning: Skinning,
-    /// Keep the character centred instead of showing the whole canvas.
+    /// Follow the character along the ground ([`Follow`]) instead of
+    /// showing the whole canvas.
     pub follow: bool,
     /// Ghost poses before and after, each this many frames apart.
     pub onion: u32,
@@ -111,6 +113,7 @@ pub struct Film {
     ground: f32,
     figure: MeshHandle,
     trail: Option<MeshHandle>,
+    follow: Follow,
 }
 
 impl Film {
@@ -134,6 +137,7 @@ impl Film {
         };
         Ok(Film {
             skeleton: character.skeleton.clone(),
+            follow: Follow::new(&clip, sketch.ground, character.height),
             clip,
             canvas: Vec2::new(sketch.canvas.width, sketch.canvas.height),
             ground: sketch.ground,
@@ -189,7 +193,7 @@ impl Film {
         let view = View {
             canvas: self.canvas,
             camera: if look.follow {
-                Camera::Follow { centre }
+                self.follow.camera(t, centre)
             } else {
                 Camera::Fit
             },

@@ -376,6 +376,33 @@ fn unpremultiply(image: &mut RgbaImage) {
 /// hardware one before a fallback (software) one. Each backend gets its own
 /// instance, so GL (and its display probing) is only started when Vulkan
 /// has nothing.
+/// The environment setting that keeps the Vulkan loader's adapter probe
+/// quiet where it would only print noise, if it should be set.
+///
+/// Mesa's device-select layer (an implicit Vulkan layer, loaded with every
+/// instance) asks the Wayland compositor for the default GPU whenever an
+/// instance enables Wayland surfaces, as wgpu's do; with no
+/// `XDG_RUNTIME_DIR` (ssh, cron, CI) libwayland then prints `error:
+/// XDG_RUNTIME_DIR is invalid or not set in the environment.` once a probe,
+/// though nothing is wrong. There is no compositor to ask in that case, so
+/// the layer has nothing to choose by: `NODEVICE_SELECT=1` turns it off.
+/// Where a person chose a device for it (`MESA_VK_DEVICE_SELECT`,
+/// `DRI_PRIME`) or set `NODEVICE_SELECT` themselves, nothing is changed.
+/// Adapters are still enumerated as before, so a machine without one still
+/// gets [`RenderError::NoAdapter`].
+///
+/// The process must set it before any thread starts (`doodle`'s `main`
+/// does), which is why this only says what to set.
+pub fn quiet_probe_setting() -> Option<(&'static str, &'static str)> {
+    let set = |name: &str| std::env::var_os(name).is_some_and(|v| !v.is_empty());
+    let runtime_dir = std::env::var_os("XDG_RUNTIME_DIR")
+        .is_some_and(|dir| !dir.is_empty() && std::path::Path::new(&dir).is_dir());
+    let chosen = ["NODEVICE_SELECT", "MESA_VK_DEVICE_SELECT", "DRI_PRIME"]
+        .iter()
+        .any(|name| set(name));
+    (!runtime_dir && !chosen).then_some(("NODEVICE_SELECT", "1"))
+}
+
 fn open() -> Result<(wgpu::Adapter, wgpu::Device, wgpu::Queue), RenderError> {
     let tries = match wgpu::Backends::from_env() {
         Some(chosen) => vec![chosen],

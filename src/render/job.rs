@@ -6,7 +6,9 @@ use super::film::{Film, FilmError, Look};
 use super::headless::Offscreen;
 use super::output::{self, GifWriter, OutputError};
 use super::{Palette, RenderError};
+use crate::export::{Holds, Written};
 use crate::sketch::Sketch;
+use crate::sketch::bounds::{self, OutOfBounds};
 use crate::synth::Animation;
 use image::RgbaImage;
 use std::path::{Path, PathBuf};
@@ -73,8 +75,9 @@ pub enum JobError {
         path.display()
     )]
     UnknownFormat { path: PathBuf, hint: &'static str },
-    #[error("--fps {0}: frames per second must be above 0 and at most 240")]
-    Fps(f64),
+    /// `--fps`, `--size`, `--onion` or the clip's length past its bound.
+    #[error(transparent)]
+    Bounds(#[from] OutOfBounds),
     #[error("--at {0}: not a time")]
     At(f64),
     #[error(
@@ -102,7 +105,7 @@ impl JobError {
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
-            JobError::UnknownFormat { .. } | JobError::Fps(_) | JobError::At(_)
+            JobError::UnknownFormat { .. } | JobError::Bounds(_) | JobError::At(_)
         )
     }
 }
@@ -120,13 +123,15 @@ pub fn picture_of(output: &Path) -> Result<Picture, JobError> {
     })
 }
 
-/// Checks the job before any work: the output's kind, the frame rate, and
-/// ffmpeg for MP4.
+/// Checks the job before any work: the output's kind, the frame rate, the
+/// size and the ghosts within their bounds, and ffmpeg for MP4.
 pub fn check(output: &Path, job: &RenderJob) -> Result<Picture, JobError> {
     let picture = picture_of(output)?;
-    if !(job.fps.is_finite() && job.fps > 0.0 && job.fps <= 240.0) {
-        return Err(JobError::Fps(job.fps));
+    bounds::check_fps(job.fps)?;
+    if let Some(size) = job.size {
+        bounds::check_size(size)?;
     }
+    bounds::check_onion(job.look.onion)?;
     if let Some(t) = job.at.filter(|t| !t.is_finite()) {
         return Err(JobError::At(t));
     }
@@ -136,20 +141,22 @@ pub fn check(output: &Path, job: &RenderJob) -> Result<Picture, JobError> {
     Ok(picture)
 }
 
-/// Renders `anim` (the animation of `sketch`) to `output`; `progress` hears
-/// (frames done, frames in all) after each frame of a multi-frame render.
+/// Renders `anim` (the animation of `sketch`) to `output` and says what it
+/// wrote; `progress` hears (frames done, frames in all) after each frame of
+/// a multi-frame render. A clip longer than [`bounds::MAX_CLIP_SECONDS`] is
+/// refused before any work.
 pub fn render_file(
     output: &Path,
     sketch: &Sketch,
     anim: &Animation,
     job: &RenderJob,
     progress: &mut dyn FnMut(usize, usize),
-) -> Result<(), JobError> {
+) -> Result<Written, JobError> {
     let picture = check(output, job)?;
-    let (w, h) = job.size.unwrap_or((
-        sketch.canvas.width.round().clamp(1.0, 16384.0) as u32,
-        sketch.canvas.height.round().clamp(1.0, 16384.0) as u32,
-    ));
+    bounds::check_clip(anim.clip.duration as f64)?;
+    let (w, h) = job
+        .size
+        .unwrap_or_else(|| bounds::fitted_size(sketch.canvas.width, sketch.canvas.height));
     let mut screen = Offscreen::new(w, h)?;
     let film = Film::new(
         screen.renderer(),
@@ -163,6 +170,12 @@ pub fn render_file(
         Ok(film.frame(t, until, &job.look, |frame| screen.render(frame))?)
     };
     let frames = (duration as f64 * job.fps + 1e-9).floor() as usize + 1;
+    let frames_held = Holds::Frames {
+        frames,
+        size: (w, h),
+        seconds: duration,
+        fps: job.fps,
+    };
     // Every frame of the clip in turn.
     let mut each_frame =
         |sink: &mut dyn FnMut(usize, &RgbaImage) -> Result<(), JobError>| -> Result<(), JobError> {
@@ -176,19 +189,22 @@ pub fn render_file(
         let path = path.to_owned();
         move |source| JobError::Io { path, source }
     };
-    match picture {
+    let holds = match picture {
         Picture::Png => {
-            let t = job.at.map_or(duration / 2.0, |t| t as f32);
-            Ok(output::write_png(output, &shot(t)?)?)
+            let at = job.at.map_or(duration / 2.0, |t| t as f32);
+            output::write_png(output, &shot(at)?)?;
+            Holds::Picture { size: (w, h), at }
         }
         Picture::Folder => {
             std::fs::create_dir_all(output).map_err(io(output))?;
-            each_frame(&mut |k, img| Ok(output::write_frame(output, k, img).map(drop)?))
+            each_frame(&mut |k, img| Ok(output::write_frame(output, k, img).map(drop)?))?;
+            frames_held
         }
         Picture::Gif => {
             let mut gif = GifWriter::new(output, w, h, job.fps, &Palette::default())?;
             each_frame(&mut |_, img| Ok(gif.push(img)?))?;
-            Ok(gif.finish()?)
+            gif.finish()?;
+            frames_held
         }
         Picture::Mp4 => {
             let dir = std::env::temp_dir().join(format!("doodle-frames-{}", std::process::id()));
@@ -197,9 +213,11 @@ pub fn render_file(
                 each_frame(&mut |k, img| Ok(output::write_frame(&dir, k, img).map(drop)?));
             let result = written.and_then(|()| encode_mp4(&dir, job.fps, output));
             let _ = std::fs::remove_dir_all(&dir);
-            result
+            result?;
+            frames_held
         }
-    }
+    };
+    Written::of(output, holds).map_err(io(output))
 }
 
 /// ffmpeg turns the frame folder into `output` (through a temp file, so a

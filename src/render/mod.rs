@@ -12,6 +12,7 @@
 //! ```
 
 pub mod film;
+pub mod follow;
 pub mod gpu;
 pub mod headless;
 pub mod job;

@@ -1,8 +1,9 @@
 //! From canvas pixels to the target: fit (letterboxed) or follow.
 //!
-//! The canvas (w × h, y down) goes into a target of W × H pixels at the
-//! scale that fits it whole, `s = min(W/w, H/h)`, so a character is the
-//! same size on screen in both cameras:
+//! The canvas (w × h, y down) goes into a target of W × H pixels. Fit
+//! shows it whole at the scale `s = min(W/w, H/h)`; Follow shows a span of
+//! `v` canvas px top to bottom around a point c, at `s = H/v` whatever the
+//! canvas (`follow.rs` picks c and v):
 //!
 //! ```text
 //! target px = s · canvas px + o
@@ -25,9 +26,10 @@ use glam::Vec2;
 pub enum Camera {
     /// The whole canvas, letterboxed to keep its aspect.
     Fit,
-    /// The canvas point `centre` (e.g. the pelvis) at the middle of the
-    /// picture, at the fit scale; nothing is clipped.
-    Follow { centre: Vec2 },
+    /// The canvas point `centre` at the middle of the picture, which spans
+    /// `height` canvas px top to bottom; nothing is clipped. A height that
+    /// is not finite and positive takes the fit scale.
+    Follow { centre: Vec2, height: f32 },
 }
 
 /// The canvas and the camera on it.
@@ -53,7 +55,13 @@ impl View {
         let target = Vec2::new(size.0.max(1) as f32, size.1.max(1) as f32);
         // NaN and tiny canvases become 1 px, so the scale stays finite.
         let canvas = Vec2::new(sanitise(self.canvas.x), sanitise(self.canvas.y));
-        let scale = (target.x / canvas.x).min(target.y / canvas.y);
+        let fit = (target.x / canvas.x).min(target.y / canvas.y);
+        let scale = match self.camera {
+            Camera::Follow { height, .. } if height.is_finite() && height > 0.0 => {
+                target.y / height
+            }
+            _ => fit,
+        };
         let (offset, viewport) = match self.camera {
             Camera::Fit => {
                 let offset = (target - canvas * scale) * 0.5;
@@ -63,7 +71,7 @@ impl View {
                 let extent = (canvas * scale).min(target - origin).max(Vec2::ONE);
                 (offset, [origin.x, origin.y, extent.x, extent.y])
             }
-            Camera::Follow { centre } => {
+            Camera::Follow { centre, .. } => {
                 let centre = if centre.is_finite() {
                     centre
                 } else {
@@ -167,6 +175,7 @@ mod tests {
             canvas: Vec2::new(800.0, 600.0),
             camera: Camera::Follow {
                 centre: Vec2::new(700.0, 100.0),
+                height: 150.0,
             },
         };
         let t = view.transform((400, 300));
@@ -174,6 +183,8 @@ mod tests {
             t.to_target(Vec2::new(700.0, 100.0)),
             Vec2::new(200.0, 150.0)
         );
+        // 150 canvas px fill the 300 px of the target, whatever the canvas.
+        assert_eq!(t.scale, 2.0);
         assert_eq!(t.viewport, [0.0, 0.0, 400.0, 300.0]);
         let [sx, sy, tx, ty] = t.ndc_coefficients();
         assert!((700.0 * sx + tx).abs() < 1e-6 && (100.0 * sy + ty).abs() < 1e-6);
@@ -197,10 +208,25 @@ mod tests {
 
     #[test]
     fn bad_sizes_stay_finite() {
-        let view = View::fit(f32::NAN, 0.0);
-        let t = view.transform((0, 0));
-        assert!(t.scale.is_finite() && t.offset.is_finite());
-        assert!(t.ndc_coefficients().iter().all(|c| c.is_finite()));
-        assert!(t.viewport.iter().all(|c| c.is_finite()));
+        for camera in [
+            Camera::Fit,
+            Camera::Follow {
+                centre: Vec2::NAN,
+                height: f32::NAN,
+            },
+            Camera::Follow {
+                centre: Vec2::ZERO,
+                height: 0.0,
+            },
+        ] {
+            let view = View {
+                canvas: Vec2::new(f32::NAN, 0.0),
+                camera,
+            };
+            let t = view.transform((0, 0));
+            assert!(t.scale.is_finite() && t.offset.is_finite());
+            assert!(t.ndc_coefficients().iter().all(|c| c.is_finite()));
+            assert!(t.viewport.iter().all(|c| c.is_finite()));
+        }
     }
 }

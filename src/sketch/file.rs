@@ -14,8 +14,12 @@ use std::path::{Path, PathBuf};
 
 /// The largest sketch file read: 64 MiB.
 pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
-/// The most samples a sketch may hold.
-pub const MAX_SAMPLES: usize = 10_000_000;
+/// The most samples a sketch may hold: 4 million, over nine hours of pen at
+/// 120 Hz. A file at [`MAX_FILE_BYTES`] reaches it with samples of 16 bytes
+/// (`(12.5,600,1.25),`), so the limit bounds the work after reading for
+/// every file that loads; the app writes about 30 bytes a sample, so a
+/// 64 MiB file it saved (some 2 million samples) stays under it.
+pub const MAX_SAMPLES: usize = 4_000_000;
 
 /// The file as written: the sketch with its version.
 #[derive(Serialize, Deserialize)]

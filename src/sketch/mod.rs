@@ -10,6 +10,7 @@
 //! sketch began, kept as `f64` so an hour-long session still resolves 120 Hz
 //! samples exactly.
 
+pub mod bounds;
 mod file;
 mod validate;
 mod vocab;

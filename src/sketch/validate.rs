@@ -5,6 +5,7 @@
 //! sample stands; [`check`] runs every rule again on a whole sketch, which is
 //! what a sketch built in memory (by the window, by a test) goes through.
 
+use super::bounds::{MAX_SPEED, MIN_SPEED};
 use super::{Canvas, Sample, Sketch, Stroke};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
@@ -78,6 +79,20 @@ fn violation(place: Place, problem: impl Into<String>) -> Violation {
     Violation {
         place,
         problem: problem.into(),
+    }
+}
+
+/// A number as a person reads it: `1e30`, not thirty-one digits.
+struct Plain(f64);
+
+impl fmt::Display for Plain {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
     }
 }
 
@@ -167,10 +182,13 @@ pub(super) fn check(sketch: &Sketch) -> Result<(), Violation> {
             ),
         ));
     }
-    if !(sketch.speed.is_finite() && sketch.speed > 0.0) {
+    if !(MIN_SPEED..=MAX_SPEED).contains(&sketch.speed) {
         return Err(violation(
             Place::Speed,
-            format!("speed is {}; it must be finite and above 0", sketch.speed),
+            format!(
+                "speed is {}; it must be from {MIN_SPEED} to {MAX_SPEED} (a factor on all durations)",
+                Plain(sketch.speed)
+            ),
         ));
     }
     let samples = sketch.sample_count();
