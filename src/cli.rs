@@ -245,30 +245,40 @@ fn describe(path: &Path, s: &Sketch) -> String {
     out
 }
 
-/// The sketch's animation (edits applied); an edit whose motion no longer
-/// exists is reported on stderr, kept and not applied.
-pub fn animate(path: &Path, sketch: &Sketch) -> Result<Animation, Failure> {
-    let anim = synth::animate(sketch).map_err(|e| {
+/// The sketch read (edits applied); an edit whose motion no longer exists
+/// is reported on stderr, kept and not applied.
+fn read(path: &Path, sketch: &Sketch) -> Result<synth::Read, Failure> {
+    let read = synth::read(sketch).map_err(|e| {
         Failure::bad_input(format!(
             "{}: the character cannot be read: {e}",
             path.display()
         ))
     })?;
-    for &i in &anim.orphans {
+    for &i in &read.orphans {
         eprintln!(
             "doodle: {}: edits[{i}] (at t = {} s): no motion starts there any more; kept, not applied",
             path.display(),
             sketch.edits[i].at
         );
     }
-    Ok(anim)
+    Ok(read)
+}
+
+/// The sketch's animation, for an output: read, its clip's length checked
+/// against its bound before the synthesizer's work, synthesized.
+fn animate(path: &Path, sketch: &Sketch) -> Result<Animation, Failure> {
+    let read = read(path, sketch)?;
+    bounds::check_clip(read.clip_seconds())
+        .map_err(|e| Failure::bad_input(format!("{}: {e}", path.display())))?;
+    Ok(read.synthesize())
 }
 
 fn parse(path: &Path, json: bool) -> Result<(), Failure> {
     let sketch = Sketch::load(path)?;
-    let anim = animate(path, &sketch)?;
-    let reading = &anim.reading;
-    let (h, facing) = (anim.character.height, anim.character.facing);
+    // The reading only: the clip is not needed for the table or the JSON.
+    let read = read(path, &sketch)?;
+    let reading = &read.reading;
+    let (h, facing) = (read.character.height, read.character.facing);
     if json {
         /// The document of `docs/commands.md`, fields in its order.
         #[derive(serde::Serialize)]
@@ -278,7 +288,7 @@ fn parse(path: &Path, json: bool) -> Result<(), Failure> {
             tokens: &'a [segment::Token],
         }
         let doc = Doc {
-            character: anim.character.summary(),
+            character: read.character.summary(),
             motions: &reading.motions,
             tokens: &reading.tokens,
         };

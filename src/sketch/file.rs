@@ -174,7 +174,8 @@ pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
         position,
         problem,
     };
-    let file: SketchFile = match ron::from_str(text) {
+    let parsed = fast_path(text).map_or_else(|| ron::from_str(text), Ok);
+    let file: SketchFile = match parsed {
         Ok(file) => file,
         Err(strict) => {
             if let Ok(VersionOnly { version }) = ron::from_str(text)
@@ -206,6 +207,30 @@ pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
     };
     sketch.validate().map_err(|v| error(None, v.into()))?;
     Ok(sketch)
+}
+
+/// The file read with its samples parsed by [`super::fast`], the rest by
+/// RON; `None` where the fast path does not apply (RON then reads it all).
+fn fast_path(text: &str) -> Option<SketchFile> {
+    let (reduced, mut lists) = super::fast::split(text)?;
+    let mut file: SketchFile = ron::from_str(&reduced).ok()?;
+    let strokes = file.character.len() + file.motion.len();
+    if strokes != lists.len() {
+        return None;
+    }
+    for stroke in file.character.iter_mut().chain(file.motion.iter_mut()) {
+        // The placeholder (0,0,K) stands for list K; each is used once.
+        let [only] = stroke.points[..] else {
+            return None;
+        };
+        let k = only.t as usize;
+        let list = lists.get_mut(k)?;
+        if only.x != 0.0 || only.y != 0.0 || only.t != k as f64 || list.is_empty() {
+            return None;
+        }
+        stroke.points = std::mem::take(list);
+    }
+    Some(file)
 }
 
 /// Whether the text ends inside an open bracket: the mark of a truncated
@@ -262,4 +287,50 @@ pub fn write_ron(sketch: &Sketch) -> String {
         .struct_names(false)
         .indentor("    ");
     ron::ser::to_string_pretty(&file, config).expect("a sketch always serialises") + "\n"
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The strokes RON reads from `text`, the slow way.
+    fn by_ron(text: &str) -> (Vec<Stroke>, Vec<Stroke>) {
+        let file: SketchFile = ron::from_str(text).unwrap();
+        (file.character, file.motion)
+    }
+
+    #[test]
+    fn the_fast_path_reads_every_sample_as_ron_does() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches");
+        let mut texts: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
+            .collect();
+        // Long decimals, exponents, integers, odd spacing and trailing
+        // commas: every float must round as RON rounds it.
+        let mut odd = String::from(
+            "(version: 1, canvas: (width: 100, height: 100), ground: 50,\n character: [], motion: [(points: [",
+        );
+        for i in 0..20_000u64 {
+            let v = (i.wrapping_mul(2_654_435_761) % 1_000_000_007) as f64 / 7.0e3;
+            let x = match i % 4 {
+                0 => format!("{v:.12}"),
+                1 => format!("{:e}", -v),
+                2 => format!("{}", i),
+                _ => format!("{v}"),
+            };
+            odd += &format!(
+                "( {x} ,{:.9}, {}.{:04},)  ,\n",
+                1.0 / (i + 1) as f64,
+                i,
+                i % 7
+            );
+        }
+        odd += "])],)";
+        texts.push(odd);
+        for text in texts {
+            let fast = fast_path(&text).expect("plain text takes the fast path");
+            assert_eq!((fast.character, fast.motion), by_ron(&text));
+        }
+    }
 }

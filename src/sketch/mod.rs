@@ -11,6 +11,7 @@
 //! samples exactly.
 
 pub mod bounds;
+mod fast;
 mod file;
 mod validate;
 mod vocab;

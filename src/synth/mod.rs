@@ -28,7 +28,7 @@ pub mod library;
 mod plan;
 mod sampler;
 
-pub use animate::{Animation, animate};
+pub use animate::{Animation, Read, animate, read};
 pub use body::wrap;
 pub use sampler::{Sampler, pose_at};
 
