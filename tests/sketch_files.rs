@@ -207,6 +207,28 @@ fn other_broken_rules_are_refused() {
         &GOOD.replace("ground: 600.0,", "ground: 600.0, speed: 0.0,"),
         "speed",
     );
+    // Past the bounds on the work a file asks for: named with the bound.
+    for (name, speed) in [("fast", "1e30"), ("quick", "20.5"), ("slow", "0.01")] {
+        refused(
+            &format!("{name}.ron"),
+            &GOOD.replace("ground: 600.0,", &format!("ground: 600.0, speed: {speed},")),
+            "speed: speed is",
+        );
+    }
+    let err = refused(
+        "speed-big.ron",
+        &GOOD.replace("ground: 600.0,", "ground: 600.0, speed: 1e30,"),
+        "from 0.05 to 20",
+    );
+    assert!(err.contains("1e30"), "{err}");
+    for speed in ["0.05", "20.0"] {
+        let (code, err) = info_of(
+            "speed-edge.ron",
+            GOOD.replace("ground: 600.0,", &format!("ground: 600.0, speed: {speed},"))
+                .as_bytes(),
+        );
+        assert_eq!(code, 0, "speed {speed} is inside the bounds: {err}");
+    }
     let links = GOOD.replace(
         "ground: 600.0,",
         r#"ground: 600.0, links: Some({"head": 0, "torso": 1, "upper_arm": 2, "lower_arm": 3, "upper_leg": 4, "lower_leg": 5, "foot": 6}),"#,
@@ -227,6 +249,45 @@ fn other_broken_rules_are_refused() {
         &edit.replace("Some(pause)", "Some(moonwalk)"),
         "moonwalk",
     );
+}
+
+#[test]
+fn the_sample_limit_is_reached_inside_the_size_limit() {
+    // The shortest samples, 8 bytes each: one over the limit fits in 64 MiB.
+    let n = motion_doodle::sketch::MAX_SAMPLES + 1;
+    let mut text = String::from(
+        "(version:1,canvas:(width:1280,height:720),ground:600,character:[],motion:[(points:[",
+    );
+    text.reserve(n * 8);
+    for _ in 0..n {
+        text.push_str("(0,0,0),");
+    }
+    text.push_str("])])");
+    assert!(text.len() as u64 <= motion_doodle::sketch::MAX_FILE_BYTES);
+    let (code, err) = info_of("many.ron", text.as_bytes());
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("4000001 samples") && err.contains("at most 4000000"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_refused_file_is_left_as_it_was() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("fast.ron");
+    let text = GOOD.replace("ground: 600.0,", "ground: 600.0, speed: 1e30,");
+    std::fs::write(&path, &text).unwrap();
+    let out = dir.path().join("fast.glb");
+    let (code, _, err) = doodle(&[
+        "export",
+        path.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), text);
+    assert!(!out.exists(), "nothing written");
 }
 
 #[test]
