@@ -13,6 +13,7 @@ pub mod character;
 pub mod doodle;
 pub mod hand;
 pub mod picture;
+pub mod pipeline_case;
 pub mod samples;
 pub mod score;
 
