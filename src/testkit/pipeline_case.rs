@@ -50,7 +50,7 @@ pub fn sketch_of(data: &[u8]) -> Sketch {
     };
     let ground = sketch.ground;
     let mut t = 0.0f64;
-    let mut stroke = |b: &mut Bytes, n: usize, x0: f32, y0: f32, t: &mut f64| {
+    let stroke = |b: &mut Bytes, n: usize, x0: f32, y0: f32, t: &mut f64| {
         let (mut x, mut y) = (x0, y0);
         let points = (0..n)
             .map(|_| {
