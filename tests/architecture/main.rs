@@ -16,20 +16,21 @@ use std::path::Path;
 
 /// The stages in pipeline order: a crate may depend only on crates of a
 /// lower order. Render and export share an order, so neither may use the
-/// other. The test kit draws sketches and characters for the tests; it
-/// comes after the character stage, and no crate may depend on it except
-/// as a dev-dependency.
+/// other. The test kit draws sketches and characters for the tests and
+/// runs whole cases through the pipeline (the fuzz target's); it comes
+/// after every stage, and no crate may depend on it except as a
+/// dev-dependency.
 const STAGES: [(&str, u32); 10] = [
     ("doodle-curves", 0),
     ("doodle-sketch", 1),
     ("doodle-character", 2),
     ("doodle-segment", 3),
-    ("doodle-testkit", 3),
     ("doodle-synth", 4),
     ("doodle-figure", 5),
     ("doodle-render", 6),
     ("doodle-export", 6),
-    ("motion-doodle", 7),
+    ("doodle-testkit", 7),
+    ("motion-doodle", 8),
 ];
 
 fn root() -> &'static Path {

@@ -3,6 +3,7 @@
 //! the ground, the doodle's trail and the character (with onion-skin ghosts
 //! on request). `doodle render` and the window draw through this.
 
+use super::follow::Follow;
 use super::{
     Background, Camera, Figure, Frame, MeshHandle, RenderError, Renderer, TrailDraw, View,
 };
@@ -17,7 +18,8 @@ use glam::Vec2;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Look {
     pub skinning: Skinning,
-    /// Keep the character centred instead of showing the whole canvas.
+    /// Follow the character along the ground ([`Follow`]) instead of
+    /// showing the whole canvas.
     pub follow: bool,
     /// Ghost poses before and after, each this many frames apart.
     pub onion: u32,
@@ -55,6 +57,7 @@ pub struct Film {
     ground: f32,
     figure: MeshHandle,
     trail: Option<MeshHandle>,
+    follow: Follow,
 }
 
 impl Film {
@@ -78,6 +81,7 @@ impl Film {
         };
         Ok(Film {
             skeleton: character.skeleton.clone(),
+            follow: Follow::new(&clip, sketch.ground, character.height),
             clip,
             canvas: Vec2::new(sketch.canvas.width, sketch.canvas.height),
             ground: sketch.ground,
@@ -133,7 +137,7 @@ impl Film {
         let view = View {
             canvas: self.canvas,
             camera: if look.follow {
-                Camera::Follow { centre }
+                self.follow.camera(t, centre)
             } else {
                 Camera::Fit
             },

@@ -10,11 +10,14 @@
 //! sketch began, kept as `f64` so an hour-long session still resolves 120 Hz
 //! samples exactly.
 
+pub mod bounds;
+mod fast;
 mod file;
 mod validate;
 mod vocab;
 
 pub mod atomic;
+pub mod written;
 
 pub use file::{LoadError, LoadProblem, MAX_FILE_BYTES, SaveError, parse, parse_bytes, write_ron};
 pub use validate::{Layer, MAX_SAMPLES, Place, Violation};

@@ -5,10 +5,16 @@
 //! sample stands; [`check`] runs every rule again on a whole sketch, which is
 //! what a sketch built in memory (by the window, by a test) goes through.
 
+use super::bounds::{MAX_SPEED, MIN_SPEED};
 use super::{Canvas, Sample, Sketch, Stroke};
 
-/// The most samples a sketch may hold.
-pub const MAX_SAMPLES: usize = 10_000_000;
+/// The most samples a sketch may hold: 4 million, over nine hours of pen at
+/// 120 Hz. A file at [`MAX_FILE_BYTES`](crate::MAX_FILE_BYTES) reaches it
+/// with samples of 16 bytes (`(12.5,600,1.25),`), so the limit bounds the
+/// work after reading for every file that loads; the app writes about 30
+/// bytes a sample, so a 64 MiB file it saved (some 2 million samples) stays
+/// under it.
+pub const MAX_SAMPLES: usize = 4_000_000;
 use serde::{Deserialize, Deserializer};
 use std::fmt;
 
@@ -81,6 +87,20 @@ fn violation(place: Place, problem: impl Into<String>) -> Violation {
     Violation {
         place,
         problem: problem.into(),
+    }
+}
+
+/// A number as a person reads it: `1e30`, not thirty-one digits.
+struct Plain(f64);
+
+impl fmt::Display for Plain {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
     }
 }
 
@@ -170,10 +190,13 @@ pub(super) fn check(sketch: &Sketch) -> Result<(), Violation> {
             ),
         ));
     }
-    if !(sketch.speed.is_finite() && sketch.speed > 0.0) {
+    if !(MIN_SPEED..=MAX_SPEED).contains(&sketch.speed) {
         return Err(violation(
             Place::Speed,
-            format!("speed is {}; it must be finite and above 0", sketch.speed),
+            format!(
+                "speed is {}; it must be from {MIN_SPEED} to {MAX_SPEED} (a factor on all durations)",
+                Plain(sketch.speed)
+            ),
         ));
     }
     let samples = sketch.sample_count();

@@ -29,7 +29,7 @@ mod plan;
 mod sampler;
 
 pub use body::wrap;
-pub use pipeline::{Animation, Pipeline, animate};
+pub use pipeline::{Animation, Pipeline, Read, animate, read};
 pub use sampler::{Sampler, pose_at};
 
 use body::{Anatomy, Body, FootGoal};

@@ -37,6 +37,66 @@ pub fn animate(sketch: &Sketch) -> Result<Animation, CharacterError> {
     Ok(pipeline.finish())
 }
 
+/// A sketch read but not yet synthesized: what `doodle parse` shows, and
+/// what an output checks the clip's length on before the work.
+#[derive(Clone, Debug)]
+pub struct Read {
+    pub character: Character,
+    /// Motions (edits applied) and tokens.
+    pub reading: Reading,
+    /// As [`Animation::orphans`].
+    pub orphans: Vec<usize>,
+    pub settings: Settings,
+}
+
+/// Reads `sketch` without synthesizing: a [`Pipeline`] that only reads,
+/// fed the whole doodle. Fails only when its character cannot be read.
+pub fn read(sketch: &Sketch) -> Result<Read, CharacterError> {
+    let mut pipeline = Pipeline::new(sketch)?;
+    pipeline.synthesizing = false;
+    pipeline.feed(&sketch.motion);
+    pipeline.lift();
+    pipeline.update();
+    let Animation {
+        character,
+        reading,
+        orphans,
+        settings,
+        ..
+    } = pipeline.animation();
+    Ok(Read {
+        character,
+        reading,
+        orphans,
+        settings,
+    })
+}
+
+impl Read {
+    /// Where the clip will end, in clip time: the last motion's end. The
+    /// synthesizer's work grows with it, so an output checks it first.
+    pub fn clip_seconds(&self) -> f64 {
+        self.reading
+            .motions
+            .iter()
+            .map(|m| self.settings.clip_time(m.t1) as f64)
+            .fold(0.0, f64::max)
+    }
+
+    /// The clip synthesized from the motions: what a synthesizing
+    /// pipeline appends motion by motion, appended at once.
+    pub fn synthesize(self) -> Animation {
+        let clip = synthesize(&self.character, self.settings, &self.reading.motions).clip();
+        Animation {
+            character: self.character,
+            reading: self.reading,
+            orphans: self.orphans,
+            settings: self.settings,
+            clip,
+        }
+    }
+}
+
 /// A sketch's pipeline, fed its doodle one sample at a time; see the
 /// module docs.
 #[derive(Clone, Debug)]
@@ -55,6 +115,8 @@ pub struct Pipeline {
     /// The final motions, the file's edits applied.
     motions: Vec<Motion>,
     orphans: Vec<usize>,
+    /// False for [`read`]: motions are read and edited, not synthesized.
+    synthesizing: bool,
 }
 
 impl Pipeline {
@@ -73,6 +135,7 @@ impl Pipeline {
             taken: 0,
             motions: Vec::new(),
             orphans: Vec::new(),
+            synthesizing: true,
         })
     }
 
@@ -118,7 +181,11 @@ impl Pipeline {
         if read.len() == self.taken {
             return false;
         }
-        if self.edits.is_empty() {
+        if !self.synthesizing {
+            let mut motions = read.to_vec();
+            self.orphans = segment::apply_edits(&mut motions, &self.edits).orphans;
+            self.motions = motions;
+        } else if self.edits.is_empty() {
             let synth = self
                 .synth
                 .get_or_insert_with(|| Synth::new(&self.character, self.settings));

@@ -15,6 +15,7 @@ pub mod cheat_sheet;
 pub mod doodle;
 pub mod hand;
 pub mod picture;
+pub mod pipeline_case;
 pub mod samples;
 pub mod score;
 
