@@ -63,7 +63,7 @@ pub fn sketch_of(data: &[u8]) -> Sketch {
         *t += 0.3;
         Stroke::new(points)
     };
-    if b.u8() % 4 == 0 {
+    if b.u8().is_multiple_of(4) {
         let links = 7 + usize::from(b.u8() % 3);
         for _ in 0..links {
             let (x, y) = (b.within(560.0, 720.0), b.within(420.0, 600.0));
@@ -81,7 +81,7 @@ pub fn sketch_of(data: &[u8]) -> Sketch {
     for _ in 0..b.u8() % 3 {
         let motion = &sketch.motion[usize::from(b.u8()) % sketch.motion.len()];
         let at = motion.points[usize::from(b.u8()) % motion.points.len()].t;
-        let some = |b: &mut Bytes| b.u8() % 2 == 0;
+        let some = |b: &mut Bytes| b.u8().is_multiple_of(2);
         let kind = MotionKind::ALL[usize::from(b.u8()) % MotionKind::ALL.len()];
         let direction =
             [Direction::Forward, Direction::Backward, Direction::InPlace][usize::from(b.u8() % 3)];
@@ -144,7 +144,7 @@ mod tests {
         run(&[]);
         run(&[7; 64]);
         let bytes: Vec<u8> = (0..4000u32)
-            .map(|i| (i * 2_654_435_761 >> 13) as u8)
+            .map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8)
             .collect();
         run(&bytes);
         assert!(!sketch_of(&bytes).motion.is_empty());
