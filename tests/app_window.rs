@@ -817,7 +817,13 @@ fn export_from_the_window_is_the_command_lines() {
     app.key("Return");
     let done = app.wait_line("exported ");
     let gif = dir.path().join("exported.gif");
-    assert_eq!(done, format!("exported {}", gif.display()));
+    // The status says what was written, as `doodle render` does.
+    assert!(
+        done.starts_with(&format!("exported {}: ", gif.display()))
+            && done.contains(" frames of ")
+            && done.ends_with(" KB"),
+        "{done}"
+    );
     app.key("ctrl+q");
     assert!(app.wait_exit().success());
     let cli = dir.path().join("cli.gif");
