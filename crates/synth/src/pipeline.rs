@@ -232,11 +232,13 @@ impl Pipeline {
         self.synth.as_ref().map_or(&[], Synth::spans)
     }
 
-    /// The clip of the motions synthesized so far.
+    /// The clip of the motions synthesized so far: before the first, the
+    /// character standing where it starts.
     pub fn clip(&self) -> Clip {
-        self.synth
-            .as_ref()
-            .map_or_else(|| Clip::new(0.0), Synth::clip)
+        match &self.synth {
+            Some(synth) => synth.clip(),
+            None => Synth::new(&self.character, self.settings).clip(),
+        }
     }
 
     /// What has been synthesized so far, as an [`Animation`] (the gesture
