@@ -1,268 +1,24 @@
 //! The window end to end: the real `doodle` window under Xvfb, driven with
 //! synthetic pointer and key events from xdotool.
 //!
-//! Each test starts its own X server on a free display, so the tests run
-//! in parallel. They wait on conditions (the window mapped, a line in the
-//! app's `DOODLE_LOG`, a file written, the process gone), never on fixed
-//! sleeps, except the pen's own timing between samples. `DOODLE_SKIP_GPU`
-//! skips them, as it skips the other GPU tests; CI runs them on lavapipe.
+//! Each test takes a [`Fixture`] (`tests/common/window.rs`): its own X
+//! server on a free display, so the tests run in parallel, and its own
+//! folder. They wait on conditions (the window mapped, a line in the app's
+//! `DOODLE_LOG`, a file written, the process gone), never on fixed sleeps,
+//! except the pen's own timing between samples. `DOODLE_SKIP_GPU` skips
+//! them, as it skips the other GPU tests, and each skipped test says so on
+//! stderr; CI runs them on lavapipe.
 
 mod common;
 
+use common::window::{Fixture, say};
 use common::{doodle, sample};
 use doodle_testkit::doodle::{DoodleSpec, Gesture, draw};
 use doodle_testkit::hand::{Hand, Rng};
 use motion_doodle::sketch::{MotionKind, Sketch, Stroke};
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::Command;
 use std::time::{Duration, Instant};
-
-fn skipped() -> bool {
-    std::env::var_os("DOODLE_SKIP_GPU").is_some()
-}
-
-/// How long any one condition may take to come true.
-const PATIENCE: Duration = Duration::from_secs(60);
-
-/// An X server of the test's own; killed when dropped.
-struct Xvfb {
-    child: Child,
-    display: String,
-}
-
-impl Xvfb {
-    /// A server on a display it picks itself (`-displayfd`: it tries
-    /// displays until one is free and then writes its number), so tests in
-    /// parallel never share one.
-    fn start() -> Xvfb {
-        let mut child = Command::new("Xvfb")
-            .args([
-                "-displayfd",
-                "1",
-                "-screen",
-                "0",
-                "1920x1080x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("Xvfb is installed (apt-get install xvfb)");
-        let stdout = child.stdout.take().unwrap();
-        let (send, receive) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            let mut reader = std::io::BufReader::new(stdout);
-            let mut line = String::new();
-            let _ = std::io::BufRead::read_line(&mut reader, &mut line);
-            let _ = send.send(line);
-            // Keep the pipe open for as long as the server runs.
-            let _ = std::io::copy(&mut reader, &mut std::io::sink());
-        });
-        let line = receive
-            .recv_timeout(Duration::from_secs(30))
-            .expect("Xvfb starts and names its display");
-        let n: u32 = line.trim().parse().expect("a display number");
-        Xvfb {
-            child,
-            display: format!(":{n}"),
-        }
-    }
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-/// The window running on an X server, with its log.
-struct App {
-    child: Child,
-    log: PathBuf,
-    display: String,
-    window: String,
-    /// The canvas origin in window px.
-    origin: (f32, f32),
-    /// Window px per canvas px.
-    zoom: f32,
-}
-
-impl App {
-    /// Starts `doodle ARGS` in `dir` with `env` and waits until its window
-    /// is mapped and its canvas placed.
-    fn start(x: &Xvfb, dir: &Path, args: &[&str], env: &[(&str, &Path)]) -> App {
-        let log = dir.join(format!("log-{}.txt", unique()));
-        let mut cmd = Command::new(env!("CARGO_BIN_EXE_doodle"));
-        cmd.args(args)
-            .current_dir(dir)
-            .env("DISPLAY", &x.display)
-            .env("DOODLE_LOG", &log)
-            .env("XDG_DATA_HOME", dir.join("data"))
-            .env("XDG_RUNTIME_DIR", dir)
-            .stdout(Stdio::null())
-            .stderr(Stdio::piped());
-        for (k, v) in env {
-            cmd.env(k, v);
-        }
-        let child = cmd.spawn().expect("doodle starts");
-        let mut app = App {
-            child,
-            log,
-            display: x.display.clone(),
-            window: String::new(),
-            origin: (0.0, 0.0),
-            zoom: 1.0,
-        };
-        let line = app.wait_line("canvas ");
-        let field = |name: &str| -> f32 {
-            line.split_whitespace()
-                .find_map(|w| w.strip_prefix(name))
-                .and_then(|v| v.parse().ok())
-                .unwrap_or_else(|| panic!("no {name} in {line}"))
-        };
-        app.origin = (field("x="), field("y="));
-        assert_eq!(field("zoom="), 1.0, "a new window shows the canvas 1:1");
-        // By process id: a window of a process killed a moment ago may
-        // still be known to the server by the same name.
-        let pid = app.child.id().to_string();
-        let out = app.xdotool(&["search", "--sync", "--pid", &pid, "--name", "Motion Doodle"]);
-        app.window = out.lines().next().expect("a window id").trim().to_string();
-        app.xdotool(&["windowfocus", "--sync", &app.window.clone()]);
-        app
-    }
-
-    fn xdotool(&self, args: &[&str]) -> String {
-        let out = Command::new("timeout")
-            .arg("30")
-            .arg("xdotool")
-            .args(args)
-            .env("DISPLAY", &self.display)
-            .output()
-            .expect("xdotool is installed (apt-get install xdotool)");
-        assert!(out.status.success(), "xdotool {args:?} failed: {out:?}");
-        String::from_utf8_lossy(&out.stdout).into_owned()
-    }
-
-    /// Runs an xdotool script (one command a line) from stdin.
-    fn script(&self, script: &str) {
-        let mut child = Command::new("xdotool")
-            .arg("-")
-            .env("DISPLAY", &self.display)
-            .stdin(Stdio::piped())
-            .spawn()
-            .expect("xdotool runs");
-        child
-            .stdin
-            .take()
-            .unwrap()
-            .write_all(script.as_bytes())
-            .unwrap();
-        assert!(child.wait().unwrap().success());
-    }
-
-    fn key(&self, key: &str) {
-        self.xdotool(&["key", key]);
-    }
-
-    fn lines(&self) -> Vec<String> {
-        std::fs::read_to_string(&self.log)
-            .unwrap_or_default()
-            .lines()
-            .map(str::to_owned)
-            .collect()
-    }
-
-    /// Waits for the `n`th log line starting with `prefix` and returns it.
-    fn wait_nth(&mut self, prefix: &str, n: usize) -> String {
-        let start = Instant::now();
-        loop {
-            let found: Vec<String> = self
-                .lines()
-                .into_iter()
-                .filter(|l| l.starts_with(prefix))
-                .collect();
-            if found.len() >= n {
-                return found[n - 1].clone();
-            }
-            if let Some(status) = self.child.try_wait().unwrap() {
-                let mut err = String::new();
-                if let Some(mut e) = self.child.stderr.take() {
-                    let _ = std::io::Read::read_to_string(&mut e, &mut err);
-                }
-                panic!("doodle exited ({status}) before logging {prefix:?}: {err}");
-            }
-            assert!(
-                start.elapsed() < PATIENCE,
-                "no {prefix:?} line in the log: {:?}",
-                self.lines().iter().rev().take(5).collect::<Vec<_>>()
-            );
-            std::thread::sleep(Duration::from_millis(20));
-        }
-    }
-
-    fn wait_line(&mut self, prefix: &str) -> String {
-        self.wait_nth(prefix, 1)
-    }
-
-    /// Waits for the app to exit by itself; its status.
-    fn wait_exit(&mut self) -> std::process::ExitStatus {
-        let start = Instant::now();
-        loop {
-            if let Some(status) = self.child.try_wait().unwrap() {
-                return status;
-            }
-            assert!(start.elapsed() < PATIENCE, "doodle did not quit");
-            std::thread::sleep(Duration::from_millis(20));
-        }
-    }
-
-    /// An xdotool script drawing `stroke` (canvas px, sketch-time gaps
-    /// kept as sleeps), the pen going down first and up at the end as asked.
-    fn stroke_script(
-        &self,
-        points: &[motion_doodle::sketch::Sample],
-        down: bool,
-        up: bool,
-    ) -> String {
-        let mut s = String::new();
-        let mut last_t: Option<f64> = None;
-        for (i, p) in points.iter().enumerate() {
-            if let Some(t) = last_t {
-                s += &format!("sleep {:.4}\n", (p.t - t).max(0.0));
-            }
-            last_t = Some(p.t);
-            s += &format!(
-                "mousemove --window {} {} {}\n",
-                self.window,
-                (p.x * self.zoom + self.origin.0).round(),
-                (p.y * self.zoom + self.origin.1).round()
-            );
-            if i == 0 && down {
-                s += "mousedown 1\n";
-            }
-        }
-        if up {
-            s += "mouseup 1\n";
-        }
-        s
-    }
-}
-
-impl Drop for App {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn unique() -> u64 {
-    use std::sync::atomic::{AtomicU64, Ordering};
-    static N: AtomicU64 = AtomicU64::new(0);
-    N.fetch_add(1, Ordering::Relaxed)
-}
 
 /// A doodle of walk, jump, walk, hop from the built-in character's feet
 /// (at 15% of 1280 px, on the ground at 600), drawn by the test kit's hand
@@ -324,21 +80,17 @@ fn percentile(mut v: Vec<f64>, p: f64) -> f64 {
 /// what the window read live is what `doodle export` reads from the file.
 #[test]
 fn draw_save_quit_reads_as_the_gestures() {
-    if skipped() {
-        return;
-    }
     let started = Instant::now();
-    let x = Xvfb::start();
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("doodle.ron");
-    let live = dir.path().join("live.clip.ron");
-    let mut app = App::start(
-        &x,
-        dir.path(),
+    let Some(fx) = Fixture::new("draw_save_quit_reads_as_the_gestures") else {
+        return;
+    };
+    let file = fx.path("doodle.ron");
+    let live = fx.path("live.clip.ron");
+    let mut app = fx.start(
         &[file.to_str().unwrap()],
         &[
             ("DOODLE_LIVE_CLIP", &live),
-            ("DOODLE_SCREENSHOTS", dir.path()),
+            ("DOODLE_SCREENSHOTS", fx.dir.path()),
         ],
     );
     let (stroke, truth) = doodle_from_the_feet();
@@ -352,10 +104,7 @@ fn draw_save_quit_reads_as_the_gestures() {
     let shot = app.wait_line("screenshot ");
     let shot = PathBuf::from(shot.trim_start_matches("screenshot "));
     app.wait_line("autosaved ");
-    app.key("ctrl+s");
-    app.wait_line("saved ");
-    app.key("ctrl+q");
-    assert!(app.wait_exit().success());
+    app.save_and_quit();
 
     // The saved file reads as the gestures drawn.
     let (code, json, err) = doodle(&["parse", "--json", file.to_str().unwrap()]);
@@ -368,7 +117,7 @@ fn draw_save_quit_reads_as_the_gestures() {
     assert!(saved.uses_builtin_character());
 
     // The live reading and clip are the file's.
-    let exported = dir.path().join("export.clip.ron");
+    let exported = fx.path("export.clip.ron");
     let (code, _, err) = doodle(&[
         "export",
         file.to_str().unwrap(),
@@ -425,39 +174,27 @@ fn draw_save_quit_reads_as_the_gestures() {
         .filter_map(|l| l.strip_prefix("lift latency_ms="))
         .filter_map(|v| v.parse().ok())
         .collect();
-    eprintln!(
+    say(&format!(
         "frames while drawing: {} frames, median {:.1} ms, p95 {:.1} ms; pen-up to moving {:?} ms; test took {:.1} s",
         drawing.len(),
         percentile(drawing.clone(), 0.5),
         percentile(drawing, 0.95),
         latency,
         started.elapsed().as_secs_f64()
-    );
+    ));
 }
 
 /// SIGKILL after some strokes; `--restore` brings back every finished one.
 #[test]
 fn killed_and_restored_keeps_every_finished_stroke() {
-    if skipped() {
+    let Some(fx) = Fixture::new("killed_and_restored_keeps_every_finished_stroke") else {
         return;
-    }
-    let x = Xvfb::start();
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("kept.ron");
-    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    };
+    let file = fx.path("kept.ron");
+    let mut app = fx.start(&[file.to_str().unwrap()], &[]);
     let strokes = 3;
     for k in 0..strokes {
-        let x0 = 250.0 + 200.0 * k as f32;
-        let points: Vec<_> = (0..12)
-            .map(|i| {
-                let u = i as f32 / 11.0;
-                motion_doodle::sketch::Sample::new(
-                    x0 + 120.0 * u,
-                    600.0 - 90.0 * (u * std::f32::consts::PI).sin(),
-                    i as f64 / 60.0,
-                )
-            })
-            .collect();
+        let points = hop_at(250.0 + 200.0 * k as f32);
         app.script(&app.stroke_script(&points, true, true));
         app.wait_nth("autosaved ", k + 1);
     }
@@ -472,20 +209,12 @@ fn killed_and_restored_keeps_every_finished_stroke() {
     ));
     // Quitting with unsaved work asks first.
     app.key("ctrl+q");
-    app.wait_line("quit asked");
-    app.wait_nth(
-        "frame ",
-        app.lines()
-            .iter()
-            .filter(|l| l.starts_with("frame "))
-            .count()
-            + 1,
-    );
+    app.wait_frame_after("quit asked");
     assert!(
         app.child.try_wait().unwrap().is_none(),
         "the window stays open"
     );
-    let recovery = dir.path().join("kept.ron.recovery.ron");
+    let recovery = fx.path("kept.ron.recovery.ron");
     let before = Sketch::load(&recovery).unwrap();
     assert_eq!(before.motion.len(), strokes);
     app.child.kill().unwrap(); // SIGKILL
@@ -493,11 +222,8 @@ fn killed_and_restored_keeps_every_finished_stroke() {
     app.xdotool(&["mouseup", "1"]);
     assert!(!file.exists(), "nothing was saved");
 
-    let mut again = App::start(&x, dir.path(), &[file.to_str().unwrap(), "--restore"], &[]);
-    again.key("ctrl+s");
-    again.wait_line("saved ");
-    again.key("ctrl+q");
-    assert!(again.wait_exit().success());
+    let mut again = fx.start(&[file.to_str().unwrap(), "--restore"], &[]);
+    again.save_and_quit();
     let saved = Sketch::load(&file).unwrap();
     assert_eq!(saved.motion, before.motion, "every finished stroke is back");
     assert!(saved.motion.iter().all(|s| s.points.len() >= 10));
@@ -508,17 +234,13 @@ fn killed_and_restored_keeps_every_finished_stroke() {
 /// frame, and reads the motions and keyframes `parse` and `export` do.
 #[test]
 fn play_shows_what_render_replay_renders() {
-    if skipped() {
+    let Some(fx) = Fixture::new("play_shows_what_render_replay_renders") else {
         return;
-    }
-    let x = Xvfb::start();
-    let dir = tempfile::tempdir().unwrap();
+    };
     let file = sample("jump");
-    let played = dir.path().join("played");
-    let live = dir.path().join("live.clip.ron");
-    let mut app = App::start(
-        &x,
-        dir.path(),
+    let played = fx.path("played");
+    let live = fx.path("live.clip.ron");
+    let mut app = fx.start(
         &["play", file.to_str().unwrap()],
         &[("DOODLE_FRAMES", &played), ("DOODLE_LIVE_CLIP", &live)],
     );
@@ -530,7 +252,7 @@ fn play_shows_what_render_replay_renders() {
         .filter(|l| l.starts_with("motion "))
         .collect();
 
-    let rendered = dir.path().join("rendered/");
+    let rendered = fx.path("rendered/");
     let (code, _, err) = doodle(&[
         "render",
         file.to_str().unwrap(),
@@ -584,7 +306,7 @@ fn play_shows_what_render_replay_renders() {
         })
         .collect();
     assert_eq!(window_motions, parsed);
-    let exported = dir.path().join("export.clip.ron");
+    let exported = fx.path("export.clip.ron");
     let (code, _, _) = doodle(&[
         "export",
         file.to_str().unwrap(),
@@ -622,13 +344,11 @@ fn a_bad_file_is_refused_without_a_window() {
 /// character drawn, and the saved file keeps its strokes.
 #[test]
 fn a_character_drawn_in_the_window_reads_as_drawn() {
-    if skipped() {
+    let Some(fx) = Fixture::new("a_character_drawn_in_the_window_reads_as_drawn") else {
         return;
-    }
-    let x = Xvfb::start();
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("drawn.ron");
-    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    };
+    let file = fx.path("drawn.ron");
+    let mut app = fx.start(&[file.to_str().unwrap()], &[]);
     app.key("c");
     app.wait_line("mode character");
     let drawn = doodle_testkit::character::CharacterSpec::new(200.0)
@@ -640,10 +360,7 @@ fn a_character_drawn_in_the_window_reads_as_drawn() {
         app.script(&app.stroke_script(&points, true, true));
         app.wait_nth("autosaved ", k + 1);
     }
-    app.key("ctrl+s");
-    app.wait_line("saved ");
-    app.key("ctrl+q");
-    assert!(app.wait_exit().success());
+    app.save_and_quit();
     let saved = Sketch::load(&file).unwrap();
     assert_eq!(saved.character.len(), drawn.strokes.len());
     assert!(saved.motion.is_empty());
@@ -665,36 +382,30 @@ fn a_character_drawn_in_the_window_reads_as_drawn() {
 /// start; Enter restores it, Escape discards it.
 #[test]
 fn the_next_start_offers_to_restore() {
-    if skipped() {
+    let Some(fx) = Fixture::new("the_next_start_offers_to_restore") else {
         return;
-    }
-    let x = Xvfb::start();
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("offered.ron");
-    let recovery = dir.path().join("offered.ron.recovery.ron");
+    };
+    let file = fx.path("offered.ron");
+    let recovery = fx.path("offered.ron.recovery.ron");
     let mut left = Sketch::default();
     left.motion.push(doodle_from_the_feet().0);
     left.save(&recovery).unwrap();
 
-    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    let mut app = fx.start(&[file.to_str().unwrap()], &[]);
     app.wait_line("restore offered ");
     app.key("Return");
     app.wait_line("restored ");
-    app.key("ctrl+s");
-    app.wait_line("saved ");
-    app.key("ctrl+q");
-    assert!(app.wait_exit().success());
+    app.save_and_quit();
     assert_eq!(Sketch::load(&file).unwrap().motion, left.motion);
     assert!(!recovery.exists());
 
     // Declined: the file stays as saved and the recovery file goes.
     left.save(&recovery).unwrap();
-    let mut again = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    let mut again = fx.start(&[file.to_str().unwrap()], &[]);
     again.wait_line("restore offered ");
     again.key("Escape");
     again.wait_line("recovery discarded ");
-    again.key("ctrl+q");
-    assert!(again.wait_exit().success());
+    again.quit();
     assert!(!recovery.exists());
 }
 
@@ -719,13 +430,11 @@ fn no_display_is_a_clear_error() {
 /// Zoomed in (`=`), a stroke still lands where it is drawn on the canvas.
 #[test]
 fn zoomed_strokes_land_on_the_canvas_where_drawn() {
-    if skipped() {
+    let Some(fx) = Fixture::new("zoomed_strokes_land_on_the_canvas_where_drawn") else {
         return;
-    }
-    let x = Xvfb::start();
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("zoomed.ron");
-    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    };
+    let file = fx.path("zoomed.ron");
+    let mut app = fx.start(&[file.to_str().unwrap()], &[]);
     app.key("equal");
     let line = app.wait_line("canvas x=");
     let line = if line.contains("zoom=1.25") {
@@ -755,7 +464,7 @@ fn zoomed_strokes_land_on_the_canvas_where_drawn() {
         .collect();
     // The pen stays down past the edge until the view has followed it.
     app.script(&app.stroke_script(&down, true, false));
-    let scrolled_line = |app: &App| {
+    let scrolled_line = |app: &common::window::App| {
         app.lines().iter().any(|l| {
             l.starts_with("canvas x=")
                 && l.split_whitespace()
@@ -765,17 +474,14 @@ fn zoomed_strokes_land_on_the_canvas_where_drawn() {
         })
     };
     let start = Instant::now();
-    while !scrolled_line(&app) && start.elapsed() < PATIENCE {
+    while !scrolled_line(&app) && start.elapsed() < common::window::PATIENCE {
         std::thread::sleep(Duration::from_millis(20));
     }
     let scrolled = scrolled_line(&app);
     app.script("mouseup 1\n");
     app.wait_nth("autosaved ", 2);
     assert!(scrolled, "the view follows the pen past its edge");
-    app.key("ctrl+s");
-    app.wait_line("saved ");
-    app.key("ctrl+q");
-    assert!(app.wait_exit().success());
+    app.save_and_quit();
     let saved = Sketch::load(&file).unwrap();
     let drawn = &saved.motion[0].points;
     assert_eq!(drawn.len(), points.len());
@@ -791,13 +497,11 @@ fn zoomed_strokes_land_on_the_canvas_where_drawn() {
 /// GIF `doodle render` writes of the saved file.
 #[test]
 fn export_from_the_window_is_the_command_lines() {
-    if skipped() {
+    let Some(fx) = Fixture::new("export_from_the_window_is_the_command_lines") else {
         return;
-    }
-    let x = Xvfb::start();
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("exported.ron");
-    let mut app = App::start(&x, dir.path(), &[file.to_str().unwrap()], &[]);
+    };
+    let file = fx.path("exported.ron");
+    let mut app = fx.start(&[file.to_str().unwrap()], &[]);
     // A short doodle: one walk from the feet.
     let (stroke, _) = doodle_from_the_feet();
     let step: Vec<_> = stroke.points.iter().take(20).copied().collect();
@@ -806,21 +510,13 @@ fn export_from_the_window_is_the_command_lines() {
     app.key("ctrl+s");
     app.wait_line("saved ");
     app.key("ctrl+e");
-    app.wait_nth(
-        "frame ",
-        app.lines()
-            .iter()
-            .filter(|l| l.starts_with("frame "))
-            .count()
-            + 2,
-    );
+    app.wait_frame_after("dialog export");
     app.key("Return");
     let done = app.wait_line("exported ");
-    let gif = dir.path().join("exported.gif");
+    let gif = fx.path("exported.gif");
     assert_eq!(done, format!("exported {}", gif.display()));
-    app.key("ctrl+q");
-    assert!(app.wait_exit().success());
-    let cli = dir.path().join("cli.gif");
+    app.quit();
+    let cli = fx.path("cli.gif");
     let (code, _, err) = doodle(&[
         "render",
         file.to_str().unwrap(),
@@ -830,3 +526,90 @@ fn export_from_the_window_is_the_command_lines() {
     assert_eq!(code, 0, "{err}");
     assert_eq!(std::fs::read(&gif).unwrap(), std::fs::read(&cli).unwrap());
 }
+
+/// A short stroke from `x0` along the ground, hopping 90 px.
+fn hop_at(x0: f32) -> Vec<motion_doodle::sketch::Sample> {
+    (0..12)
+        .map(|i| {
+            let u = i as f32 / 11.0;
+            motion_doodle::sketch::Sample::new(
+                x0 + 120.0 * u,
+                600.0 - 90.0 * (u * std::f32::consts::PI).sin(),
+                i as f64 / 60.0,
+            )
+        })
+        .collect()
+}
+
+/// New (`Ctrl+N`) and Open (`Ctrl+O`) with unsaved work ask first, and
+/// Escape keeps the work; with the work saved they do not ask.
+#[test]
+fn new_and_open_with_unsaved_work_ask_first() {
+    let Some(fx) = Fixture::new("new_and_open_with_unsaved_work_ask_first") else {
+        return;
+    };
+    let file = fx.path("kept.ron");
+    let mut app = fx.start(&[file.to_str().unwrap()], &[]);
+    app.script(&app.stroke_script(&hop_at(250.0), true, true));
+    app.wait_line("autosaved ");
+    for (n, (key, asked)) in [("ctrl+n", "new asked"), ("ctrl+o", "open asked")]
+        .into_iter()
+        .enumerate()
+    {
+        app.key(key);
+        app.wait_frame_after(asked);
+        assert!(
+            !app.logged("new sketch") && !app.logged("dialog open"),
+            "{key} with unsaved work asks before it does anything"
+        );
+        app.key("Escape");
+        app.wait_nth("cancelled", n + 1);
+    }
+    // The work is still there.
+    app.key("ctrl+s");
+    app.wait_line("saved ");
+    assert_eq!(Sketch::load(&file).unwrap().motion.len(), 1);
+    // Saved, Open goes straight to its dialog and New to a new sketch.
+    app.key("ctrl+o");
+    app.wait_frame_after("dialog open");
+    app.key("Escape");
+    app.wait_nth("cancelled", 3);
+    app.key("ctrl+n");
+    app.wait_line("new sketch");
+    let lines = app.lines();
+    let asked = lines.iter().filter(|l| l.ends_with(" asked")).count();
+    assert_eq!(asked, 2, "only the two with unsaved work asked: {lines:?}");
+    app.quit();
+    assert_eq!(Sketch::load(&file).unwrap().motion.len(), 1);
+}
+
+/// Paused, nothing changing, the window draws no frames at all.
+#[test]
+fn a_still_window_draws_no_frames() {
+    let Some(fx) = Fixture::new("a_still_window_draws_no_frames") else {
+        return;
+    };
+    let mut app = fx.start(&[], &[]);
+    let frames = |app: &common::window::App| {
+        app.lines()
+            .iter()
+            .filter(|l| l.starts_with("frame "))
+            .count()
+    };
+    // The first frames lay egui out; then it settles.
+    std::thread::sleep(SETTLE);
+    let before = frames(&app);
+    std::thread::sleep(STILL);
+    let drawn = frames(&app) - before;
+    say(&format!(
+        "a still window: {drawn} frames in {} s",
+        STILL.as_secs()
+    ));
+    assert_eq!(drawn, 0, "a still window draws nothing");
+    app.quit();
+}
+
+/// How long a new window may take to settle (egui's first layout passes).
+const SETTLE: Duration = Duration::from_secs(1);
+/// How long a still window is watched: the measure.
+const STILL: Duration = Duration::from_secs(5);

@@ -12,7 +12,8 @@
 //! - the key spacing: every key (60 per second), or every 2nd, 4th or 8th,
 //!   so the differences show (at 60 keys a second they are all but gone).
 
-use super::window::App;
+use super::colours::kind_colour;
+use super::session::Session;
 use crate::curves::rotation::{nlerp, slerp};
 use crate::curves::{AnyTrack, BSpline, Clip, Curve, Interp, Key, SlerpPath, Track};
 use crate::segment::Motion;
@@ -215,70 +216,90 @@ fn shown_keys(clip: &Clip, name: &str, every: usize) -> Vec<Key<f32>> {
     }
 }
 
-impl App {
-    /// The curve panel (in the right-hand column).
-    pub(super) fn curve_panel(&mut self, ui: &mut Ui) {
-        ui.heading("Curves");
-        let clip = self.session.clip().clone();
-        let joints: Vec<String> = clip
-            .tracks
+/// The curve panel (in the right-hand column): the joint shown and the
+/// switches. Returns the joint and the switches when the person changed
+/// them.
+pub fn panel(
+    ui: &mut Ui,
+    session: &Session,
+    joint: &str,
+    view: CurveView,
+    playhead: f32,
+) -> (Option<String>, Option<CurveView>) {
+    ui.heading("Curves");
+    let clip = session.clip();
+    let joints: Vec<&String> = clip
+        .tracks
+        .iter()
+        .filter(|(_, t)| matches!(t, AnyTrack::Scalar(_)))
+        .map(|(n, _)| n)
+        .collect();
+    let mut chosen = joint.to_string();
+    if !joints.iter().any(|n| n.as_str() == joint)
+        && let Some(first) = joints
             .iter()
-            .filter(|(_, t)| matches!(t, AnyTrack::Scalar(_)))
-            .map(|(n, _)| n.clone())
-            .collect();
-        if !joints.contains(&self.curve_joint)
-            && let Some(first) = joints
-                .iter()
-                .find(|n| n.contains("knee"))
-                .or(joints.first())
-        {
-            self.curve_joint = first.clone();
+            .find(|n| n.contains("knee"))
+            .or(joints.first())
+    {
+        chosen = (*first).clone();
+    }
+    egui::ComboBox::from_label("joint")
+        .selected_text(chosen.clone())
+        .show_ui(ui, |ui| {
+            for name in &joints {
+                ui.selectable_value(&mut chosen, (*name).clone(), name.as_str());
+            }
+        });
+    let mut switches = view;
+    ui.horizontal_wrapped(|ui| {
+        for how in Interpolation::ALL {
+            ui.radio_value(&mut switches.joints, how, how.name());
         }
-        egui::ComboBox::from_label("joint")
-            .selected_text(self.curve_joint.clone())
-            .show_ui(ui, |ui| {
-                for name in &joints {
-                    ui.selectable_value(&mut self.curve_joint, name.clone(), name);
-                }
-            });
-        ui.horizontal_wrapped(|ui| {
-            for how in Interpolation::ALL {
-                ui.radio_value(&mut self.interpolation.joints, how, how.name());
-            }
-        });
-        ui.horizontal(|ui| {
-            ui.label("root");
-            ui.radio_value(&mut self.interpolation.root, RootInterp::Slerp, "slerp");
-            ui.radio_value(&mut self.interpolation.root, RootInterp::Nlerp, "nlerp");
-        });
-        ui.horizontal(|ui| {
-            ui.label("keys: every");
-            for n in [1, 2, 4, 8] {
-                ui.radio_value(&mut self.interpolation.every, n, n.to_string());
-            }
-        });
-        let shown = with_interpolation(&clip, self.interpolation);
-        if let Some(AnyTrack::Scalar(track)) = shown.tracks.get(&self.curve_joint) {
-            ui.small("angle (rad) over clip time; dots: keys");
-            let keys = shown_keys(&clip, &self.curve_joint, self.interpolation.every);
-            plot_track(ui, track, &keys, shown.duration.max(1e-3), self.playhead.t);
+    });
+    ui.horizontal(|ui| {
+        ui.label("root");
+        ui.radio_value(&mut switches.root, RootInterp::Slerp, "slerp");
+        ui.radio_value(&mut switches.root, RootInterp::Nlerp, "nlerp");
+    });
+    ui.horizontal(|ui| {
+        ui.label("keys: every");
+        for n in [1, 2, 4, 8] {
+            ui.radio_value(&mut switches.every, n, n.to_string());
         }
-        let settings = self.session.settings();
-        let t = self.playhead.t;
-        let under =
-            self.session.motions().iter().find(|m| {
-                settings.is_some_and(|s| s.clip_time(m.t0) <= t && t <= s.clip_time(m.t1))
-            });
-        match under.or(self.session.motions().last()) {
-            Some(m) => {
-                ui.small(format!("pen timing s(t) of this {}", m.kind));
-                plot_timing(ui, m);
-            }
-            None => {
-                ui.small("Doodle to see the pen's timing s(t).");
+    });
+    if let Some(AnyTrack::Scalar(track)) = clip.tracks.get(&chosen) {
+        ui.small("angle (rad) over clip time; dots: keys");
+        let keys = shown_keys(clip, &chosen, switches.every);
+        let duration = clip.duration.max(1e-3);
+        if switches == CurveView::default() {
+            plot_track(ui, track, &keys, duration, playhead);
+        } else {
+            let mut one = Clip::new(clip.duration);
+            one.tracks
+                .insert(chosen.clone(), AnyTrack::Scalar(track.clone()));
+            let shown = with_interpolation(&one, switches);
+            if let Some(AnyTrack::Scalar(track)) = shown.tracks.get(&chosen) {
+                plot_track(ui, track, &keys, duration, playhead);
             }
         }
     }
+    let settings = session.settings();
+    let under = session.motions().iter().find(|m| {
+        settings.is_some_and(|s| s.clip_time(m.t0) <= playhead && playhead <= s.clip_time(m.t1))
+    });
+    match under.or(session.motions().last()) {
+        Some(m) => {
+            ui.small(format!("pen timing s(t) of this {}", m.kind));
+            plot_timing(ui, m);
+        }
+        None => {
+            ui.small("Doodle to see the pen's timing s(t).");
+        }
+    }
+    (
+        (chosen != joint).then_some(chosen),
+        (switches != view).then_some(switches),
+    )
 }
 
 fn plot_area(ui: &mut Ui, height: f32) -> (Rect, egui::Painter) {
@@ -347,7 +368,7 @@ fn plot_timing(ui: &mut Ui, m: &Motion) {
     let points: Vec<Pos2> = m.progress.iter().map(|&(t, s)| at(t, s)).collect();
     painter.add(egui::Shape::line(
         points,
-        Line::new(1.5, super::ui::kind_colour(m.kind)),
+        Line::new(1.5, kind_colour(m.kind)),
     ));
 }
 

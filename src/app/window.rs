@@ -6,28 +6,98 @@
 //! the time it arrived: egui only sees one batch of events per frame, and
 //! the reader needs each sample's own time.
 
-use super::dialogs::Dialogs;
+use super::commands::{self, Answer, Command};
+use super::dialogs::{Dialogs, FileAction, FileDialog};
 use super::gpu::{EmptyCanvas, Gpu, GpuError, Presented};
 use super::hooks::Hooks;
 use super::playhead::Playhead;
+use super::session::Mode;
 use super::session::Session;
-use super::{AppError, Options};
+use super::ui::{BOTTOM, LEFT, Place, RIGHT, Shown, TOP};
 use crate::render::film::{Film, Look};
-use crate::sketch::Sketch;
+use crate::sketch::{LoadError, Sketch};
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 use winit::application::ApplicationHandler;
-use winit::event::{ElementState, MouseButton, TouchPhase, WindowEvent};
+use winit::event::{ElementState, MouseButton, StartCause, TouchPhase, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::{Window, WindowId};
 
-/// The left and right panels' widths and the menu bar and timeline
-/// heights, in logical px: the canvas (1280 × 720 at 1:1) sits between
-/// them in a window sized to fit it.
-pub const LEFT: f32 = 190.0;
-pub const RIGHT: f32 = 280.0;
-pub const TOP: f32 = 26.0;
-pub const BOTTOM: f32 = 96.0;
+/// How the window was asked for.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// The sketch to open (created on first save when it does not exist).
+    pub file: Option<PathBuf>,
+    /// Restore the recovery file without asking.
+    pub restore: bool,
+    /// `doodle play`: replay the drawing, then loop the animation.
+    pub play: bool,
+}
+
+/// Why the window did not run.
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    #[error(transparent)]
+    Load(#[from] LoadError),
+    #[error("cannot open a window: {0} (is DISPLAY set to a running X server?)")]
+    Window(String),
+    #[error(transparent)]
+    Gpu(#[from] GpuError),
+    #[error("{0}")]
+    Hook(String),
+}
+
+impl AppError {
+    /// Whether the person named a file that does not load (exit 2).
+    pub fn is_bad_input(&self) -> bool {
+        matches!(self, AppError::Load(_))
+    }
+}
+
+/// Opens the window and runs it until it closes.
+pub fn run(options: Options) -> Result<(), AppError> {
+    let sketch = match &options.file {
+        Some(path) if options.play || path.exists() => Sketch::load(path)?,
+        _ => Sketch::default(),
+    };
+    let mut session = Session::new(sketch, options.file.clone());
+    let mut recovery = None;
+    let mut status = String::new();
+    if !options.play
+        && let Some((path, found)) = super::recovery::find(options.file.as_deref())
+    {
+        match found {
+            Ok(sketch) if options.restore => {
+                session = Session::new(sketch, options.file.clone());
+                session.mark_dirty();
+                status = format!("restored {}", path.display());
+            }
+            Ok(sketch) => recovery = Some((path, sketch)),
+            Err(e) => status = format!("the recovery file does not load: {e}"),
+        }
+    }
+    let mut app = App::new(session, &options);
+    if let Some((path, _)) = &recovery {
+        app.hooks
+            .log(format_args!("restore offered {}", path.display()));
+    }
+    app.dialogs.recovery = recovery;
+    app.status = status;
+    app.run()
+}
+
+/// The window's title: the file's name, starred when unsaved.
+fn title(session: &Session) -> String {
+    let name = session.path().and_then(|p| p.file_name()).map_or_else(
+        || "untitled".to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    format!(
+        "{name}{} — Motion Doodle",
+        if session.is_dirty() { " *" } else { "" }
+    )
+}
 
 /// A replay (`doodle play`): the drawing as it was made, then the
 /// animation looping.
@@ -40,26 +110,24 @@ pub struct Replay {
 
 /// The whole app: session state, view settings, the window and its GPU.
 pub struct App {
-    pub(super) session: Session,
-    pub(super) playhead: Playhead,
-    pub(super) look: Look,
+    session: Session,
+    playhead: Playhead,
+    look: Look,
     /// Canvas px per logical px.
-    pub(super) zoom: f32,
-    /// Where the canvas was on screen in the last frame (logical px), and
-    /// the part of the screen its scrolled view shows.
-    pub(super) canvas_rect: egui::Rect,
-    pub(super) canvas_clip: egui::Rect,
-    pub(super) dialogs: Dialogs,
+    zoom: f32,
+    /// Where the canvas was on screen in the last frame.
+    place: Place,
+    dialogs: Dialogs,
     /// The motion selected in the panel, by index.
-    pub(super) selected: Option<usize>,
-    pub(super) status: String,
+    selected: Option<usize>,
+    status: String,
     /// The curve panel's joint (a track name) and the joints'
     /// interpolation in the window.
-    pub(super) curve_joint: String,
-    pub(super) interpolation: super::curves::CurveView,
-    pub(super) replay: Option<Replay>,
-    pub(super) hooks: Hooks,
-    pub(super) quit: bool,
+    curve_joint: String,
+    interpolation: super::curves::CurveView,
+    replay: Option<Replay>,
+    hooks: Hooks,
+    quit: bool,
     window: Option<Arc<Window>>,
     gpu: Option<Gpu>,
     egui_ctx: egui::Context,
@@ -81,6 +149,9 @@ pub struct App {
     /// What the canvas picture shows now.
     last_canvas: Option<CanvasKey>,
     failure: Option<AppError>,
+    /// When egui asked for its next frame, if it did (otherwise the
+    /// window waits for an event and draws nothing).
+    repaint_at: Option<Instant>,
 }
 
 impl App {
@@ -92,8 +163,7 @@ impl App {
             playhead: Playhead::default(),
             look: Look::default(),
             zoom: 1.0,
-            canvas_rect: egui::Rect::NOTHING,
-            canvas_clip: egui::Rect::NOTHING,
+            place: Place::NOTHING,
             dialogs: Dialogs::default(),
             selected: None,
             status: String::new(),
@@ -121,6 +191,7 @@ impl App {
             logged_canvas: None,
             last_canvas: None,
             failure: None,
+            repaint_at: None,
         };
         if app.replay.is_some() {
             app.playhead.t = 0.0;
@@ -149,7 +220,7 @@ impl App {
 
     /// The session was replaced (a file opened, a recovery restored): the
     /// clock continues the new sketch's.
-    pub(super) fn reset_clock(&mut self) {
+    fn reset_clock(&mut self) {
         self.time_base = self.session.sketch().next_stroke_time();
         self.opened = Instant::now();
         self.playhead.t = 0.0;
@@ -158,7 +229,7 @@ impl App {
 
     /// The canvas picture's egui texture, once the GPU is up, when egui is
     /// to draw it (rather than the GPU copying it onto the surface).
-    pub(super) fn gpu_texture(&self) -> Option<egui::TextureId> {
+    fn gpu_texture(&self) -> Option<egui::TextureId> {
         self.gpu
             .as_ref()
             .filter(|g| !g.copies_canvas)
@@ -170,15 +241,39 @@ impl App {
         self.time_base + self.opened.elapsed().as_secs_f64()
     }
 
-    /// A window position (logical px) in canvas px.
-    pub(super) fn to_canvas(&self, p: egui::Pos2) -> (f32, f32) {
-        let c = (p - self.canvas_rect.min) / self.zoom;
-        (c.x, c.y)
-    }
-
-    /// A canvas point in window logical px.
-    pub(super) fn to_screen(&self, x: f32, y: f32) -> egui::Pos2 {
-        self.canvas_rect.min + egui::vec2(x, y) * self.zoom
+    /// One frame of the panels and dialogs; what was asked in them (and
+    /// by the keys) is applied after.
+    fn ui(&mut self, ui: &mut egui::Ui) {
+        let mut asked = Vec::new();
+        // A dialog takes the keys (Ctrl+S under the restore prompt would
+        // save over the work it offers to restore).
+        if !(ui.ctx().egui_wants_keyboard_input() || self.dialogs.any_open()) {
+            asked.extend(commands::pressed(ui.ctx()));
+        }
+        let title = title(&self.session);
+        let shown = Shown {
+            session: &self.session,
+            playhead: &self.playhead,
+            look: &self.look,
+            zoom: self.zoom,
+            selected: self.selected,
+            status: &self.status,
+            title: &title,
+            curve_joint: &self.curve_joint,
+            curves: self.interpolation,
+            texture: self.gpu_texture(),
+        };
+        let (place, from_panels) = super::ui::panels(ui, &shown);
+        self.place = place;
+        asked.extend(from_panels);
+        asked.extend(super::dialogs::show(ui.ctx(), &mut self.dialogs));
+        // What a command changed shows in the next frame.
+        if !asked.is_empty() {
+            ui.ctx().request_repaint();
+        }
+        for command in asked {
+            self.apply(command);
+        }
     }
 
     fn pen_down(&mut self, p: egui::Pos2) {
@@ -189,10 +284,10 @@ impl App {
             .egui_ctx
             .layer_id_at(p)
             .is_none_or(|l| l.order == egui::Order::Background);
-        if !on_top || !self.canvas_rect.contains(p) || self.dialogs.any_open() {
+        if !on_top || !self.place.rect.contains(p) || self.dialogs.any_open() {
             return;
         }
-        let (x, y) = self.to_canvas(p);
+        let (x, y) = self.place.to_canvas(p);
         let t = self.now();
         self.session.pen_down(x, y, t);
         if self.replay.is_some() {
@@ -204,7 +299,7 @@ impl App {
 
     fn pen_move(&mut self, p: egui::Pos2) {
         if self.session.is_drawing() {
-            let (x, y) = self.to_canvas(p);
+            let (x, y) = self.place.to_canvas(p);
             let t = self.now();
             self.session.pen_move(x, y, t);
         }
@@ -220,7 +315,7 @@ impl App {
 
     /// Writes the recovery file (after each finished stroke and each
     /// change).
-    pub(super) fn autosave(&mut self) {
+    fn autosave(&mut self) {
         let path = self.session.path().cloned();
         match super::recovery::save(self.session.sketch(), path.as_deref()) {
             Ok(written) => self
@@ -303,8 +398,8 @@ impl App {
         let screenshot = self.dialogs.screenshot.take();
         let mut textures = output.textures_delta;
         let on_screen = super::gpu::OnScreen {
-            canvas: self.canvas_rect,
-            visible: self.canvas_clip,
+            canvas: self.place.rect,
+            visible: self.place.visible,
         };
         let presented = gpu.present(
             &paint,
@@ -357,15 +452,18 @@ impl App {
         let moving = self.playhead.playing
             && duration > 0.0
             && (self.playhead.t < duration || self.playhead.looping);
-        let busy = moving
-            || self.session.is_drawing()
-            || dumping
-            || output
-                .viewport_output
-                .get(&egui::ViewportId::ROOT)
-                .is_some_and(|v| v.repaint_delay.is_zero());
+        // egui asks for a frame now (a layout that settles over two
+        // passes) or later (a tooltip's delay, an animation's next step).
+        let egui_delay = output
+            .viewport_output
+            .get(&egui::ViewportId::ROOT)
+            .map_or(std::time::Duration::MAX, |v| v.repaint_delay);
+        let busy = moving || self.session.is_drawing() || dumping || egui_delay.is_zero();
+        self.repaint_at = None;
         if busy {
             window.request_redraw();
+        } else if egui_delay < std::time::Duration::MAX {
+            self.repaint_at = Instant::now().checked_add(egui_delay);
         }
         Ok(())
     }
@@ -425,8 +523,9 @@ impl App {
     }
 
     fn log_canvas(&mut self, ppp: f32) {
-        let now = (self.canvas_rect.min, self.zoom);
-        if self.logged_canvas != Some(now) && self.canvas_rect.is_positive() {
+        // What is on screen: the zoom the canvas was laid out at.
+        let now = (self.place.rect.min, self.place.zoom);
+        if self.logged_canvas != Some(now) && self.place.rect.is_positive() {
             self.logged_canvas = Some(now);
             self.hooks.log(format_args!(
                 "canvas x={} y={} zoom={} ppp={ppp}",
@@ -436,7 +535,7 @@ impl App {
     }
 
     /// Opens the sketch at `path` in place of this one.
-    pub(super) fn open(&mut self, path: &std::path::Path) {
+    fn open(&mut self, path: &std::path::Path) {
         match Sketch::load(path) {
             Ok(sketch) => {
                 self.session.replace(sketch, Some(path.to_owned()));
@@ -449,7 +548,7 @@ impl App {
 
     /// Saves to `path` (the file's name from now on); the recovery file
     /// goes.
-    pub(super) fn save(&mut self, path: &std::path::Path) {
+    fn save(&mut self, path: &std::path::Path) {
         let old = self.session.path().cloned();
         if let Err(e) = self.session.sketch().save(path) {
             self.status = e.to_string();
@@ -489,16 +588,181 @@ impl App {
         }
     }
 
-    /// Asks before quitting with unsaved work.
-    pub(super) fn request_quit(&mut self) {
-        if self.session.is_dirty() {
-            self.dialogs.confirm_quit = true;
-            self.hooks.log(format_args!("quit asked"));
-        } else {
-            self.quit = true;
+    /// Does what a panel, a menu, a key or a dialog asked. A command that
+    /// throws away unsaved work asks first ([`Command::discards_work`]).
+    fn apply(&mut self, command: Command) {
+        if command.discards_work() && self.session.is_dirty() {
+            self.hooks.log(format_args!("{} asked", ask_name(&command)));
+            self.dialogs.confirm = Some(command);
+            return;
+        }
+        self.perform(command);
+    }
+
+    /// Does `command` without asking.
+    fn perform(&mut self, command: Command) {
+        let duration = self.session.clip().duration;
+        match command {
+            Command::New => {
+                self.session.replace(Sketch::default(), None);
+                self.reset_clock();
+                self.hooks.log(format_args!("new sketch"));
+            }
+            Command::Open => self.open_dialog(FileAction::Open),
+            Command::Save => self.save_or_ask(None),
+            Command::SaveAs => self.open_dialog(FileAction::Save),
+            Command::Export => self.open_dialog(FileAction::Export),
+            Command::Quit => self.quit = true,
+            Command::Undo => {
+                if self.session.undo() {
+                    self.autosave();
+                }
+            }
+            Command::Redo => {
+                if self.session.redo() {
+                    self.autosave();
+                }
+            }
+            Command::CutGesture => {
+                if self.session.cut_last_gesture() {
+                    self.autosave();
+                }
+            }
+            Command::ZoomReset => self.zoom = 1.0,
+            Command::ZoomIn => self.zoom = commands::zoom_step(self.zoom, 1),
+            Command::ZoomOut => self.zoom = commands::zoom_step(self.zoom, -1),
+            Command::CheatSheet => self.dialogs.cheat_sheet = !self.dialogs.cheat_sheet,
+            Command::Screenshot => self.dialogs.screenshot = Some(self.hooks.next_screenshot()),
+            Command::PlayPause => self.playhead.toggle(),
+            Command::StepBack => self.playhead.step(-1, duration),
+            Command::StepOn => self.playhead.step(1, duration),
+            Command::ToggleLoop => self.playhead.looping = !self.playhead.looping,
+            Command::ToggleOnion => {
+                self.look.onion = if self.look.onion == 0 { ONION } else { 0 };
+            }
+            Command::SetMode(mode) => {
+                if self.session.mode != mode {
+                    self.session.mode = mode;
+                    let name = match mode {
+                        Mode::Character => "character",
+                        Mode::Motion => "motion",
+                    };
+                    self.hooks.log(format_args!("mode {name}"));
+                }
+            }
+            Command::SetRate(rate) => self.playhead.set_rate(rate),
+            Command::SetSpeed(speed) => {
+                self.session.set_speed(speed);
+                self.autosave();
+            }
+            Command::Seek(t) => {
+                self.playhead.playing = false;
+                self.playhead.seek(t, duration);
+            }
+            Command::Select(i) => self.selected = Some(i),
+            Command::SetEdit(edit) => {
+                self.session.set_edit(edit);
+                self.autosave();
+            }
+            Command::AssignLink(stroke, link) => {
+                if self.session.assign_link(stroke, link) {
+                    self.autosave();
+                }
+            }
+            Command::SetCurveJoint(name) => self.curve_joint = name,
+            Command::SetCurveView(view) => self.interpolation = view,
+            Command::Answer(answer) => self.answer(answer),
         }
     }
+
+    /// What the person chose in a dialog.
+    fn answer(&mut self, answer: Answer) {
+        match answer {
+            Answer::SaveThen(then) => {
+                self.dialogs.confirm = None;
+                self.save_or_ask(Some(*then));
+            }
+            Answer::Discard(then) => {
+                self.dialogs.confirm = None;
+                self.hooks.log(format_args!("discarded"));
+                self.perform(*then);
+            }
+            Answer::Cancel => {
+                self.dialogs.confirm = None;
+                self.hooks.log(format_args!("cancelled"));
+            }
+            Answer::Restore => {
+                if let Some((path, sketch)) = self.dialogs.recovery.take() {
+                    let file = self.session.path().cloned();
+                    self.session.replace(sketch, file);
+                    self.session.mark_dirty();
+                    self.reset_clock();
+                    self.hooks.log(format_args!("restored {}", path.display()));
+                }
+            }
+            Answer::DiscardRecovery => {
+                if let Some((path, _)) = self.dialogs.recovery.take() {
+                    let _ = super::recovery::discard(self.session.path().map(|p| p.as_path()));
+                    self.hooks
+                        .log(format_args!("recovery discarded {}", path.display()));
+                }
+            }
+            Answer::SaveTo(path, then) => {
+                self.save(&path);
+                if let Some(then) = then
+                    && !self.session.is_dirty()
+                {
+                    self.apply(*then);
+                }
+            }
+            Answer::OpenPath(path) => self.open(&path),
+            Answer::ExportTo(path) => self.export(&path),
+        }
+    }
+
+    fn open_dialog(&mut self, action: FileAction) {
+        self.dialogs.file = Some(FileDialog::new(action, self.session.path()));
+        self.hooks.log(format_args!("dialog {}", action.name()));
+    }
+
+    /// Ctrl+S: saves to the file's name, or asks for one; then does `then`
+    /// (what a "Save" in the question before discarding goes on to do).
+    fn save_or_ask(&mut self, then: Option<Command>) {
+        match self.session.path().cloned() {
+            Some(path) => self.answer(Answer::SaveTo(path, then.map(Box::new))),
+            None => {
+                self.open_dialog(FileAction::Save);
+                if let Some(dialog) = self.dialogs.file.as_mut() {
+                    dialog.then = then.map(Box::new);
+                }
+            }
+        }
+    }
+
+    /// Export from the menu: the same calls as `doodle export` and `doodle
+    /// render`, on the sketch as it is now.
+    fn export(&mut self, path: &std::path::Path) {
+        self.status = match super::dialogs::export(self.session.sketch(), path) {
+            Ok(()) => format!("exported {}", path.display()),
+            Err(e) => e,
+        };
+        let status = self.status.clone();
+        self.hooks.log(format_args!("{status}"));
+    }
 }
+
+/// How the log names the question before a command that discards work.
+fn ask_name(command: &Command) -> &'static str {
+    match command {
+        Command::New => "new",
+        Command::Open => "open",
+        _ => "quit",
+    }
+}
+
+/// The onion skin's ghosts when it is on: three earlier poses, enough to
+/// read a motion's arc without hiding the character.
+const ONION: u32 = 3;
 
 /// Everything the canvas picture depends on.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -515,6 +779,20 @@ struct CanvasKey {
 const FRAME_RATE: f64 = 30.0;
 
 impl ApplicationHandler for App {
+    fn new_events(&mut self, _: &ActiveEventLoop, cause: StartCause) {
+        if let (StartCause::ResumeTimeReached { .. }, Some(window)) = (cause, &self.window) {
+            self.repaint_at = None;
+            window.request_redraw();
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        event_loop.set_control_flow(match self.repaint_at {
+            Some(at) => ControlFlow::WaitUntil(at),
+            None => ControlFlow::Wait,
+        });
+    }
+
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.window.is_some() {
             return;
@@ -525,7 +803,7 @@ impl ApplicationHandler for App {
             (canvas.height + TOP + BOTTOM + 24.0).min(1060.0),
         );
         let attributes = Window::default_attributes()
-            .with_title(super::title(&self.session))
+            .with_title(title(&self.session))
             .with_inner_size(size);
         let window = match event_loop.create_window(attributes) {
             Ok(w) => Arc::new(w),
@@ -565,13 +843,20 @@ impl ApplicationHandler for App {
         let Some(window) = self.window.clone() else {
             return;
         };
-        if let Some(state) = self.egui_state.as_mut() {
-            let _ = state.on_window_event(&window, &event);
-        }
+        // Only what egui shows changing (a hover, a key, a resize) or a pen
+        // sample asks for a frame: a window with nothing changing draws none.
+        let mut repaint = self
+            .egui_state
+            .as_mut()
+            .is_some_and(|s| s.on_window_event(&window, &event).repaint);
+        let redrawn = event == WindowEvent::RedrawRequested;
         let ppp = self.egui_ctx.pixels_per_point();
         let logical = |x: f64, y: f64| egui::pos2(x as f32 / ppp, y as f32 / ppp);
         match event {
-            WindowEvent::CloseRequested => self.request_quit(),
+            WindowEvent::CloseRequested => {
+                self.apply(Command::Quit);
+                repaint = true;
+            }
             WindowEvent::Resized(size) => {
                 if let Some(gpu) = self.gpu.as_mut() {
                     gpu.resize(size.width, size.height);
@@ -624,6 +909,9 @@ impl ApplicationHandler for App {
             event_loop.exit();
             return;
         }
-        window.request_redraw();
+        // A redraw asks for the next itself, when something moves.
+        if !redrawn && (repaint || self.session.is_drawing()) {
+            window.request_redraw();
+        }
     }
 }

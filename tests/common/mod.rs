@@ -5,6 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+pub mod window;
+
 /// Runs `doodle` with `args`: (exit code, stdout, stderr). Whatever the
 /// input, it must not panic.
 pub fn doodle(args: &[&str]) -> (i32, String, String) {
