@@ -596,9 +596,19 @@ fn a_still_window_draws_no_frames() {
             .filter(|l| l.starts_with("frame "))
             .count()
     };
-    // The first frames lay egui out; then it settles.
-    std::thread::sleep(SETTLE);
-    let before = frames(&app);
+    // The first frames lay egui out; then it settles (a second with no
+    // frame: on a loaded machine the first ones come late).
+    app.wait_line("frame ");
+    let start = Instant::now();
+    let mut before = frames(&app);
+    loop {
+        std::thread::sleep(SETTLE);
+        let now = frames(&app);
+        if now == before || start.elapsed() > common::window::PATIENCE {
+            break;
+        }
+        before = now;
+    }
     std::thread::sleep(STILL);
     let drawn = frames(&app) - before;
     say(&format!(
@@ -609,7 +619,8 @@ fn a_still_window_draws_no_frames() {
     app.quit();
 }
 
-/// How long a new window may take to settle (egui's first layout passes).
+/// How long with no frame counts as settled (after egui's first layout
+/// passes).
 const SETTLE: Duration = Duration::from_secs(1);
 /// How long a still window is watched: the measure.
 const STILL: Duration = Duration::from_secs(5);

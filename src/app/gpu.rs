@@ -60,6 +60,60 @@ pub struct Gpu {
     /// (egui then draws only around and over it); otherwise egui draws it
     /// as an image, which costs a software rasterizer far more.
     pub copies_canvas: bool,
+    /// The panels as last drawn, copied onto the surface while they stay
+    /// the same.
+    panels: Option<PanelCache>,
+}
+
+/// The panels (everything egui draws outside the canvas view) drawn into
+/// a texture of the surface's size and kept while their triangles stay the
+/// same: a software rasterizer then draws, each frame, only the overlay on
+/// the canvas, and copies the rest (a copy costs a small part of drawing
+/// the panels' text again).
+struct PanelCache {
+    texture: wgpu::Texture,
+    /// What was drawn into it: [`fingerprint`] of the panels' triangles.
+    drawn: Option<u64>,
+}
+
+/// egui's output for one frame, and where on it the canvas overlay starts
+/// (`None`: the overlay is not last, e.g. under a dialog or a menu, so the
+/// panels cannot be kept apart from it).
+pub struct Paint<'a> {
+    pub primitives: &'a [egui::ClippedPrimitive],
+    pub overlay_from: Option<usize>,
+}
+
+/// A hash of triangles: equal triangles, equal fingerprint.
+fn fingerprint(primitives: &[egui::ClippedPrimitive]) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    for p in primitives {
+        for v in [p.clip_rect.min, p.clip_rect.max] {
+            (v.x.to_bits(), v.y.to_bits()).hash(&mut h);
+        }
+        match &p.primitive {
+            egui::epaint::Primitive::Mesh(mesh) => {
+                mesh.texture_id.hash(&mut h);
+                mesh.indices.hash(&mut h);
+                for v in &mesh.vertices {
+                    (v.pos.x.to_bits(), v.pos.y.to_bits()).hash(&mut h);
+                    (v.uv.x.to_bits(), v.uv.y.to_bits()).hash(&mut h);
+                    v.color.to_array().hash(&mut h);
+                }
+            }
+            // A callback draws what it likes: never the same twice.
+            egui::epaint::Primitive::Callback(_) => h.write_u64(rand_u64()),
+        }
+    }
+    h.finish()
+}
+
+/// A number that differs on each call (for what must never match).
+fn rand_u64() -> u64 {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static N: AtomicU64 = AtomicU64::new(0);
+    N.fetch_add(1, Ordering::Relaxed) ^ 0x9e37_79b9_7f4a_7c15
 }
 
 /// The colour around the canvas and under the panels: egui's dark panel
@@ -170,6 +224,7 @@ impl Gpu {
             egui,
             canvas_texture,
             copies_canvas,
+            panels: None,
         })
     }
 
@@ -242,13 +297,19 @@ impl Gpu {
     /// presents it; `screenshot`: also writes the window's picture there.
     pub fn present(
         &mut self,
-        paint: &[egui::ClippedPrimitive],
+        paint: Paint,
         textures: &mut egui::TexturesDelta,
         pixels_per_point: f32,
         on_screen: Option<OnScreen>,
         screenshot: Option<&Path>,
     ) -> Result<Presented, GpuError> {
-        // egui's textures (its font atlas) change even in a skipped frame.
+        // egui's textures (its font atlas) change even in a skipped frame;
+        // the panels drawn with the old ones are then stale.
+        if !textures.set.is_empty()
+            && let Some(cache) = self.panels.as_mut()
+        {
+            cache.drawn = None;
+        }
         for (id, deltas) in &textures.set {
             for delta in deltas {
                 self.egui
@@ -265,7 +326,7 @@ impl Gpu {
 
     fn present_frame(
         &mut self,
-        paint: &[egui::ClippedPrimitive],
+        paint: Paint,
         pixels_per_point: f32,
         on_screen: Option<OnScreen>,
         screenshot: Option<&Path>,
@@ -302,6 +363,21 @@ impl Gpu {
             size_in_pixels: [self.config.width, self.config.height],
             pixels_per_point,
         };
+        let view = texture.texture.create_view(&Default::default());
+        let background = BACKGROUND;
+        let copy = on_screen
+            .filter(|_| self.copies_canvas)
+            .and_then(|o| self.canvas_copy(o, pixels_per_point));
+        // The panels from their cache where they can be kept apart from
+        // the overlay; otherwise all of egui's frame in one pass.
+        let (under, over) = match (copy, paint.overlay_from) {
+            (Some(_), Some(i)) => paint.primitives.split_at(i),
+            _ => (&[][..], paint.primitives),
+        };
+        let cached = copy.is_some() && paint.overlay_from.is_some();
+        if cached {
+            self.draw_panels(under, &screen);
+        }
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -309,28 +385,30 @@ impl Gpu {
             });
         let extra =
             self.egui
-                .update_buffers(&self.device, &self.queue, &mut encoder, paint, &screen);
-        let view = texture.texture.create_view(&Default::default());
-        let background = BACKGROUND;
-        let copy = on_screen
-            .filter(|_| self.copies_canvas)
-            .and_then(|o| self.canvas_copy(o, pixels_per_point));
+                .update_buffers(&self.device, &self.queue, &mut encoder, over, &screen);
         if let Some((from, to, size)) = copy {
-            // Clear, put the canvas picture in its place, then egui on top
-            // (its labels over the canvas).
-            drop(encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("doodle clear"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    resolve_target: None,
-                    depth_slice: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(background),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                ..Default::default()
-            }));
+            // The panels (or a clear), the canvas picture in its place,
+            // then egui on top (its labels over the canvas).
+            match self.panels.as_ref().filter(|_| cached) {
+                Some(cache) => encoder.copy_texture_to_texture(
+                    cache.texture.as_image_copy(),
+                    texture.texture.as_image_copy(),
+                    cache.texture.size(),
+                ),
+                None => drop(encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("doodle clear"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &view,
+                        resolve_target: None,
+                        depth_slice: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(background),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    ..Default::default()
+                })),
+            }
             encoder.copy_texture_to_texture(
                 wgpu::TexelCopyTextureInfo {
                     texture: self.canvas.picture_texture(),
@@ -367,7 +445,7 @@ impl Gpu {
                     ..Default::default()
                 })
                 .forget_lifetime();
-            self.egui.render(&mut pass, paint, &screen);
+            self.egui.render(&mut pass, over, &screen);
         }
         let readback = screenshot.map(|_| self.copy_out(&mut encoder, &texture.texture));
         self.queue
@@ -378,6 +456,78 @@ impl Gpu {
         self.window.pre_present_notify();
         self.queue.present(texture);
         Ok(Presented::Shown)
+    }
+
+    /// Draws the panels into their cache, unless it holds them already
+    /// (its own submission: egui's renderer holds one frame's buffers at a
+    /// time, and the overlay's come after).
+    fn draw_panels(
+        &mut self,
+        panels: &[egui::ClippedPrimitive],
+        screen: &egui_wgpu::ScreenDescriptor,
+    ) {
+        let size = wgpu::Extent3d {
+            width: self.config.width,
+            height: self.config.height,
+            depth_or_array_layers: 1,
+        };
+        if self
+            .panels
+            .as_ref()
+            .is_none_or(|c| c.texture.size() != size)
+        {
+            let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("doodle panels"),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: self.config.format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+            self.panels = Some(PanelCache {
+                texture,
+                drawn: None,
+            });
+        }
+        let print = fingerprint(panels);
+        let Some(cache) = self.panels.as_mut() else {
+            return;
+        };
+        if cache.drawn == Some(print) {
+            return;
+        }
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("doodle panels"),
+            });
+        let extra =
+            self.egui
+                .update_buffers(&self.device, &self.queue, &mut encoder, panels, screen);
+        let view = cache.texture.create_view(&Default::default());
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("doodle panels"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &view,
+                        resolve_target: None,
+                        depth_slice: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(BACKGROUND),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    ..Default::default()
+                })
+                .forget_lifetime();
+            self.egui.render(&mut pass, panels, screen);
+        }
+        self.queue
+            .submit(extra.into_iter().chain([encoder.finish()]));
+        cache.drawn = Some(print);
     }
 
     /// The part of the canvas picture to copy, and where to on the surface:

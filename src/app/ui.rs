@@ -493,11 +493,21 @@ fn labels(ui: &mut Ui, session: &Session, place: &Place) {
             colour,
         );
     }
-    // The pen's own stroke, and the gesture under it.
+    // The pen's own stroke, and the gesture under it. In Motion mode only
+    // the part past the last final motion: the motions' own lines cover the
+    // rest (drawing it twice doubles the overlay's cost).
     if let Some((mode, stroke)) = session.pen_stroke() {
+        let covered = match mode {
+            Mode::Motion => session
+                .read_motions()
+                .last()
+                .map_or(f64::NEG_INFINITY, |m| m.t1),
+            Mode::Character => f64::NEG_INFINITY,
+        };
         let points: Vec<Pos2> = stroke
             .points
             .iter()
+            .filter(|s| s.t >= covered - 1e-9)
             .map(|s| place.to_screen(s.x, s.y))
             .collect();
         if points.len() > 1 {

@@ -351,7 +351,7 @@ impl App {
             state.handle_platform_output(&window, output.platform_output);
         }
         let ppp = output.pixels_per_point;
-        let paint = ctx.tessellate(output.shapes, ppp);
+        let (paint, overlay_from) = tessellate(&ctx, output.shapes, ppp, self.place.visible);
         let ui_done = Instant::now();
         self.log_canvas(ppp);
         // The canvas: the replay's frame, or the playhead's.
@@ -401,8 +401,12 @@ impl App {
             canvas: self.place.rect,
             visible: self.place.visible,
         };
+        let paint = super::gpu::Paint {
+            primitives: &paint,
+            overlay_from,
+        };
         let presented = gpu.present(
-            &paint,
+            paint,
             &mut textures,
             ppp,
             Some(on_screen),
@@ -763,6 +767,51 @@ fn ask_name(command: &Command) -> &'static str {
 /// The onion skin's ghosts when it is on: three earlier poses, enough to
 /// read a motion's arc without hiding the character.
 const ONION: u32 = 3;
+
+/// egui's shapes as triangles, in their order. The canvas overlay (the
+/// shapes clipped to the canvas view: the doodle's coloured lines, the
+/// pen's stroke, the labels) goes without feathering: its lines grow with
+/// the doodle, and feathering triples their triangles, which a software
+/// rasterizer pays for each one (half of a drawing frame on lavapipe, for
+/// a doodle of a few hundred samples). The panels keep theirs.
+///
+/// Also where the overlay starts, when it comes last (the panels before
+/// it can then be drawn once and kept: `gpu::Paint`).
+fn tessellate(
+    ctx: &egui::Context,
+    shapes: Vec<egui::epaint::ClippedShape>,
+    ppp: f32,
+    overlay: egui::Rect,
+) -> (Vec<egui::ClippedPrimitive>, Option<usize>) {
+    let on_canvas = |s: &egui::epaint::ClippedShape| overlay.expand(1.0).contains_rect(s.clip_rect);
+    let feathered = ctx.tessellation_options(|t| t.feathering);
+    let mut out = Vec::new();
+    // Where each run of overlay shapes started, and whether the last run
+    // is the overlay.
+    let mut overlay_runs = Vec::new();
+    let mut last_is_overlay = false;
+    let mut shapes = shapes.into_iter().peekable();
+    while let Some(first) = shapes.next() {
+        let flat = on_canvas(&first);
+        if flat {
+            overlay_runs.push(out.len());
+        }
+        last_is_overlay = flat;
+        let mut run = vec![first];
+        while let Some(next) = shapes.next_if(|s| on_canvas(s) == flat) {
+            run.push(next);
+        }
+        ctx.tessellation_options_mut(|t| t.feathering = feathered && !flat);
+        out.extend(ctx.tessellate(run, ppp));
+    }
+    ctx.tessellation_options_mut(|t| t.feathering = feathered);
+    let overlay_from = match overlay_runs[..] {
+        [] => Some(out.len()),
+        [from] if last_is_overlay => Some(from),
+        _ => None,
+    };
+    (out, overlay_from)
+}
 
 /// Everything the canvas picture depends on.
 #[derive(Clone, Copy, Debug, PartialEq)]
