@@ -63,6 +63,9 @@ pub struct Gpu {
     /// The panels as last drawn, copied onto the surface while they stay
     /// the same.
     panels: Option<PanelCache>,
+    /// Whether the panels are kept (`DOODLE_PANEL_CACHE=0` draws them
+    /// every frame, to measure what keeping them saves).
+    panels_cached: bool,
 }
 
 /// The panels (everything egui draws outside the canvas view) drawn into
@@ -225,6 +228,7 @@ impl Gpu {
             canvas_texture,
             copies_canvas,
             panels: None,
+            panels_cached: std::env::var_os("DOODLE_PANEL_CACHE").is_none_or(|v| v != "0"),
         })
     }
 
@@ -370,11 +374,11 @@ impl Gpu {
             .and_then(|o| self.canvas_copy(o, pixels_per_point));
         // The panels from their cache where they can be kept apart from
         // the overlay; otherwise all of egui's frame in one pass.
-        let (under, over) = match (copy, paint.overlay_from) {
-            (Some(_), Some(i)) => paint.primitives.split_at(i),
+        let cached = copy.is_some() && paint.overlay_from.is_some() && self.panels_cached;
+        let (under, over) = match paint.overlay_from {
+            Some(i) if cached => paint.primitives.split_at(i),
             _ => (&[][..], paint.primitives),
         };
-        let cached = copy.is_some() && paint.overlay_from.is_some();
         if cached {
             self.draw_panels(under, &screen);
         }

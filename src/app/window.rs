@@ -152,6 +152,9 @@ pub struct App {
     /// When egui asked for its next frame, if it did (otherwise the
     /// window waits for an event and draws nothing).
     repaint_at: Option<Instant>,
+    /// A finished stroke to write to the recovery file once the frame
+    /// showing it is presented.
+    autosave_after_frame: bool,
 }
 
 impl App {
@@ -192,6 +195,7 @@ impl App {
             last_canvas: None,
             failure: None,
             repaint_at: None,
+            autosave_after_frame: false,
         };
         if app.replay.is_some() {
             app.playhead.t = 0.0;
@@ -309,7 +313,9 @@ impl App {
         let before = self.session.clip().duration;
         if self.session.pen_up() {
             self.lifted = Some((Instant::now(), before));
-            self.autosave();
+            // After the frame that shows the lift: the write waits on the
+            // disk (it syncs), and the character should move at once.
+            self.autosave_after_frame = true;
         }
     }
 
@@ -442,6 +448,9 @@ impl App {
                     at.elapsed().as_secs_f64() * 1000.0
                 ));
             }
+        }
+        if std::mem::take(&mut self.autosave_after_frame) {
+            self.autosave();
         }
         if let Some(r) = self.replay.as_mut()
             && r.first_pass
