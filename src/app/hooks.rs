@@ -9,7 +9,11 @@
 //!   `lift latency_ms=…` (pen-up to the first frame presented with the
 //!   character performing what the lift made final), `saved PATH`,
 //!   `autosaved PATH`, `exported PATH` (or why not), `restore offered PATH`, `restored PATH`,
-//!   `recovery discarded PATH`, `mode character|motion`, `quit asked` (unsaved work), `screenshot PATH`,
+//!   `recovery discarded PATH`, `mode character|motion`, `new asked`,
+//!   `open asked`, `quit asked` (a command that would discard unsaved work,
+//!   asking first), `cancelled` (a question or the file dialog closed),
+//!   `discarded` (the work dropped as asked), `new sketch`, `dialog
+//!   open|save|export` (the file dialog opened), `screenshot PATH`,
 //!   `motion kind=… t0=… t1=…` (after a save or a replay), `frames done N`.
 //! - `DOODLE_FRAMES=DIR` (with `doodle play`): the replay is drawn at 30
 //!   frames a clip second instead of by the wall clock, each frame's canvas
@@ -19,6 +23,10 @@
 //!   live animation (read and synthesized while drawing) to PATH through
 //!   `export::write_file`, to compare with `doodle export` of the saved
 //!   file.
+//!
+//! - `DOODLE_PANEL_CACHE=0`: the panels drawn every frame instead of kept
+//!   in a texture while they stay the same (`gpu.rs`), to measure what
+//!   keeping them saves.
 //!
 //! F12 writes a screenshot of the window, `doodle-screenshot-N.png` in the
 //! current folder (or in `DOODLE_SCREENSHOTS=DIR`).

@@ -1,6 +1,8 @@
-//! The window: winit's event loop, pointer input to the [`Session`], and
-//! each frame (egui's panels, the canvas through the shared renderer,
-//! present).
+//! The window: winit's event loop, pointer input to the [`Session`], each
+//! frame (egui's panels, the canvas through the shared renderer, present),
+//! and the CPU state, [`App`], which alone changes: the panels and dialogs
+//! return [`Command`]s and [`App::apply`] carries them out, asking first
+//! before one that would discard unsaved work.
 //!
 //! Pen samples are taken here, as winit delivers them, each stamped with
 //! the time it arrived: egui only sees one batch of events per frame, and
@@ -11,8 +13,7 @@ use super::dialogs::{Dialogs, FileAction, FileDialog};
 use super::gpu::{EmptyCanvas, Gpu, GpuError, Presented};
 use super::hooks::Hooks;
 use super::playhead::Playhead;
-use super::session::Mode;
-use super::session::Session;
+use super::session::{Mode, Session};
 use super::ui::{BOTTOM, LEFT, Place, RIGHT, Shown, TOP};
 use crate::render::film::{Film, Look};
 use crate::sketch::{LoadError, Sketch};
