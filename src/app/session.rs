@@ -363,8 +363,12 @@ impl Session {
 
     /// Replaces the sketch (a file opened, a recovery restored).
     pub fn replace(&mut self, sketch: Sketch, path: Option<PathBuf>) {
+        // The generation goes on from the old session's: a new one counting
+        // from 0 again could match what the window last drew and leave the
+        // old drawing on screen.
+        let generation = self.generation + 1;
         *self = Session::new(sketch, path);
-        self.generation += 1;
+        self.generation = generation;
     }
 
     fn remember(&mut self) {
@@ -400,6 +404,17 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_replaced_session_is_a_new_generation() {
+        let mut session = Session::new(Sketch::default(), None);
+        session.pen_down(300.0, 600.0, 0.0);
+        session.pen_move(340.0, 560.0, 0.1);
+        session.pen_up();
+        let before = session.generation();
+        session.replace(Sketch::default(), None);
+        assert!(session.generation() > before);
+    }
     use crate::sketch::{Direction, Facing, MotionKind};
     use doodle_testkit::doodle::{DoodleSpec, Gesture, draw};
     use doodle_testkit::hand::{Hand, Rng};

@@ -251,9 +251,14 @@ impl App {
     fn ui(&mut self, ui: &mut egui::Ui) {
         let mut asked = Vec::new();
         // A dialog takes the keys (Ctrl+S under the restore prompt would
-        // save over the work it offers to restore).
-        if !(ui.ctx().egui_wants_keyboard_input() || self.dialogs.any_open()) {
-            asked.extend(commands::pressed(ui.ctx()));
+        // save over the work it offers to restore), all but the screenshot.
+        if !ui.ctx().egui_wants_keyboard_input() {
+            let dialog = self.dialogs.any_open();
+            asked.extend(
+                commands::pressed(ui.ctx())
+                    .into_iter()
+                    .filter(|c| !dialog || *c == Command::Screenshot),
+            );
         }
         let title = title(&self.session);
         let shown = Shown {
