@@ -5,6 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+pub mod window;
+
 /// Runs `doodle` with `args`: (exit code, stdout, stderr). Whatever the
 /// input, it must not panic.
 pub fn doodle(args: &[&str]) -> (i32, String, String) {
@@ -66,12 +68,17 @@ pub fn read_csv(path: &Path) -> Vec<CsvFrame> {
     frames
 }
 
-/// Says on the test run's own stderr that a test did not run, and why.
-/// libtest captures `eprintln!` of a passing test, so this writes past the
-/// capture: the line shows in CI's log beside the `ok`.
-pub fn say_skipped(test: &str, why: &str) {
+/// A line on the test run's own stderr: libtest captures `eprintln!` of a
+/// passing test, so this writes past the capture and the line shows in
+/// CI's log beside the `ok`.
+pub fn say(line: &str) {
     use std::io::Write;
-    let _ = writeln!(std::io::stderr().lock(), "SKIPPED {test}: {why}");
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
+}
+
+/// Says, past the capture, that a test did not run, and why.
+pub fn say_skipped(test: &str, why: &str) {
+    say(&format!("SKIPPED {test}: {why}"));
 }
 
 /// Whether the GPU tests are switched off (`DOODLE_SKIP_GPU`, for a machine
