@@ -6,6 +6,7 @@
 //! the test harness's capture (so `cargo test` shows it even when the test
 //! passes); on CI (`CI` set) a missing tool fails the test instead.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
