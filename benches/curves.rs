@@ -23,7 +23,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec2;
 
 use bevy_curve::{CubicCardinalSpline, CubicCurve, CubicGenerator};
-use motion_doodle::curves::Track;
+use motion_doodle::curves::{Curve, Track};
 use splines::{Interpolation, Key, Spline};
 
 const SWEEP: usize = 4096;

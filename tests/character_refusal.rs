@@ -5,6 +5,7 @@ use doodle_testkit::{CharacterSpec, Malformation, Rng};
 use motion_doodle::character::{Character, CharacterError, Doubt};
 use motion_doodle::sketch::{Link, Links, Sample, Stroke};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 fn specs(seed: u64, n: usize) -> Vec<CharacterSpec> {
     let mut rng = Rng::new(seed);
@@ -149,7 +150,12 @@ fn strokes_strategy() -> impl Strategy<Value = Vec<Stroke>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(ProptestConfig {
+        // The regression files sit next to this file (tests/ has no lib.rs
+        // for proptest's default to find): every recorded case runs first.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(300)
+    })]
 
     #[test]
     fn random_strokes_read_or_are_refused(strokes in strokes_strategy(), pick in any::<[u8; 7]>()) {

@@ -6,9 +6,10 @@ use std::f32::consts::TAU;
 
 use glam::{Quat, Vec2};
 use motion_doodle::curves::{
-    AnyTrack, Clip, ClipError, ClipFormat, EaseFamily, EaseMode, Easing, Interp, Key, Track,
+    AnyTrack, Clip, ClipError, ClipFormat, Curve, EaseFamily, EaseMode, Easing, Interp, Key, Track,
 };
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 fn interp() -> impl Strategy<Value = Interp> {
     prop_oneof![
@@ -60,7 +61,12 @@ fn clip() -> impl Strategy<Value = Clip> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(ProptestConfig {
+        // The regression files sit next to this file (tests/ has no lib.rs
+        // for proptest's default to find): every recorded case runs first.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(256)
+    })]
 
     #[test]
     fn clips_round_trip_through_ron_and_json(c in clip()) {

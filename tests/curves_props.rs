@@ -10,10 +10,11 @@ use motion_doodle::curves::planar::{
 use motion_doodle::curves::rotation::{euler_from_quat, nlerp, quat_from_euler, slerp};
 use motion_doodle::curves::{
     ArcLength, AxisAngle, BSpline, CatmullRom, CubicBez, CubicBezierEasing, CubicHermite, Curve,
-    DualQuat, EaseFamily, EaseMode, Easing, Interp, Key, Nurbs, Parameterization, SlerpPath,
-    TimingCurve, TimingFn, Track,
+    CurveDeriv, DualQuat, EaseFamily, EaseMode, Easing, Interp, Key, Nurbs, Parameterization,
+    SlerpPath, TimingCurve, Track,
 };
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 fn coord() -> impl Strategy<Value = f64> {
     -100.0..100.0_f64
@@ -50,18 +51,23 @@ fn close(a: DVec2, b: DVec2, tol: f64) -> bool {
 }
 
 /// Central difference of `f` at `t` with step `h`.
-fn fd<C: Curve<Point = DVec2>>(c: &C, t: f64, h: f64) -> DVec2 {
-    (c.eval(t + h) - c.eval(t - h)) / (2.0 * h)
+fn fd<C: Curve<Param = f64, Point = DVec2>>(c: &C, t: f64, h: f64) -> DVec2 {
+    (c.sample(t + h) - c.sample(t - h)) / (2.0 * h)
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(ProptestConfig {
+        // The regression files sit next to this file (tests/ has no lib.rs
+        // for proptest's default to find): every recorded case runs first.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(256)
+    })]
 
     #[test]
     fn hermite_hits_its_ends(p0 in dvec2(), p1 in dvec2(), m0 in dvec2(), m1 in dvec2()) {
         let h = CubicHermite::new(p0, p1, m0, m1);
-        prop_assert!(close(h.eval(0.0), p0, 1e-12));
-        prop_assert!(close(h.eval(1.0), p1, 1e-12));
+        prop_assert!(close(h.sample(0.0), p0, 1e-12));
+        prop_assert!(close(h.sample(1.0), p1, 1e-12));
         prop_assert!(close(h.deriv(0.0), m0, 1e-12));
         prop_assert!(close(h.deriv(1.0), m1, 1e-12));
     }
@@ -71,7 +77,7 @@ proptest! {
         let param = if centripetal { Parameterization::Centripetal } else { Parameterization::Uniform };
         let c = CatmullRom::new(&pts, param).unwrap();
         for (i, p) in pts.iter().enumerate() {
-            prop_assert!(close(c.eval(c.knot(i)), *p, 1e-9), "misses key {}", i);
+            prop_assert!(close(c.sample(c.knot(i)), *p, 1e-9), "misses key {}", i);
         }
         for i in 1..pts.len() - 1 {
             // dC/dt from each side of the knot, in the knot parameter.
@@ -81,10 +87,10 @@ proptest! {
             prop_assert!(close(c.deriv(c.knot(i)), right, 1e-9));
         }
         // The Hermite form is Barry & Goldman's pyramid.
-        let (_, hi) = c.domain();
+        let hi = c.domain().end();
         for k in 0..=40 {
             let t = hi * k as f64 / 40.0;
-            prop_assert!(close(c.eval(t), c.eval_pyramid(t), 1e-9));
+            prop_assert!(close(c.sample(t), c.eval_pyramid(t), 1e-9));
         }
     }
 
@@ -105,10 +111,10 @@ proptest! {
     #[test]
     fn bezier_halves_are_the_curve(p in prop::array::uniform4(dvec2()), t in 0.0..1.0_f64, u in 0.0..1.0_f64) {
         let c = CubicBez::new(p[0], p[1], p[2], p[3]);
-        prop_assert!(close(c.eval(0.0), p[0], 1e-12) && close(c.eval(1.0), p[3], 1e-12));
+        prop_assert!(close(c.sample(0.0), p[0], 1e-12) && close(c.sample(1.0), p[3], 1e-12));
         let (l, r) = c.subdivide(t);
-        prop_assert!(close(l.eval(u), c.eval(t * u), 1e-9));
-        prop_assert!(close(r.eval(u), c.eval(t + (1.0 - t) * u), 1e-9));
+        prop_assert!(close(l.sample(u), c.sample(t * u), 1e-9));
+        prop_assert!(close(r.sample(u), c.sample(t + (1.0 - t) * u), 1e-9));
         // C1 at the split: the halves' tangents agree, scaled by their lengths.
         if (1e-6..=1.0 - 1e-6).contains(&t) {
             prop_assert!(close(l.deriv(1.0) / t, r.deriv(0.0) / (1.0 - t), 1e-6));
@@ -132,7 +138,7 @@ proptest! {
             Ok(s) => s,
             Err(_) => return Ok(()), // empty domain drawn: nothing to test
         };
-        let (lo, hi) = s.domain();
+        let (lo, hi) = (s.domain().start(), s.domain().end());
         let x = lo + (hi - lo) * u;
         let k = s.find_span(x);
         let n = s.basis_funs(k, x);
@@ -141,7 +147,7 @@ proptest! {
         prop_assert!(n[..=degree].iter().all(|&w| w >= -1e-12), "negative basis {:?}", n);
         // The point is that convex combination of P_{k-p}..P_k.
         let comb: DVec2 = (0..=degree).map(|j| pts[k - degree + j] * n[j]).sum();
-        let p = s.eval(x);
+        let p = s.sample(x);
         prop_assert!(close(p, comb, 1e-9));
         let local = &pts[k - degree..=k];
         let (mn, mx) = local.iter().fold((DVec2::MAX, DVec2::MIN), |(a, b), q| (a.min(*q), b.max(*q)));
@@ -151,11 +157,11 @@ proptest! {
     #[test]
     fn uniform_cubic_bspline_is_c2(pts in prop::collection::vec(dvec2(), 5..10)) {
         let s = BSpline::uniform(3, &pts).unwrap();
-        let (lo, hi) = s.domain();
+        let (lo, hi) = (s.domain().start(), s.domain().end());
         let mut knot = lo + 1.0;
         while knot < hi {
             let h = 1e-5;
-            prop_assert!(close(s.eval(knot - 1e-12), s.eval(knot + 1e-12), 1e-9));
+            prop_assert!(close(s.sample(knot - 1e-12), s.sample(knot + 1e-12), 1e-9));
             prop_assert!(close(s.deriv(knot - 1e-10), s.deriv(knot + 1e-10), 1e-6));
             let acc_l = (s.deriv(knot - h) - s.deriv(knot - 2.0 * h)) / h;
             let acc_r = (s.deriv(knot + 2.0 * h) - s.deriv(knot + h)) / h;
@@ -177,10 +183,10 @@ proptest! {
         let b = BSpline::clamped_uniform(degree, &pts).unwrap();
         let n = Nurbs::new(degree, b.knots().to_vec(), &pts, &vec![1.0; pts.len()]).unwrap();
         let m = Nurbs::from_bspline(&b);
-        let (lo, hi) = b.domain();
+        let (lo, hi) = (b.domain().start(), b.domain().end());
         let x = lo + (hi - lo) * u;
-        prop_assert!(close(n.eval(x), b.eval(x), 1e-12));
-        prop_assert!(close(m.eval(x), b.eval(x), 1e-12));
+        prop_assert!(close(n.sample(x), b.sample(x), 1e-12));
+        prop_assert!(close(m.sample(x), b.sample(x), 1e-12));
         prop_assert!(close(n.deriv(x), b.deriv(x), 1e-9));
     }
 
@@ -273,7 +279,12 @@ fn scalar_keys(min: usize, max: usize) -> impl Strategy<Value = (Vec<f32>, Vec<f
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(ProptestConfig {
+        // The regression files sit next to this file (tests/ has no lib.rs
+        // for proptest's default to find): every recorded case runs first.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(256)
+    })]
 
     #[test]
     fn auto_clamped_tracks_never_overshoot((times, values) in scalar_keys(2, 16)) {
@@ -393,12 +404,12 @@ proptest! {
     #[test]
     fn timing_curves_are_monotone(samples in prop::collection::vec((0.0..10.0_f64, 0.0..100.0_f64), 2..40), smooth in 0usize..4, ts in prop::collection::vec(0.0..1.0_f64, 20)) {
         let Ok(tc) = TimingCurve::from_samples(&samples, smooth) else { return Ok(()); };
-        prop_assert_eq!(tc.s(0.0), 0.0);
-        prop_assert!((tc.s(1.0) - 1.0).abs() < 1e-12);
+        prop_assert_eq!(tc.sample(0.0), 0.0);
+        prop_assert!((tc.sample(1.0) - 1.0).abs() < 1e-12);
         let mut ts = ts;
         ts.sort_by(f64::total_cmp);
         for w in ts.windows(2) {
-            prop_assert!(tc.s(w[0]) <= tc.s(w[1]) + 1e-12);
+            prop_assert!(tc.sample(w[0]) <= tc.sample(w[1]) + 1e-12);
         }
     }
 
@@ -413,7 +424,12 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(ProptestConfig {
+        // The regression files sit next to this file (tests/ has no lib.rs
+        // for proptest's default to find): every recorded case runs first.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(48)
+    })]
 
     #[test]
     fn arc_length_sampling_is_equally_spaced(p in prop::array::uniform4(dvec2()), accuracy_exp in 4..10i32) {
@@ -477,8 +493,8 @@ fn nurbs_quarter_circle_is_exact() {
     let (mut e64, mut e32) = (0.0_f64, 0.0_f32);
     for k in 0..=1000 {
         let u = k as f64 / 1000.0;
-        e64 = e64.max((q64.eval(u).length() - 1.0).abs());
-        e32 = e32.max((q32.eval(u as f32).length() - 1.0).abs());
+        e64 = e64.max((q64.sample(u).length() - 1.0).abs());
+        e32 = e32.max((q32.sample(u as f32).length() - 1.0).abs());
     }
     assert!(e64 < 1e-12, "f64 error {e64:e}");
     assert!(e32 < 1e-6, "f32 error {e32:e}");
@@ -519,7 +535,8 @@ fn easing_families_are_monotone_where_they_should_be() {
         );
         for mode in [EaseMode::In, EaseMode::Out, EaseMode::InOut] {
             let e = Easing::Penner(fam, mode);
-            let ok = (0..200).all(|k| e.s(k as f64 / 200.0) <= e.s((k + 1) as f64 / 200.0) + 1e-12);
+            let ok = (0..200)
+                .all(|k| e.sample(k as f64 / 200.0) <= e.sample((k + 1) as f64 / 200.0) + 1e-12);
             assert!(ok || !monotone, "{e} goes backwards");
         }
     }

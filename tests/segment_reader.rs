@@ -8,6 +8,7 @@ use glam::Vec2;
 use motion_doodle::segment::{Motion, Reader, read_strokes};
 use motion_doodle::sketch::{Facing, Sample};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 fn sane(m: &Motion) -> Result<(), String> {
     let finite = m.t0.is_finite() && m.t1.is_finite() && m.x0.is_finite() && m.x1.is_finite();
@@ -64,7 +65,12 @@ fn sample() -> impl Strategy<Value = (f32, f32, f64)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    #![proptest_config(ProptestConfig {
+        // The regression files sit next to this file (tests/ has no lib.rs
+        // for proptest's default to find): every recorded case runs first.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(200)
+    })]
 
     #[test]
     fn any_stream_reads_without_panic(raw in prop::collection::vec(sample(), 0..300)) {

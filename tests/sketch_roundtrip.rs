@@ -5,6 +5,7 @@ use motion_doodle::sketch::{
     Canvas, Direction, Edit, Link, Links, MotionKind, Sample, Sketch, Stroke, parse, write_ron,
 };
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 fn finite32() -> impl Strategy<Value = f32> {
     prop_oneof![
@@ -96,7 +97,12 @@ prop_compose! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(ProptestConfig {
+        // The regression files sit next to this file (tests/ has no lib.rs
+        // for proptest's default to find): every recorded case runs first.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(256)
+    })]
 
     #[test]
     fn load_save_load_is_equal(s in sketch()) {

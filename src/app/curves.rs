@@ -13,8 +13,9 @@
 //!   so the differences show (at 60 keys a second they are all but gone).
 
 use super::window::App;
-use crate::curves::rotation::{nlerp, slerp};
-use crate::curves::{AnyTrack, BSpline, Clip, Curve, Interp, Key, SlerpPath, Track};
+use crate::curves::{
+    AnyTrack, BSpline, Clip, Curve, Interp, Key, Nlerp, RotationInterp, Slerp, SlerpPath, Track,
+};
 use crate::segment::Motion;
 use egui::{Color32, Pos2, Rect, Stroke as Line, Ui, vec2};
 use glam::Quat;
@@ -121,14 +122,14 @@ fn resampled(like: &[Key<f32>], value: impl Fn(f32) -> f32) -> Option<Track<f32>
 fn bspline_at(keys: &[Key<f32>]) -> Option<impl Fn(f32) -> f32 + '_> {
     let values: Vec<f32> = keys.iter().map(|k| k.value).collect();
     let spline = BSpline::clamped_uniform(3.min(values.len() - 1), &values).ok()?;
-    let (u0, u1) = spline.domain();
+    let domain = spline.domain();
     let n = keys.len();
     Some(move |t: f32| {
         // The key index at time t, fractional, then the spline parameter.
         let i = keys.partition_point(|k| k.time <= t).clamp(1, n - 1);
         let (a, b) = (&keys[i - 1], &keys[i]);
         let f = (i - 1) as f32 + ((t - a.time) / (b.time - a.time).max(1e-6)).clamp(0.0, 1.0);
-        spline.eval(u0 + (u1 - u0) * f / (n - 1) as f32)
+        spline.sample(domain.lerp(f / (n - 1) as f32))
     })
 }
 
@@ -151,8 +152,8 @@ fn root_turn(keys: &[Key<f32>], how: RootInterp, t: f32) -> f32 {
         Quat::from_rotation_z(b.value),
     );
     let q = match how {
-        RootInterp::Slerp => slerp(qa, qb, u, SlerpPath::Shortest),
-        RootInterp::Nlerp => nlerp(qa, qb, u, SlerpPath::Shortest),
+        RootInterp::Slerp => Slerp(SlerpPath::Shortest).interpolate(qa, qb, u),
+        RootInterp::Nlerp => Nlerp(SlerpPath::Shortest).interpolate(qa, qb, u),
     };
     // Back to an angle, unwrapped against the first key's.
     a.value + crate::synth::wrap(2.0 * q.z.atan2(q.w) - a.value)

@@ -1,33 +1,74 @@
 //! Arc length and its inverse: distance along a curve → parameter, for
-//! constant-speed motion along a path (the lesson's "use arclength
-//! parameterization", then velocity control `s(t)` on top).
+//! constant-speed motion along a path and velocity control `s(t)` on top
+//! (`docs/curves.md`, arc-length timing).
 //!
 //! `s(t) = ∫ |C'(τ)| dτ` has no closed form for cubics, so [`ArcLength::new`]
 //! builds a table once: the domain is cut adaptively into intervals, each
 //! measured by 5-point Gauss–Legendre quadrature (exact for polynomials of
 //! degree 9, so the error falls like h¹⁰ on smooth speed), and on each the
 //! inverse `t(s)` is the cubic Hermite interpolant of the end parameters
-//! with slopes `dt/ds = 1/|C'|`. An interval is split until, at its quarter
-//! points, both (a) the quadrature agrees with the sum over its halves and
-//! (b) the Hermite inverse lands within `accuracy` of the true distance.
+//! with slopes `dt/ds = 1/|C'|`. An interval is split until (a) its
+//! quadrature agrees with the sum over its halves to its share of a
+//! quarter of the accuracy (`accuracy/4 · width/domain`, so the errors of
+//! all intervals together, which add up along the table, stay below
+//! `accuracy/4`), and (b) at its quarter points the Hermite inverse lands
+//! within `accuracy/8` of the distance (an error that does not add up).
 //!
-//! **Accuracy.** For `s` in `[0, length]`, `|s(param_at(s)) − s| ≤
-//! accuracy` (absolute, in the curve's units) at every checked point; the
-//! property tests measure it between the checks too and find it below
-//! `accuracy` (measured on an S-shaped cubic: requests of 1e-3, 1e-6 and
-//! 1e-9 reach 2.4e-4, 2.3e-7 and 2.3e-10 with 40, 194 and 1284 intervals; an f32
-//! curve's own rounding, about 1e-7 of its length, is the floor). A curve
-//! whose speed vanishes (a cusp) is still handled: there the inverse falls
-//! back to the secant slope, and the table refines down to 2⁻⁴⁰ of the
-//! domain before it gives up on that interval.
+//! **Accuracy contract.** For every `s` in `[0, length]`, the true arc
+//! length from the start to `param_at(s)` is within `accuracy` of `s`
+//! (absolute, in the curve's units), and [`ArcLength::length`] is within
+//! `accuracy/4` of the true length. The budget: `accuracy/4` for the
+//! accumulated quadrature, `accuracy/8` for the inverse at the checked
+//! points, and the rest as margin for the inverse between them and for
+//! rounding. The property tests check it against an independent
+//! reference, between the checked points too (on an S-shaped cubic
+//! 100 units across, requests of 1e-3, 1e-6 and 1e-9 reach 5.8e-5, 1.2e-7
+//! and 1.1e-10 with 48, 238 and 1480 intervals). An f32 curve's own
+//! rounding, about 1e-7 of its length, is the floor: below it the table
+//! refines to its depth limit and the answer is as good as the curve. A
+//! curve whose speed vanishes (a cusp) is still handled: there the inverse
+//! falls back to the secant slope, and the table refines down to 2⁻⁴⁰ of
+//! the domain before it gives up on that interval.
+//!
+//! [`ParamCurveArclen`] (after kurbo's trait of that name) gives every
+//! differentiable curve `arclen(accuracy)` and `inv_arclen(s, accuracy)`.
 //!
 //! Lookups: [`ArcLength::param_at`] is a binary search, O(log n);
 //! [`ArcLengthCursor::param_at`] walks forward from the last answer, O(1)
 //! amortised for increasing distances (playback).
 
+use super::CurveError;
+use super::curve::CurveDeriv;
 use super::hermite::CubicHermite;
 use super::space::{Scalar, VectorSpace};
-use super::{Curve, CurveError};
+
+/// Arc length with an explicit accuracy, for every differentiable curve
+/// (kurbo's `ParamCurveArclen`). Each call builds an [`ArcLength`] table;
+/// keep the table to ask many questions of one curve.
+///
+/// ```
+/// use glam::DVec2;
+/// use doodle_curves::{CubicBez, ParamCurveArclen};
+/// let line = CubicBez::new(DVec2::ZERO, DVec2::X, DVec2::X * 2.0, DVec2::X * 3.0);
+/// assert!((line.arclen(1e-9)? - 3.0).abs() <= 1e-9);
+/// assert!((line.inv_arclen(1.5, 1e-9)? - 0.5).abs() <= 1e-9);
+/// # Ok::<(), doodle_curves::CurveError>(())
+/// ```
+pub trait ParamCurveArclen: CurveDeriv {
+    /// The length of the whole curve, within `accuracy`.
+    fn arclen(&self, accuracy: f64) -> Result<f64, CurveError> {
+        Ok(ArcLength::new(self, accuracy)?.length())
+    }
+
+    /// The parameter at which the length from the start is `s` (clamped to
+    /// `[0, length]`), within `accuracy` in distance.
+    fn inv_arclen(&self, s: f64, accuracy: f64) -> Result<Self::Param, CurveError> {
+        let table = ArcLength::new(self, accuracy)?;
+        Ok(Self::Param::from_f64(table.param_at(s)))
+    }
+}
+
+impl<C: CurveDeriv + ?Sized> ParamCurveArclen for C {}
 
 /// Abscissae and weights of 5-point Gauss–Legendre on `[−1, 1]`.
 const GL5: [(f64, f64); 5] = [
@@ -51,7 +92,7 @@ const MAX_DEPTH: u32 = 40;
 /// let mut cursor = table.cursor();
 /// let n = 10;
 /// let pts: Vec<DVec2> = (0..=n)
-///     .map(|k| c.eval(cursor.param_at(table.length() * k as f64 / n as f64)))
+///     .map(|k| c.sample(cursor.param_at(table.length() * k as f64 / n as f64)))
 ///     .collect();
 /// // Equal steps along the curve: chords of equal arcs are nearly equal.
 /// let d0 = pts[0].distance(pts[1]);
@@ -69,20 +110,19 @@ pub struct ArcLength {
     accuracy: f64,
 }
 
-struct Builder<'a, C> {
+struct Builder<'a, C: ?Sized> {
     curve: &'a C,
     accuracy: f64,
+    /// Domain width, for each interval's share of the quadrature budget.
+    width: f64,
     ts: Vec<f64>,
     ss: Vec<f64>,
     speeds: Vec<f64>,
 }
 
-impl<C: Curve> Builder<'_, C> {
+impl<C: CurveDeriv + ?Sized> Builder<'_, C> {
     fn speed(&self, t: f64) -> f64 {
-        self.curve
-            .deriv(<C::Point as VectorSpace>::Scalar::from_f64(t))
-            .norm()
-            .to_f64()
+        self.curve.deriv(C::Param::from_f64(t)).norm().to_f64()
     }
 
     fn quad(&self, a: f64, b: f64) -> f64 {
@@ -99,7 +139,8 @@ impl<C: Curve> Builder<'_, C> {
         let (left, right) = (self.quad(a, m), self.quad(m, b));
         let vm = self.speed(m);
         let ok = depth >= MAX_DEPTH || {
-            let quad_ok = (left + right - len).abs() <= self.accuracy * 0.25;
+            let share = (b - a) / self.width;
+            let quad_ok = (left + right - len).abs() <= self.accuracy * 0.25 * share;
             let whole = left + right;
             let inv = Inverse::new(a, b, whole, va, vb);
             let q1 = self.quad(a, 0.5 * (a + m));
@@ -109,7 +150,7 @@ impl<C: Curve> Builder<'_, C> {
             let e = err(left, m, vm)
                 .max(err(q1, 0.5 * (a + m), self.speed(0.5 * (a + m))))
                 .max(err(q3, 0.5 * (m + b), self.speed(0.5 * (m + b))));
-            quad_ok && e <= self.accuracy * 0.25
+            quad_ok && e <= self.accuracy * 0.125
         };
         if ok {
             let s = self.ss.last().copied().unwrap_or(0.0) + left + right;
@@ -162,19 +203,18 @@ impl Inverse {
 
 impl ArcLength {
     /// Builds the table for `curve` so that distance lookups are within
-    /// `accuracy` (absolute, curve units; must be positive and finite).
-    pub fn new<C: Curve>(curve: &C, accuracy: f64) -> Result<Self, CurveError> {
+    /// `accuracy` (absolute, curve units; must be positive and finite; see
+    /// the module's accuracy contract).
+    pub fn new<C: CurveDeriv + ?Sized>(curve: &C, accuracy: f64) -> Result<Self, CurveError> {
         if !(accuracy > 0.0 && accuracy.is_finite()) {
-            return Err(CurveError::OutOfRange("accuracy must be positive"));
+            return Err(CurveError::BadAccuracy(accuracy));
         }
-        let (lo, hi) = curve.domain();
-        let (lo, hi) = (lo.to_f64(), hi.to_f64());
-        if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
-            return Err(CurveError::OutOfRange("curve domain is not finite"));
-        }
+        let domain = curve.domain();
+        let (lo, hi) = (domain.start().to_f64(), domain.end().to_f64());
         let mut b = Builder {
             curve,
             accuracy,
+            width: (hi - lo).max(f64::MIN_POSITIVE),
             ts: vec![lo],
             ss: vec![0.0],
             speeds: Vec::new(),

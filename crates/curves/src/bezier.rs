@@ -13,9 +13,10 @@
 //! left = (P₀, P₀₁, P₀₁₂, B(t))   right = (B(t), P₁₂₃, P₂₃, P₃)
 //! ```
 
+use super::clamp_param;
+use super::curve::{Curve, CurveDeriv, Interval};
 use super::hermite::CubicHermite;
 use super::space::{Scalar, VectorSpace};
-use super::{Curve, clamp_param};
 
 /// A cubic Bézier segment on `t ∈ [0, 1]`.
 ///
@@ -24,9 +25,9 @@ use super::{Curve, clamp_param};
 /// use doodle_curves::{CubicBez, Curve};
 /// let c = CubicBez::new(Vec2::ZERO, Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0), Vec2::X);
 /// let (l, r) = c.subdivide(0.5);
-/// assert_eq!(l.p3, c.eval(0.5));
-/// assert!((l.eval(0.5) - c.eval(0.25)).length() < 1e-6);
-/// assert!((r.eval(0.5) - c.eval(0.75)).length() < 1e-6);
+/// assert_eq!(l.p3, c.sample(0.5));
+/// assert!((l.sample(0.5) - c.sample(0.25)).length() < 1e-6);
+/// assert!((r.sample(0.5) - c.sample(0.75)).length() < 1e-6);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CubicBez<V> {
@@ -97,14 +98,18 @@ impl<V: VectorSpace> CubicBez<V> {
 }
 
 impl<V: VectorSpace> Curve for CubicBez<V> {
+    type Param = V::Scalar;
     type Point = V;
-    fn domain(&self) -> (V::Scalar, V::Scalar) {
-        (V::Scalar::ZERO, V::Scalar::ONE)
+    fn domain(&self) -> Interval<V::Scalar> {
+        Interval::ordered(V::Scalar::ZERO, V::Scalar::ONE)
     }
     /// De Casteljau's point (the last lerp of [`CubicBez::subdivide`]).
-    fn eval(&self, t: V::Scalar) -> V {
+    fn sample(&self, t: V::Scalar) -> V {
         self.subdivide(t).0.p3
     }
+}
+
+impl<V: VectorSpace> CurveDeriv for CubicBez<V> {
     /// `B'(t) = 3[(1−t)²(P₁−P₀) + 2(1−t)t(P₂−P₁) + t²(P₃−P₂)]`, the
     /// quadratic Bézier of the differences, again by de Casteljau.
     fn deriv(&self, t: V::Scalar) -> V {
@@ -128,7 +133,7 @@ mod tests {
         assert!((back.p1 - c.p1).abs() < 1e-12 && (back.p2 - c.p2).abs() < 1e-12);
         for i in 0..=8 {
             let t = i as f64 / 8.0;
-            assert!((c.eval(t) - c.to_hermite().eval(t)).abs() < 1e-12);
+            assert!((c.sample(t) - c.to_hermite().sample(t)).abs() < 1e-12);
         }
     }
 
@@ -136,6 +141,6 @@ mod tests {
     fn subsegment_matches() {
         let c = CubicBez::new(0.0_f64, 2.0, -1.0, 3.0);
         let s = c.subsegment(0.2, 0.6);
-        assert!((s.eval(0.5) - c.eval(0.4)).abs() < 1e-12);
+        assert!((s.sample(0.5) - c.sample(0.4)).abs() < 1e-12);
     }
 }

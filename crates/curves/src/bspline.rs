@@ -19,8 +19,9 @@
 //! (U_{j+1+k−r} − U_{j+k−p})`. The derivative is the degree `p − 1` spline
 //! on `U₁..U_{n+p}` with points `Qᵢ = p(Pᵢ₊₁ − Pᵢ)/(Uᵢ₊ₚ₊₁ − Uᵢ₊₁)`.
 
+use super::curve::{Curve, CurveDeriv, Interval};
 use super::space::{Scalar, VectorSpace};
-use super::{Curve, CurveError, clamp_param, first_non_finite};
+use super::{CurveError, first_non_finite};
 
 /// The highest degree supported (local work arrays are fixed-size, so
 /// evaluation never allocates).
@@ -32,12 +33,12 @@ pub const MAX_DEGREE: usize = 7;
 /// use doodle_curves::{BSpline, Curve};
 /// // Uniform cubic: each span blends 4 points by (1, 4, 1)/6 at its knots.
 /// let s = BSpline::uniform(3, &[0.0_f64, 6.0, 0.0, 6.0])?;
-/// assert_eq!(s.domain(), (3.0, 4.0));
-/// assert!((s.eval(3.0) - 4.0).abs() < 1e-12);
+/// assert_eq!((s.domain().start(), s.domain().end()), (3.0, 4.0));
+/// assert!((s.sample(3.0) - 4.0).abs() < 1e-12);
 /// // Clamped: passes through its end points.
 /// let c = BSpline::clamped_uniform(2, &[1.0_f64, 5.0, 2.0])?;
-/// assert_eq!(c.eval(0.0), 1.0);
-/// assert_eq!(c.eval(1.0), 2.0);
+/// assert_eq!(c.sample(0.0), 1.0);
+/// assert_eq!(c.sample(1.0), 2.0);
 /// # Ok::<(), doodle_curves::CurveError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -65,16 +66,19 @@ impl<V: VectorSpace> BSpline<V> {
             return Err(CurveError::NonFinite { index });
         }
         if knots.len() != points.len() + degree + 1 {
-            return Err(CurveError::BadKnots("need points + degree + 1 knots"));
+            return Err(CurveError::KnotCount {
+                needed: points.len() + degree + 1,
+                got: knots.len(),
+            });
         }
         if let Some(index) = knots.iter().position(|k| !k.is_finite()) {
             return Err(CurveError::NonFinite { index });
         }
-        if knots.windows(2).any(|w| w[1] < w[0]) {
-            return Err(CurveError::BadKnots("knots must be nondecreasing"));
+        if let Some(i) = knots.windows(2).position(|w| w[1] < w[0]) {
+            return Err(CurveError::KnotsDecreasing { index: i + 1 });
         }
         if knots[degree] >= knots[points.len()] {
-            return Err(CurveError::BadKnots("empty domain"));
+            return Err(CurveError::EmptyDomain);
         }
         Ok(Self {
             degree,
@@ -165,8 +169,7 @@ impl<V: VectorSpace> BSpline<V> {
     }
 
     fn clamp(&self, u: V::Scalar) -> V::Scalar {
-        let (lo, hi) = self.domain();
-        clamp_param(u, lo, hi)
+        self.domain().clamp(u)
     }
 }
 
@@ -189,17 +192,21 @@ fn de_boor<V: VectorSpace>(
 }
 
 impl<V: VectorSpace> Curve for BSpline<V> {
+    type Param = V::Scalar;
     type Point = V;
-    fn domain(&self) -> (V::Scalar, V::Scalar) {
-        (self.knots[self.degree], self.knots[self.points.len()])
+    fn domain(&self) -> Interval<V::Scalar> {
+        Interval::ordered(self.knots[self.degree], self.knots[self.points.len()])
     }
-    fn eval(&self, u: V::Scalar) -> V {
+    fn sample(&self, u: V::Scalar) -> V {
         let u = self.clamp(u);
         let (p, k) = (self.degree, self.find_span(u));
         let mut d = [V::ZERO; MAX_DEGREE + 1];
         d[..=p].copy_from_slice(&self.points[k - p..=k]);
         de_boor(p, &self.knots, k, &mut d, u)
     }
+}
+
+impl<V: VectorSpace> CurveDeriv for BSpline<V> {
     fn deriv(&self, u: V::Scalar) -> V {
         let u = self.clamp(u);
         let (p, k) = (self.degree, self.find_span(u));
@@ -224,11 +231,11 @@ mod tests {
     #[test]
     fn derivative_matches_difference() {
         let s = BSpline::clamped_uniform(3, &[0.0_f64, 2.0, -1.0, 4.0, 3.0, 0.5]).unwrap();
-        let (lo, hi) = s.domain();
+        let (lo, hi) = (s.domain().start(), s.domain().end());
         for i in 1..40 {
             let u = lo + (hi - lo) * i as f64 / 40.0;
             let h = 1e-6;
-            let fd = (s.eval(u + h) - s.eval(u - h)) / (2.0 * h);
+            let fd = (s.sample(u + h) - s.sample(u - h)) / (2.0 * h);
             assert!(
                 (fd - s.deriv(u)).abs() < 1e-5,
                 "{u}: {fd} vs {}",

@@ -2,7 +2,7 @@
 //! local interpolating splines*, 1974), uniform and centripetal.
 //!
 //! **Uniform.** Segment `i` is the Hermite cubic from `Pᵢ` to `Pᵢ₊₁` with
-//! the lesson's tangents `Dᵢ = ½(Pᵢ₊₁ − Pᵢ₋₁)`.
+//! the tangents `Dᵢ = ½(Pᵢ₊₁ − Pᵢ₋₁)` (`docs/curves.md`, Catmull–Rom).
 //!
 //! **Centripetal** (and any `α`): knots `tᵢ₊₁ = tᵢ + |Pᵢ₊₁ − Pᵢ|^α`, and
 //! each segment is Barry & Goldman's pyramid (*A recursive evaluation
@@ -33,9 +33,10 @@
 //! `[0, Σ|ΔP|^½]` when centripetal. In it the spline is C1 (a per-segment
 //! `[0, 1]` parameter would only be G1 at the points where spans differ).
 
+use super::curve::{Curve, CurveDeriv, Interval};
 use super::hermite::{CubicHermite, horner};
 use super::space::{Scalar, VectorSpace};
-use super::{Curve, CurveError, clamp_param, first_non_finite};
+use super::{CurveError, clamp_param, first_non_finite};
 
 /// How knot spacing follows the points: `Δtᵢ = |Pᵢ₊₁ − Pᵢ|^α`.
 ///
@@ -45,7 +46,7 @@ use super::{Curve, CurveError, clamp_param, first_non_finite};
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Parameterization {
-    /// `α = 0`: equal spans, the lesson's `Dᵢ = ½(Pᵢ₊₁ − Pᵢ₋₁)`.
+    /// `α = 0`: equal spans, `Dᵢ = ½(Pᵢ₊₁ − Pᵢ₋₁)`.
     Uniform,
     /// `α = ½`: no cusps or loops within a segment (Yuksel et al. 2011).
     Centripetal,
@@ -74,12 +75,12 @@ impl Parameterization {
 /// use doodle_curves::{CatmullRom, Curve, Parameterization};
 /// let pts = [Vec2::ZERO, Vec2::new(1.0, 1.0), Vec2::new(2.0, 0.0), Vec2::new(8.0, 1.0)];
 /// let c = CatmullRom::new(&pts, Parameterization::Centripetal)?;
-/// assert_eq!(c.domain().0, 0.0);
-/// assert!((c.eval(c.knot(1)) - pts[1]).length() < 1e-6);
+/// assert_eq!(c.domain().start(), 0.0);
+/// assert!((c.sample(c.knot(1)) - pts[1]).length() < 1e-6);
 /// let mid = 0.5 * (c.knot(1) + c.knot(2));
-/// assert!((c.eval(mid) - c.eval_pyramid(mid)).length() < 1e-5);
+/// assert!((c.sample(mid) - c.eval_pyramid(mid)).length() < 1e-5);
 /// let uniform = CatmullRom::new(&pts, Parameterization::Uniform)?;
-/// assert_eq!(uniform.domain(), (0.0, 3.0));
+/// assert_eq!(uniform.domain().end(), 3.0);
 /// # Ok::<(), doodle_curves::CurveError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -103,7 +104,7 @@ impl<V: VectorSpace> CatmullRom<V> {
         }
         let alpha = param.alpha();
         if !(0.0..=1.0).contains(&alpha) {
-            return Err(CurveError::OutOfRange("alpha must be in [0, 1]"));
+            return Err(CurveError::BadAlpha(alpha));
         }
         let ext = extended(points);
         let knots = knots(&ext, alpha);
@@ -169,15 +170,19 @@ impl<V: VectorSpace> CatmullRom<V> {
 }
 
 impl<V: VectorSpace> Curve for CatmullRom<V> {
+    type Param = V::Scalar;
     type Point = V;
-    fn domain(&self) -> (V::Scalar, V::Scalar) {
-        (self.knots[1], self.knots[self.points.len()])
+    fn domain(&self) -> Interval<V::Scalar> {
+        Interval::ordered(self.knots[1], self.knots[self.points.len()])
     }
     #[inline]
-    fn eval(&self, t: V::Scalar) -> V {
+    fn sample(&self, t: V::Scalar) -> V {
         let (i, u, _) = self.locate(t);
         horner(&self.segments[i], u)
     }
+}
+
+impl<V: VectorSpace> CurveDeriv for CatmullRom<V> {
     /// `dC/dt = dC/du · du/dt`.
     fn deriv(&self, t: V::Scalar) -> V {
         let (i, u, inv) = self.locate(t);
@@ -254,7 +259,7 @@ mod tests {
     use glam::DVec2;
 
     #[test]
-    fn uniform_tangent_is_the_lessons() {
+    fn uniform_tangent_is_the_half_chord() {
         let p = [0.0_f64, 1.0, 4.0, 9.0];
         let c = CatmullRom::new(&p, Parameterization::Uniform).unwrap();
         assert!((c.deriv(1.0) - 0.5 * (4.0 - 0.0)).abs() < 1e-12);
@@ -267,7 +272,7 @@ mod tests {
         let p = [DVec2::ZERO, DVec2::ZERO, DVec2::ONE, DVec2::ONE];
         let c = CatmullRom::new(&p, Parameterization::Centripetal).unwrap();
         for i in 0..=30 {
-            assert!(c.eval(i as f64 / 10.0).is_finite());
+            assert!(c.sample(i as f64 / 10.0).is_finite());
         }
     }
 

@@ -117,9 +117,7 @@ impl DualQuat {
     pub fn normalize(&self) -> Result<Self, CurveError> {
         let n = self.real.length();
         if !n.is_finite() || n <= 1e-12 {
-            return Err(CurveError::OutOfRange(
-                "dual quaternion has a zero real part",
-            ));
+            return Err(CurveError::ZeroRealPart);
         }
         let real = self.real * (1.0 / n);
         let dual = self.dual * (1.0 / n);

@@ -1,5 +1,5 @@
 //! Named timing curves `s(t)` on `[0, 1]` with `s(0) = 0`, `s(1) = 1`:
-//! slow-in / slow-out (the lesson's "accelerated", "decelerated").
+//! slow-in / slow-out (accelerated, decelerated motion: `docs/curves.md`, arc length and timing).
 //!
 //! - **Hermite smoothstep** (`smooth-*`): in-out is the Hermite basis
 //!   `h₁(t) = 3t² − 2t³`; in is its first half stretched, `2h₁(t/2)`.
@@ -33,8 +33,36 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use super::CurveError;
-use super::timing::TimingFn;
+use super::curve::{Curve, Interval, TimingFn};
+use super::space::Scalar;
+use super::{CurveError, clamp_param};
+
+/// Smoothstep, the Hermite basis function `h₁(x) = 3x² − 2x³` with `x`
+/// clamped into `[0, 1]` (NaN stays NaN): 0 and 1 at the ends with zero
+/// slope there, ½ at ½. The one blend used wherever a stage fades one
+/// thing into another (motion carry-over, the turn of a flip, skin
+/// weights across a joint). Computed as `x·x·(3 − 2x)`.
+///
+/// ```
+/// use doodle_curves::smoothstep;
+/// assert_eq!(smoothstep(0.5_f32), 0.5);
+/// assert_eq!(smoothstep(-1.0_f32), 0.0);
+/// assert_eq!(smoothstep(2.0_f64), 1.0);
+/// ```
+#[inline]
+pub fn smoothstep<S: Scalar>(x: S) -> S {
+    let x = if x.is_finite() {
+        x.max(S::ZERO).min(S::ONE)
+    } else if x > S::ZERO {
+        S::ONE
+    } else if x < S::ZERO {
+        S::ZERO
+    } else {
+        x
+    };
+    let (two, three) = (S::ONE + S::ONE, S::ONE + S::ONE + S::ONE);
+    x * x * (three - two * x)
+}
 
 /// A family of easing curves (the shape of its *in* form).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -192,9 +220,7 @@ impl CubicBezierEasing {
             return Err(CurveError::NonFinite { index: 0 });
         }
         if !(0.0..=1.0).contains(&x1) || !(0.0..=1.0).contains(&x2) {
-            return Err(CurveError::OutOfRange(
-                "cubic-bezier x1 and x2 must be in [0, 1]",
-            ));
+            return Err(CurveError::CubicBezierX { x1, x2 });
         }
         Ok(Self::raw(x1, y1, x2, y2))
     }
@@ -266,13 +292,13 @@ impl CubicBezierEasing {
 /// A named timing curve.
 ///
 /// ```
-/// use doodle_curves::{EaseFamily, EaseMode, Easing, TimingFn};
+/// use doodle_curves::{Curve, EaseFamily, EaseMode, Easing};
 /// let e: Easing = "quad-in-out".parse()?;
 /// assert_eq!(e, Easing::Penner(EaseFamily::Quad, EaseMode::InOut));
-/// assert_eq!(e.s(0.25), 0.125);
+/// assert_eq!(e.sample(0.25), 0.125);
 /// assert_eq!(e.to_string(), "quad-in-out");
 /// let css: Easing = "cubic-bezier(0.42, 0, 1, 1)".parse()?;
-/// assert!((css.s(1.0) - 1.0).abs() < 1e-7);
+/// assert!((css.sample(1.0) - 1.0).abs() < 1e-7);
 /// # Ok::<(), doodle_curves::CurveError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -286,18 +312,15 @@ pub enum Easing {
     CubicBezier(CubicBezierEasing),
 }
 
-impl Easing {
-    /// `s(t)` in f32 (tracks' time type).
-    #[inline]
-    pub fn eval(&self, t: f32) -> f32 {
-        self.s(t as f64) as f32
+impl Curve for Easing {
+    type Param = f64;
+    type Point = f64;
+    fn domain(&self) -> Interval<f64> {
+        Interval::unit()
     }
-}
-
-impl TimingFn for Easing {
     /// `s(t)` for `t ∈ [0, 1]` (clamped; NaN gives 0).
-    fn s(&self, t: f64) -> f64 {
-        let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
+    fn sample(&self, t: f64) -> f64 {
+        let t = clamp_param(t, 0.0, 1.0);
         match *self {
             Easing::Linear => t,
             Easing::Penner(f, EaseMode::In) => f.ease_in(t),
@@ -308,6 +331,23 @@ impl TimingFn for Easing {
         }
     }
 }
+
+impl TimingFn for Easing {}
+
+/// CSS `cubic-bezier` as a timing curve: `y(u)` where `x(u) = t` to
+/// [`CSS_ACCURACY`].
+impl Curve for CubicBezierEasing {
+    type Param = f64;
+    type Point = f64;
+    fn domain(&self) -> Interval<f64> {
+        Interval::unit()
+    }
+    fn sample(&self, t: f64) -> f64 {
+        self.solve(t, CSS_ACCURACY)
+    }
+}
+
+impl TimingFn for CubicBezierEasing {}
 
 impl fmt::Display for Easing {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -331,8 +371,8 @@ impl fmt::Display for Easing {
 impl FromStr for Easing {
     type Err = CurveError;
     fn from_str(s: &str) -> Result<Self, CurveError> {
-        const UNKNOWN: CurveError = CurveError::OutOfRange("unknown easing name");
         let s = s.trim();
+        let unknown = || CurveError::UnknownEasing(s.to_owned());
         let preset = match s {
             "linear" => return Ok(Easing::Linear),
             "ease" => Some(CubicBezierEasing::EASE),
@@ -352,9 +392,9 @@ impl FromStr for Easing {
                 .split(',')
                 .map(|a| a.trim().parse::<f64>())
                 .collect::<Result<_, _>>()
-                .map_err(|_| CurveError::OutOfRange("cubic-bezier needs four numbers"))?;
+                .map_err(|_| CurveError::CubicBezierArgs)?;
             let [x1, y1, x2, y2] = v[..] else {
-                return Err(CurveError::OutOfRange("cubic-bezier needs four numbers"));
+                return Err(CurveError::CubicBezierArgs);
             };
             return CubicBezierEasing::new(x1, y1, x2, y2).map(Easing::CubicBezier);
         }
@@ -365,9 +405,9 @@ impl FromStr for Easing {
         } else if let Some(f) = s.strip_suffix("-out") {
             (f, EaseMode::Out)
         } else {
-            return Err(UNKNOWN);
+            return Err(unknown());
         };
-        let fam = FAMILIES.iter().find(|f| f.1 == fam).ok_or(UNKNOWN)?.0;
+        let fam = FAMILIES.iter().find(|f| f.1 == fam).ok_or_else(unknown)?.0;
         Ok(Easing::Penner(fam, mode))
     }
 }
@@ -396,8 +436,8 @@ mod tests {
                 let e = Easing::Penner(fam, mode);
                 let back: Easing = e.to_string().parse().unwrap();
                 assert_eq!(back, e);
-                assert!(e.s(0.0).abs() < 1e-12, "{e} at 0");
-                assert!((e.s(1.0) - 1.0).abs() < 1e-12, "{e} at 1");
+                assert!(e.sample(0.0).abs() < 1e-12, "{e} at 0");
+                assert!((e.sample(1.0) - 1.0).abs() < 1e-12, "{e} at 1");
             }
         }
     }
@@ -407,7 +447,7 @@ mod tests {
         let e = Easing::Penner(EaseFamily::Smooth, EaseMode::InOut);
         for i in 0..=20 {
             let t = i as f64 / 20.0;
-            assert!((e.s(t) - (3.0 * t * t - 2.0 * t * t * t)).abs() < 1e-12);
+            assert!((e.sample(t) - (3.0 * t * t - 2.0 * t * t * t)).abs() < 1e-12);
         }
     }
 

@@ -1,5 +1,5 @@
 //! Cubic Hermite interpolation (Hermite form as used by Catmull & Rom, 1974;
-//! the lesson's "Hermite polynomials").
+//! `docs/curves.md`, Hermite).
 //!
 //! A cubic `x(t) = a₀ + a₁t + a₂t² + a₃t³` on `t ∈ [0, 1]` fixed by its end
 //! values `x₀, x₁` and end tangents `ẋ₀, ẋ₁` has
@@ -15,13 +15,14 @@
 //! h₀ = 1 − 3t² + 2t³   h₁ = 3t² − 2t³   h₀' = t − 2t² + t³   h₁' = −t² + t³
 //! ```
 //!
-//! (`h₀'` and `h₁'` are the lesson's names for the tangent weights, not
+//! (`h₀'` and `h₁'` name the tangent weights (`g₀`, `g₁` in `docs/curves.md`), not
 //! derivatives of `h₀`, `h₁`.)
 
+use super::clamp_param;
+use super::curve::{Curve, CurveDeriv, Interval};
 use super::space::{Scalar, VectorSpace};
-use super::{Curve, clamp_param};
 
-/// The Hermite basis `[h₀, h₁, h₀', h₁']` at `t`, exactly as in the lesson.
+/// The Hermite basis `[h₀, h₁, h₀', h₁']` at `t`, as in `docs/curves.md` (Hermite).
 ///
 /// ```
 /// use doodle_curves::hermite::basis;
@@ -68,9 +69,9 @@ pub fn basis_deriv<S: Scalar>(t: S) -> [S; 4] {
 /// tangents `m0`, `m1` (per unit of `t`).
 ///
 /// ```
-/// use doodle_curves::{CubicHermite, Curve};
+/// use doodle_curves::{CubicHermite, Curve, CurveDeriv};
 /// let h = CubicHermite::new(0.0_f32, 1.0, 0.0, 0.0); // smoothstep
-/// assert_eq!(h.eval(0.5), 0.5);
+/// assert_eq!(h.sample(0.5), 0.5);
 /// assert_eq!(h.deriv(0.0), 0.0);
 /// assert_eq!(h.coefficients(), [0.0, 0.0, 3.0, -2.0]);
 /// ```
@@ -92,7 +93,7 @@ impl<V: VectorSpace> CubicHermite<V> {
         Self { p0, p1, m0, m1 }
     }
 
-    /// The power-basis coefficients `[a₀, a₁, a₂, a₃]` of the lesson, so
+    /// The power-basis coefficients `[a₀, a₁, a₂, a₃]` (`docs/curves.md`, Hermite), so
     /// `x(t) = a₀ + t(a₁ + t(a₂ + t·a₃))` (Horner: 3 multiply-adds a sample).
     #[inline]
     pub fn coefficients(&self) -> [V; 4] {
@@ -104,15 +105,19 @@ impl<V: VectorSpace> CubicHermite<V> {
 }
 
 impl<V: VectorSpace> Curve for CubicHermite<V> {
+    type Param = V::Scalar;
     type Point = V;
-    fn domain(&self) -> (V::Scalar, V::Scalar) {
-        (V::Scalar::ZERO, V::Scalar::ONE)
+    fn domain(&self) -> Interval<V::Scalar> {
+        Interval::ordered(V::Scalar::ZERO, V::Scalar::ONE)
     }
-    fn eval(&self, t: V::Scalar) -> V {
+    fn sample(&self, t: V::Scalar) -> V {
         let t = clamp_param(t, V::Scalar::ZERO, V::Scalar::ONE);
         let [h0, h1, g0, g1] = basis(t);
         self.p0 * h0 + self.p1 * h1 + self.m0 * g0 + self.m1 * g1
     }
+}
+
+impl<V: VectorSpace> CurveDeriv for CubicHermite<V> {
     fn deriv(&self, t: V::Scalar) -> V {
         let t = clamp_param(t, V::Scalar::ZERO, V::Scalar::ONE);
         let [h0, h1, g0, g1] = basis_deriv(t);
@@ -136,7 +141,7 @@ mod tests {
         let c = h.coefficients();
         for i in 0..=10 {
             let t = i as f64 / 10.0;
-            assert!((horner(&c, t) - h.eval(t)).abs() < 1e-12);
+            assert!((horner(&c, t) - h.sample(t)).abs() < 1e-12);
         }
     }
 }

@@ -9,7 +9,7 @@
 //! ```
 //!
 //! i.e. a B-spline of the homogeneous points `(wᵢPᵢ, wᵢ)` projected back
-//! (the lesson's "projective splines in projective coordinates"). That is
+//! (a B-spline in projective coordinates: `docs/curves.md`, NURBS). That is
 //! how it is computed: one de Boor pass in homogeneous space, one divide.
 //! Conics are exact: the quarter circle with points `(1,0), (1,1), (0,1)`,
 //! weights `(1, √2/2, 1)` and knots `(0,0,0,1,1,1)` lies on the unit circle
@@ -18,9 +18,10 @@
 use std::cmp::Ordering;
 use std::ops::{Add, Mul, Sub};
 
+use super::CurveError;
 use super::bspline::BSpline;
+use super::curve::{Curve, CurveDeriv, Interval};
 use super::space::{Scalar, VectorSpace};
-use super::{Curve, CurveError};
 
 /// A point in homogeneous coordinates `(w·P, w)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,7 +74,7 @@ impl<V: VectorSpace> VectorSpace for Homogeneous<V> {
 ///     &[DVec2::X, DVec2::ONE, DVec2::Y],
 ///     &[1.0, std::f64::consts::FRAC_1_SQRT_2, 1.0],
 /// )?;
-/// assert!((quarter.eval(0.3).length() - 1.0).abs() < 1e-12);
+/// assert!((quarter.sample(0.3).length() - 1.0).abs() < 1e-12);
 /// # Ok::<(), doodle_curves::CurveError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -91,7 +92,10 @@ impl<V: VectorSpace> Nurbs<V> {
         weights: &[V::Scalar],
     ) -> Result<Self, CurveError> {
         if weights.len() != points.len() {
-            return Err(CurveError::OutOfRange("need one weight per point"));
+            return Err(CurveError::WeightCount {
+                points: points.len(),
+                weights: weights.len(),
+            });
         }
         if let Some(index) = weights
             .iter()
@@ -121,21 +125,25 @@ impl<V: VectorSpace> Nurbs<V> {
 
     /// `(A(u), w(u), A'(u), w'(u))`.
     fn parts(&self, u: V::Scalar) -> (V, V::Scalar, V, V::Scalar) {
-        let Homogeneous(a, w) = self.homogeneous.eval(u);
+        let Homogeneous(a, w) = self.homogeneous.sample(u);
         let Homogeneous(da, dw) = self.homogeneous.deriv(u);
         (a, w, da, dw)
     }
 }
 
 impl<V: VectorSpace> Curve for Nurbs<V> {
+    type Param = V::Scalar;
     type Point = V;
-    fn domain(&self) -> (V::Scalar, V::Scalar) {
+    fn domain(&self) -> Interval<V::Scalar> {
         self.homogeneous.domain()
     }
-    fn eval(&self, u: V::Scalar) -> V {
-        let Homogeneous(a, w) = self.homogeneous.eval(u);
+    fn sample(&self, u: V::Scalar) -> V {
+        let Homogeneous(a, w) = self.homogeneous.sample(u);
         a * (V::Scalar::ONE / w)
     }
+}
+
+impl<V: VectorSpace> CurveDeriv for Nurbs<V> {
     fn deriv(&self, u: V::Scalar) -> V {
         let (a, w, da, dw) = self.parts(u);
         let inv = V::Scalar::ONE / w;

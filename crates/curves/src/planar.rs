@@ -6,15 +6,38 @@
 use glam::Quat;
 
 use crate::CurveError;
+use crate::curve::Curve;
 use crate::track::{Interp, Key, Track, TrackError};
 
-/// Largest rotation between consecutive exported quaternion keys: 120°.
-/// Below 180°, so the shortest path between neighbours is the intended one.
+/// Largest rotation between consecutive quaternion keys, wherever a stage
+/// writes them (the glTF export's baked and cubic rotation channels, the
+/// quaternion tracks of [`planar_track_to_quat`]): 120°. Below 180°, so
+/// slerp's shortest path between neighbours is the intended one; and a 2π
+/// flip needs only three keys.
 pub const MAX_KEY_STEP: f32 = 2.0 * std::f32::consts::PI / 3.0;
 
+/// An angle wrapped into `(−π, π]`: `((a + π) mod 2π) − π`, with `−π`
+/// moved up to `π`. The step that [`unwrap_angles`] takes between
+/// neighbours, and how a joint's angle relative to its parent is kept
+/// within a half turn.
+///
+/// ```
+/// use std::f32::consts::PI;
+/// use doodle_curves::planar::wrap_angle;
+/// assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-6);
+/// assert_eq!(wrap_angle(-PI), PI);
+/// ```
+#[inline]
+pub fn wrap_angle(a: f32) -> f32 {
+    use std::f32::consts::{PI, TAU};
+    let w = (a + PI).rem_euclid(TAU) - PI;
+    if w <= -PI { w + TAU } else { w }
+}
+
 /// Makes a sequence of angles continuous: each step is wrapped into
-/// `(−π, π]`, so an `atan2` jump from `π` to `−π` becomes a small step and
-/// a full turn accumulates to `2π` instead of returning to 0.
+/// `(−π, π]` ([`wrap_angle`]), so an `atan2` jump from `π` to `−π` becomes
+/// a small step and a full turn accumulates to `2π` instead of returning
+/// to 0. Non-finite steps are left as they are.
 ///
 /// ```
 /// use doodle_curves::planar::unwrap_angles;
@@ -23,20 +46,63 @@ pub const MAX_KEY_STEP: f32 = 2.0 * std::f32::consts::PI / 3.0;
 /// assert!((a[1] - (2.0 * std::f32::consts::PI - 3.0)).abs() < 1e-6);
 /// ```
 pub fn unwrap_angles(angles: &mut [f32]) {
-    use std::f32::consts::{PI, TAU};
     for i in 1..angles.len() {
         let step = angles[i] - angles[i - 1];
         if step.is_finite() {
-            let wrapped = step - TAU * ((step + PI) / TAU).floor();
-            // floor maps +π to −π; keep +π so the range is (−π, π].
-            let wrapped = if wrapped == -PI && step > 0.0 {
-                PI
-            } else {
-                wrapped
-            };
-            angles[i] = angles[i - 1] + wrapped;
+            angles[i] = angles[i - 1] + wrap_angle(step);
         }
     }
+}
+
+/// Deepest halving in [`split_turns`]: an interval is cut into at most
+/// 2¹⁶ pieces, so a turn of up to 2¹⁶·[`MAX_KEY_STEP`] is split fully.
+pub const MAX_SPLIT_DEPTH: u32 = 16;
+
+/// Keys between `a` and `b` no more than `max_step` apart: while `turn`
+/// (the largest rotation of any joint) between the ends of an interval is
+/// more than `max_step`, the interval is halved in time and its midpoint
+/// sampled with `at` (at most [`MAX_SPLIT_DEPTH`] halvings). Pushes the
+/// keys after `a`, up to and including `b`, onto `out`. Export bakes every
+/// frame and splits each frame interval so; the keys of all joints share
+/// their times, and each pose is sampled once.
+///
+/// ```
+/// use std::f32::consts::TAU;
+/// use doodle_curves::planar::{split_turns, MAX_KEY_STEP};
+/// // A full turn in one second, sampled as an angle.
+/// let mut keys = vec![(0.0, 0.0)];
+/// let turn = |a: &f32, b: &f32| (b - a).abs();
+/// split_turns((0.0, 0.0), (1.0, TAU), MAX_KEY_STEP, &turn, &mut |t| t * TAU, &mut keys);
+/// assert_eq!(keys.len(), 5); // halved twice: 90° apart
+/// assert!(keys.windows(2).all(|w| (w[1].1 - w[0].1) <= MAX_KEY_STEP));
+/// ```
+pub fn split_turns<P: Copy>(
+    a: (f32, P),
+    b: (f32, P),
+    max_step: f32,
+    turn: &dyn Fn(&P, &P) -> f32,
+    at: &mut dyn FnMut(f32) -> P,
+    out: &mut Vec<(f32, P)>,
+) {
+    fn go<P: Copy>(
+        a: (f32, P),
+        b: (f32, P),
+        depth: u32,
+        max_step: f32,
+        turn: &dyn Fn(&P, &P) -> f32,
+        at: &mut dyn FnMut(f32) -> P,
+        out: &mut Vec<(f32, P)>,
+    ) {
+        if depth < MAX_SPLIT_DEPTH && turn(&a.1, &b.1) > max_step {
+            let tm = 0.5 * (a.0 + b.0);
+            let m = (tm, at(tm));
+            go(a, m, depth + 1, max_step, turn, at, out);
+            go(m, b, depth + 1, max_step, turn, at, out);
+        } else {
+            out.push(b);
+        }
+    }
+    go(a, b, 0, max_step, turn, at, out);
 }
 
 /// Quaternion keys for one unwrapped planar angle track (rotation about
@@ -58,7 +124,7 @@ pub fn planar_quat_keys(
     max_step: f32,
 ) -> Result<Vec<(f32, Quat)>, CurveError> {
     if !(max_step > 0.0 && max_step < std::f32::consts::PI) {
-        return Err(CurveError::OutOfRange("max_step must be in (0, π)"));
+        return Err(CurveError::BadMaxStep(max_step));
     }
     if let Some(index) = keys
         .iter()

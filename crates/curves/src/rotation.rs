@@ -1,4 +1,4 @@
-//! Rotations: slerp and nlerp between quaternions, the lesson's axis–angle
+//! Rotations (`docs/curves.md`, Rotations): slerp and nlerp between quaternions, axis–angle
 //! extraction from a matrix, and Euler angles as `Qx·Qy·Qz`. Planar joint
 //! angles become quaternion keys in [`crate::planar`].
 //!
@@ -9,9 +9,9 @@
 //! one is explicit ([`SlerpPath`]). `Ω` is computed as `2·atan2(|p₁ − p₀|,
 //! |p₁ + p₀|)`, accurate for tiny and near-π angles where `acos` is not.
 //!
-//! **Axis–angle** (the lesson): for a rotation matrix `R`,
+//! **Axis–angle**: for a rotation matrix `R`,
 //! `θ = acos((R₁₁ + R₂₂ + R₃₃ − 1)/2)` and the axis from the skew part,
-//! `n = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂)/(2 sin θ)`. (The lesson divides by
+//! `n = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂)/(2 sin θ)`. (Dividing instead by
 //! `s = 2 sin θ/θ`, which gives the rotation vector `θn` directly.) Both
 //! fail at the ends: at `θ ≈ 0` the axis is undefined (we return +x, angle
 //! 0, or the normalised skew part when it is not exactly zero); at `θ ≈ π`
@@ -19,7 +19,7 @@
 //! `(R + Rᵀ)/2 = cos θ·I + (1 − cos θ)·nnᵀ`, using its largest diagonal
 //! column for stability, with the sign from the skew part.
 //!
-//! **Euler angles** (the lesson): `Qx = [cos(a/2), (sin(a/2), 0, 0)]`, `Qy`,
+//! **Euler angles**: `Qx = [cos(a/2), (sin(a/2), 0, 0)]`, `Qy`,
 //! `Qz` likewise, and the rotation is `Qx·Qy·Qz` (so `R = Rx·Ry·Rz`: `z` is
 //! applied first to a vector).
 
@@ -89,6 +89,46 @@ pub fn slerp(a: Quat, b: Quat, t: f32, path: SlerpPath) -> Quat {
     q.normalize().as_quat()
 }
 
+/// How a rotation moves from `p₀` to `p₁` as `t` goes from 0 to 1: the
+/// one interface for rotation interpolation ([`Slerp`], [`Nlerp`]), so a
+/// track or a panel picks one by value.
+///
+/// ```
+/// use glam::Quat;
+/// use doodle_curves::{Nlerp, RotationInterp, Slerp};
+/// let (a, b) = (Quat::IDENTITY, Quat::from_rotation_z(1.0));
+/// let s = Slerp::default().interpolate(a, b, 0.5);
+/// let n = Nlerp::default().interpolate(a, b, 0.5);
+/// assert!(s.angle_between(n) < 1e-6); // they agree at ½, by symmetry
+/// ```
+pub trait RotationInterp {
+    /// The rotation a fraction `t` of the way from `a` to `b`.
+    fn interpolate(&self, a: Quat, b: Quat, t: f32) -> Quat;
+}
+
+/// Spherical linear interpolation ([`slerp`]): constant angular speed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Slerp(pub SlerpPath);
+
+/// Normalised linear interpolation ([`nlerp`]): the same path as slerp,
+/// cheaper, faster in the middle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Nlerp(pub SlerpPath);
+
+impl RotationInterp for Slerp {
+    #[inline]
+    fn interpolate(&self, a: Quat, b: Quat, t: f32) -> Quat {
+        slerp(a, b, t, self.0)
+    }
+}
+
+impl RotationInterp for Nlerp {
+    #[inline]
+    fn interpolate(&self, a: Quat, b: Quat, t: f32) -> Quat {
+        nlerp(a, b, t, self.0)
+    }
+}
+
 /// Normalised linear interpolation: `(1 − t)p₀ + t·p₁`, normalised. Cheaper
 /// than slerp, the same path, but not constant speed (fast in the middle).
 /// At `t = ½` of antipodal quaternions taken as given the sum is zero; the
@@ -135,7 +175,7 @@ const SMALL_ANGLE: f64 = 1e-7;
 const NEAR_PI: f64 = 1e-3;
 
 impl AxisAngle {
-    /// Axis and angle of a rotation matrix (the lesson's formula, with the
+    /// Axis and angle of a rotation matrix (`docs/curves.md`, Rotations, with the
     /// θ ≈ 0 and θ ≈ π cases handled; see the module docs). Computed in
     /// f64.
     pub fn from_matrix(m: &Mat3) -> Self {
@@ -144,7 +184,7 @@ impl AxisAngle {
 
     /// As [`from_matrix`](Self::from_matrix), for an f64 matrix.
     pub fn from_dmatrix(m: &DMat3) -> Self {
-        // r(i, j) is the lesson's R_{i+1, j+1}: row i, column j.
+        // r(i, j) is R_{i+1, j+1} of the formula: row i, column j.
         let r = |i: usize, j: usize| m.col(j)[i];
         let trace = r(0, 0) + r(1, 1) + r(2, 2);
         let cos = ((trace - 1.0) * 0.5).clamp(-1.0, 1.0);
@@ -170,7 +210,7 @@ impl AxisAngle {
         }
     }
 
-    /// The lesson's `(n_x, n_y, n_z)`: the rotation vector `θ·n`.
+    /// The rotation vector `θ·n` = `(n_x, n_y, n_z)`.
     pub fn rotation_vector(&self) -> Vec3 {
         self.axis * self.angle
     }
@@ -189,7 +229,7 @@ fn unit(k: usize) -> DVec3 {
     }
 }
 
-/// The lesson's matrix interpolation: `R = R₁ᵀR₂`, its axis and angle, then
+/// Matrix interpolation (`docs/curves.md`, Rotations): `R = R₁ᵀR₂`, its axis and angle, then
 /// `R₁·Rot(n, tθ)`.
 ///
 /// ```
@@ -203,7 +243,7 @@ pub fn interpolate_matrices(r1: &Mat3, r2: &Mat3, t: f32) -> Mat3 {
     *r1 * Mat3::from_axis_angle(rel.axis, rel.angle * t)
 }
 
-/// `Qx(a)·Qy(b)·Qz(c)` (the lesson's Euler angles, radians).
+/// `Qx(a)·Qy(b)·Qz(c)` (Euler angles, radians; `docs/curves.md`).
 ///
 /// ```
 /// use glam::{EulerRot, Quat};

@@ -1,8 +1,8 @@
-//! Timing: the lesson's `x(T) = x(d(t(T)))` — a path `x(u)`, its
+//! Timing: the retimed path `x(T) = x(d(t(T)))` (`docs/curves.md`, arc-length timing) — a path `x(u)`, its
 //! arc-length inverse `d` (distance → parameter), and a timing curve that
 //! says how far along the path the motion is at each time.
 //!
-//! [`TimingFn`] is any `s(t)` on `[0, 1]` (named [`Easing`]s, or a
+//! A [`TimingFn`] is any `s(t)` on `[0, 1]` (named [`Easing`]s, or a
 //! [`TimingCurve`] read from data such as a pen's arc length over time);
 //! [`Retimed`] composes one with a curve: `T ↦ x(d(L · s(T)))` with `L` the
 //! path's length, so `s` is the fraction of the path covered.
@@ -10,21 +10,10 @@
 //! [`Easing`]: super::Easing
 
 use super::arclen::ArcLength;
+use super::curve::{Curve, CurveDeriv, Interval, TimingFn};
 use super::hermite::CubicHermite;
 use super::monotone;
-use super::{Curve, CurveError, Param, Scalar};
-
-/// A timing curve `s(t)`: normalised time in, normalised distance out, with
-/// `s(0) = 0` and `s(1) = 1`.
-///
-/// ```
-/// use doodle_curves::{Easing, TimingFn};
-/// assert_eq!(Easing::Linear.s(0.3), 0.3);
-/// ```
-pub trait TimingFn {
-    /// `s(t)`, `t` clamped into `[0, 1]`.
-    fn s(&self, t: f64) -> f64;
-}
+use super::{CurveError, Scalar, clamp_param};
 
 /// A timing curve read from samples `(t, s)`: sorted, made monotone
 /// (running maximum: a pen that backtracks does not make the motion go
@@ -32,13 +21,13 @@ pub trait TimingFn {
 /// monotone cubics (Fritsch–Carlson, see [`monotone`]).
 ///
 /// ```
-/// use doodle_curves::{TimingCurve, TimingFn};
+/// use doodle_curves::{Curve, TimingCurve};
 /// // A pen that starts slowly and speeds up (and jitters back once).
 /// let samples = [(0.0, 0.0), (1.0, 1.0), (2.0, 0.9), (3.0, 9.0), (4.0, 16.0)];
 /// let tc = TimingCurve::from_samples(&samples, 0)?;
-/// assert_eq!(tc.s(0.0), 0.0);
-/// assert_eq!(tc.s(1.0), 1.0);
-/// assert!(tc.s(0.5) <= tc.s(0.6));
+/// assert_eq!(tc.sample(0.0), 0.0);
+/// assert_eq!(tc.sample(1.0), 1.0);
+/// assert!(tc.sample(0.5) <= tc.sample(0.6));
 /// # Ok::<(), doodle_curves::CurveError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -87,7 +76,7 @@ impl TimingCurve {
         let (t0, t1) = (pts[0].0, pts[pts.len() - 1].0);
         let (s0, s1) = (ss[0], ss[ss.len() - 1]);
         if s1 <= s0 {
-            return Err(CurveError::OutOfRange("timing samples do not move"));
+            return Err(CurveError::NoMotion);
         }
         let ts: Vec<f64> = pts.iter().map(|p| (p.0 - t0) / (t1 - t0)).collect();
         let ss: Vec<f64> = ss.iter().map(|s| (s - s0) / (s1 - s0)).collect();
@@ -108,9 +97,14 @@ fn moving_average(v: &[f64], half: usize) -> Vec<f64> {
         .collect()
 }
 
-impl TimingFn for TimingCurve {
-    fn s(&self, t: f64) -> f64 {
-        let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
+impl Curve for TimingCurve {
+    type Param = f64;
+    type Point = f64;
+    fn domain(&self) -> Interval<f64> {
+        Interval::unit()
+    }
+    fn sample(&self, t: f64) -> f64 {
+        let t = clamp_param(t, 0.0, 1.0);
         let i = self
             .ts
             .partition_point(|&x| x <= t)
@@ -123,20 +117,28 @@ impl TimingFn for TimingCurve {
             self.ms[i] * h,
             self.ms[i + 1] * h,
         );
-        seg.eval((t - self.ts[i]) / h).clamp(0.0, 1.0)
+        seg.sample((t - self.ts[i]) / h).clamp(0.0, 1.0)
     }
 }
 
-/// A path played with a timing curve: `x(T) = x(d(L·s(T)))`.
+impl TimingFn for TimingCurve {}
+
+/// A curve played with a timing curve: `x(T) = x(d(L·s(T)))`, an adaptor
+/// that is itself a [`Curve`] over normalised time `T ∈ [0, 1]`.
+///
+/// `d` is the arc-length inverse of `curve` (distance → parameter) and `L`
+/// its length, so `s(T)` is the fraction of the path covered at `T`. Any
+/// [`CurveDeriv`] can be retimed: a Bézier, a spline, a keyframe
+/// [`Track`](crate::Track).
 ///
 /// ```
 /// use glam::DVec2;
-/// use doodle_curves::{CubicBez, Easing, Retimed};
+/// use doodle_curves::{CubicBez, Curve, Easing, Retimed};
 /// let path = CubicBez::new(DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, 2.0), DVec2::X * 3.0);
 /// let ease: Easing = "smooth-in-out".parse()?;
 /// let played = Retimed::new(path, ease, 1e-9)?;
-/// assert!(played.eval(0.0).length() < 1e-12);
-/// assert!((played.eval(1.0) - DVec2::X * 3.0).length() < 1e-9);
+/// assert!(played.sample(0.0).length() < 1e-12);
+/// assert!((played.sample(1.0) - DVec2::X * 3.0).length() < 1e-9);
 /// // Half the time, half the distance (smoothstep is symmetric).
 /// assert!((played.distance(0.5) - 0.5 * played.table().length()).abs() < 1e-9);
 /// # Ok::<(), doodle_curves::CurveError>(())
@@ -148,7 +150,7 @@ pub struct Retimed<C, F> {
     table: ArcLength,
 }
 
-impl<C: Curve, F: TimingFn> Retimed<C, F> {
+impl<C: CurveDeriv, F: TimingFn> Retimed<C, F> {
     /// Measures `curve` to `accuracy` (see [`ArcLength`]) and pairs it with
     /// `timing`.
     pub fn new(curve: C, timing: F, accuracy: f64) -> Result<Self, CurveError> {
@@ -159,7 +161,9 @@ impl<C: Curve, F: TimingFn> Retimed<C, F> {
             table,
         })
     }
+}
 
+impl<C: Curve, F: TimingFn> Retimed<C, F> {
     /// The arc-length table.
     pub fn table(&self) -> &ArcLength {
         &self.table
@@ -167,25 +171,32 @@ impl<C: Curve, F: TimingFn> Retimed<C, F> {
 
     /// Distance along the path at normalised time `T`.
     pub fn distance(&self, time: f64) -> f64 {
-        self.timing.s(time) * self.table.length()
-    }
-
-    /// The point at normalised time `T ∈ [0, 1]`.
-    pub fn eval(&self, time: f64) -> C::Point {
-        let u = self.table.param_at(self.distance(time));
-        self.curve.eval(Param::<C>::from_f64(u))
+        self.timing.sample(time) * self.table.length()
     }
 
     /// Points at the given times through one arc-length cursor: O(1) each
     /// while the distances increase (playback).
-    pub fn eval_many(&self, times: impl IntoIterator<Item = f64>) -> Vec<C::Point> {
+    pub fn sample_many(&self, times: impl IntoIterator<Item = f64>) -> Vec<C::Point> {
         let mut cursor = self.table.cursor();
         times
             .into_iter()
             .map(|time| {
                 let u = cursor.param_at(self.distance(time));
-                self.curve.eval(Param::<C>::from_f64(u))
+                self.curve.sample(C::Param::from_f64(u))
             })
             .collect()
+    }
+}
+
+impl<C: Curve, F: TimingFn> Curve for Retimed<C, F> {
+    type Param = f64;
+    type Point = C::Point;
+    fn domain(&self) -> Interval<f64> {
+        Interval::unit()
+    }
+    /// The point at normalised time `T ∈ [0, 1]`.
+    fn sample(&self, time: f64) -> C::Point {
+        let u = self.table.param_at(self.distance(time));
+        self.curve.sample(C::Param::from_f64(u))
     }
 }

@@ -18,7 +18,7 @@
 //!   keys is Bevy's mirrored-end rule).
 //!
 //! Sampling: segments are cached as power-basis coefficients (one Horner
-//! evaluation a sample). [`Track::sample`] finds the segment in O(1) when
+//! evaluation a sample). [`Curve::sample`] finds the segment in O(1) when
 //! the keys are uniformly spaced (detected at build) and by binary search
 //! otherwise; a [`TrackCursor`] remembers its segment, so playback at
 //! increasing times costs O(1) a sample. Before the first key the track
@@ -30,10 +30,11 @@ use thiserror::Error;
 
 use glam::{Quat, Vec2, Vec3};
 
+use super::curve::{Curve, CurveDeriv, Interval};
 use super::easing::Easing;
 use super::hermite::{CubicHermite, horner};
 use super::monotone;
-use super::rotation::{SlerpPath, slerp};
+use super::rotation::{RotationInterp, Slerp};
 use super::space::VectorSpace;
 
 /// How the segment from a key to the next is interpolated.
@@ -143,7 +144,7 @@ impl TrackValue for Quat {
         }
     }
     fn interpolate(a: Self, b: Self, u: f32) -> Self {
-        slerp(a, b, u, SlerpPath::Shortest)
+        Slerp::default().interpolate(a, b, u)
     }
     fn align(self, prev: Option<Self>) -> Self {
         // Leave already-unit keys bit for bit (renormalising moves them by
@@ -217,7 +218,7 @@ struct Span {
 /// A keyframe track.
 ///
 /// ```
-/// use doodle_curves::{Interp, Key, Track};
+/// use doodle_curves::{Curve, Interp, Key, Track};
 /// let track = Track::new(vec![
 ///     Key::new(0.0, 0.0_f32, Interp::Hermite),
 ///     Key::new(1.0, 1.0, Interp::Hermite),
@@ -343,15 +344,6 @@ impl<T: TrackValue> Track<T> {
         self.uniform.is_some()
     }
 
-    /// The value at time `t`.
-    #[inline]
-    pub fn sample(&self, t: f32) -> T {
-        match self.locate(t) {
-            Ok(i) => self.eval(i, t),
-            Err(v) => v,
-        }
-    }
-
     /// A cursor for sampling at (mostly) increasing times.
     pub fn cursor(&self) -> TrackCursor<'_, T> {
         TrackCursor {
@@ -402,7 +394,7 @@ impl<T: TrackValue> Track<T> {
     }
 
     #[inline]
-    fn eval(&self, i: usize, t: f32) -> T {
+    fn eval_segment(&self, i: usize, t: f32) -> T {
         let s = self.spans[i];
         let u = (t - s.t0) * s.inv_dt;
         if self.kinds.is_empty() {
@@ -419,12 +411,58 @@ impl<T: TrackValue> Track<T> {
             SegKind::Interpolate => T::interpolate(c[0], c[1], u),
             SegKind::Ease => {
                 let e = match self.keys[i].interp {
-                    Interp::Ease(e) => e.eval(u),
+                    Interp::Ease(e) => e.sample(u as f64) as f32,
                     _ => u,
                 };
                 c[0].lerp_to(c[1], e).finish()
             }
         }
+    }
+}
+
+/// A track is a curve over its key times: before the first key it holds
+/// the first value, after the last the last (the clamp of [`Curve`]), and
+/// NaN gives the first value. O(1) on uniform keys, O(log n) otherwise.
+impl<T: TrackValue> Curve for Track<T> {
+    type Param = f32;
+    type Point = T;
+    fn domain(&self) -> Interval<f32> {
+        Interval::ordered(self.first.0, self.last.0)
+    }
+    #[inline]
+    fn sample(&self, t: f32) -> T {
+        match self.locate(t) {
+            Ok(i) => self.eval_segment(i, t),
+            Err(v) => v,
+        }
+    }
+}
+
+/// Step, in a segment's `u`, of the central difference used where a
+/// segment is not a polynomial (slerp, eased and quaternion segments):
+/// its error is `O(h²)` of the segment's third derivative, about 1e-6 of
+/// the value's scale for the segments tracks hold.
+const DERIV_STEP: f32 = 1e-3;
+
+/// `dv/dt`, per second: exact on polynomial segments (the derivative of
+/// the cached cubic, `(a₁ + 2a₂u + 3a₃u²)/Δt`); a central difference of
+/// step [`DERIV_STEP`] (one-sided at a segment's ends) on slerp, eased
+/// and quaternion segments. Zero outside the keys, where the track holds.
+impl<T: TrackValue> CurveDeriv for Track<T> {
+    fn deriv(&self, t: f32) -> T {
+        let Ok(i) = self.locate(t) else {
+            return T::ZERO;
+        };
+        let s = self.spans[i];
+        let u = (t - s.t0) * s.inv_dt;
+        let c = &self.coeffs[i];
+        if T::LINEAR_IS_LERP && self.kind(i) == SegKind::Cubic {
+            let two = 2.0;
+            return (c[1] + (c[2] * two + c[3] * (3.0 * u)) * u) * s.inv_dt;
+        }
+        let (lo, hi) = ((u - DERIV_STEP).max(0.0), (u + DERIV_STEP).min(1.0));
+        let at = |u: f32| self.eval_kind(self.kind(i), c, i, u);
+        (at(hi) - at(lo)) * (s.inv_dt / (hi - lo))
     }
 }
 
@@ -498,7 +536,7 @@ fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> (SegKind, [T; 4]) {
 /// when time skips ahead. Going back in time searches again.
 ///
 /// ```
-/// use doodle_curves::Track;
+/// use doodle_curves::{Curve, Track};
 /// let times: Vec<f32> = (0..10).map(|i| i as f32 * 0.1).collect();
 /// let values: Vec<f32> = times.iter().map(|t| t * t).collect();
 /// let track = Track::catmull_rom(&times, &values)?;
@@ -566,6 +604,6 @@ impl<T: TrackValue> TrackCursor<'_, T> {
         self.inv_dt = spans[i].inv_dt;
         self.c = track.coeffs[i];
         self.kind = track.kind(i);
-        track.eval(i, t)
+        track.eval_segment(i, t)
     }
 }

@@ -8,9 +8,10 @@
 //! importer drops cubic tangents. With `cubic`, a track whose keys are all
 //! Hermite is written as CUBICSPLINE from the clip's own keys and tangents
 //! (glTF's tangents are per second, as the clip's are); the rest is baked.
-//! Consecutive rotation keys are never more than 120° apart: a baked
-//! interval that turns further is split, so slerp cannot take the short
-//! way round a flip.
+//! Consecutive rotation keys are never more than the curves library's
+//! [`MAX_KEY_STEP`] (120°) apart: a baked interval that turns further is
+//! split ([`split_turns`]), and a cubic track with a larger step is baked,
+//! so slerp cannot take the short way round a flip.
 //!
 //! A planar angle θ about +z is the quaternion (0, 0, sin θ/2, cos θ/2);
 //! its time derivative, for the cubic tangents, is
@@ -19,6 +20,7 @@
 use super::hierarchy::{Hierarchy, Space, depth};
 use super::{ExportError, ExportOptions};
 use doodle_character::{Bone, Character, Joint, Pose};
+use doodle_curves::planar::{MAX_KEY_STEP, split_turns};
 use doodle_curves::{AnyTrack, Clip, Interp, Track};
 use doodle_figure::rig_of;
 use doodle_figure::{Mesh, MeshOptions, Palette, Shade};
@@ -28,10 +30,6 @@ use serde_json::{Value, json};
 
 /// Metres per cm: glTF's unit is the metre.
 const M: f32 = 0.01;
-
-/// The largest turn between consecutive rotation keys we write (the
-/// format's promise is 120°; we keep a margin).
-const MAX_STEP: f32 = std::f32::consts::FRAC_PI_2;
 
 /// The binary chunk being filled, with its buffer views and accessors.
 #[derive(Default)]
@@ -341,31 +339,14 @@ fn skinned_mesh(
 
 /// The baked keys, each pose sampled once: every frame, with an interval
 /// halved (again and again) while some joint turns more than
-/// [`MAX_STEP`] across it.
+/// [`MAX_KEY_STEP`] across it ([`split_turns`]).
 fn baked_keys(clip: &Clip, hierarchy: &Hierarchy, fps: f64) -> Vec<(f32, Pose)> {
     let turn = |a: &Pose, b: &Pose| {
         (0..hierarchy.nodes.len())
             .map(|i| (hierarchy.angle(i, b) - hierarchy.angle(i, a)).abs())
             .fold(0.0, f32::max)
     };
-    // Appends the keys after `a` up to and including `b`.
-    fn split(
-        a: (f32, Pose),
-        b: (f32, Pose),
-        depth: u32,
-        clip: &Clip,
-        turn: &dyn Fn(&Pose, &Pose) -> f32,
-        out: &mut Vec<(f32, Pose)>,
-    ) {
-        if depth < 16 && turn(&a.1, &b.1) > MAX_STEP {
-            let tm = 0.5 * (a.0 + b.0);
-            let m = (tm, pose_at(clip, tm));
-            split(a, m, depth + 1, clip, turn, out);
-            split(m, b, depth + 1, clip, turn, out);
-        } else {
-            out.push(b);
-        }
-    }
+    let mut at = |t: f32| pose_at(clip, t);
     let last = (clip.duration as f64 * fps + 1e-9).floor() as usize;
     let mut sampler = Sampler::new(clip);
     let mut frames = (0..=last).map(|k| {
@@ -378,7 +359,7 @@ fn baked_keys(clip: &Clip, hierarchy: &Hierarchy, fps: f64) -> Vec<(f32, Pose)> 
     let mut keys = vec![first];
     for frame in frames {
         let before = keys[keys.len() - 1];
-        split(before, frame, 0, clip, &turn, &mut keys);
+        split_turns(before, frame, MAX_KEY_STEP, &turn, &mut at, &mut keys);
     }
     keys
 }
@@ -527,10 +508,10 @@ fn cubic_keys<T: doodle_curves::TrackValue>(track: &Track<T>) -> Option<Vec<Cubi
     Some(out)
 }
 
-/// Whether consecutive keys of an angle track are within [`MAX_STEP`].
+/// Whether consecutive keys of an angle track are within [`MAX_KEY_STEP`].
 fn steps_within(track: &Track<f32>) -> bool {
     track
         .keys()
         .windows(2)
-        .all(|w| (w[1].value - w[0].value).abs() <= MAX_STEP)
+        .all(|w| (w[1].value - w[0].value).abs() <= MAX_KEY_STEP)
 }

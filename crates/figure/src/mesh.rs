@@ -22,6 +22,7 @@
 //! that runs on past a joint follows the other bone there. Weights sum to 1.
 
 use super::rig::{Rig, RigError, Rigid2, Side, StrokeKind};
+use doodle_curves::smoothstep;
 use doodle_sketch::Stroke;
 use glam::Vec2;
 use lyon::math::point;
@@ -416,10 +417,10 @@ impl Joints {
             }
         };
         if let Some(p) = self.proximal[b] {
-            consider(Vec2::ZERO, p, 1.0 - smoothstep(local.x / w));
+            consider(Vec2::ZERO, p, 1.0 - across(local.x / w));
         }
         for &(c, joint) in &self.distal[b] {
-            consider(joint, c, smoothstep((local.x - joint.x) / w));
+            consider(joint, c, across((local.x - joint.x) / w));
         }
         match best {
             Some((_, partner, pw)) => ([b as u32, partner as u32], [1.0 - pw, pw]),
@@ -428,10 +429,10 @@ impl Joints {
     }
 }
 
-/// 0 at u ≤ −1, 1 at u ≥ 1, ½ at 0, smooth (C¹) between.
-fn smoothstep(u: f32) -> f32 {
-    let t = ((u + 1.0) * 0.5).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
+/// 0 at u ≤ −1, 1 at u ≥ 1, ½ at 0, smooth (C¹) between: the curves
+/// library's smoothstep over `[−1, 1]`.
+fn across(u: f32) -> f32 {
+    smoothstep((u + 1.0) * 0.5)
 }
 
 /// The character's vertex constructor: weights from the joints.

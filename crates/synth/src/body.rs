@@ -5,8 +5,8 @@
 use super::ik;
 use super::library::Upper;
 use doodle_character::{Bone, Joint, Pose, Side, Skeleton, screen_angle, turn};
+use doodle_curves::planar::wrap_angle as wrap;
 use glam::Vec2;
-use std::f32::consts::{PI, TAU};
 
 /// The soft part of a free leg's reach ([`ik::solve_soft`]).
 const SOFT_REACH: f32 = 0.08;
@@ -179,10 +179,4 @@ impl Anatomy {
         pose.set_angle(b_shin, wrap(shin_d - thigh_d));
         pose.set_angle(b_foot, wrap(foot_d - shin_d));
     }
-}
-
-/// An angle wrapped into (−π, π].
-pub fn wrap(a: f32) -> f32 {
-    let w = (a + PI).rem_euclid(TAU) - PI;
-    if w <= -PI { w + TAU } else { w }
 }

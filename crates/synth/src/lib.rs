@@ -28,13 +28,15 @@ mod pipeline;
 mod plan;
 mod sampler;
 
-pub use body::wrap;
+/// An angle wrapped into (−π, π] (the curves library's).
+pub use doodle_curves::planar::wrap_angle as wrap;
 pub use pipeline::{Animation, Pipeline, animate};
 pub use sampler::{Sampler, pose_at};
 
 use body::{Anatomy, Body, FootGoal};
 use doodle_character::{Bone, Character, Joint, Side};
-use doodle_curves::{AnyTrack, Clip, Interp, Key, Track};
+use doodle_curves::planar::unwrap_angles;
+use doodle_curves::{AnyTrack, Clip, Interp, Key, Track, smoothstep};
 use doodle_segment::Motion;
 use doodle_sketch::{MotionKind, Sketch};
 use glam::{Quat, Vec2};
@@ -124,8 +126,7 @@ impl Carry {
 
     /// `body` at `since` seconds into its motion, carried.
     fn apply(&self, mut body: Body, since: f32) -> Body {
-        let x = (since / CARRY).clamp(0.0, 1.0);
-        let fade = 1.0 - x * x * (3.0 - 2.0 * x);
+        let fade = 1.0 - smoothstep(since / CARRY);
         if fade <= 0.0 {
             return body;
         }
@@ -349,17 +350,10 @@ impl Synth {
         let positions: Vec<Vec2> = samples.iter().map(|s| s.1.root).collect();
         append(&mut self.position.keys, &times, &positions, interp, skip);
         let unwrap = |keys: &Keys<f32>, raw: Vec<f32>| -> Vec<f32> {
-            let mut prev = keys.keys.last().map(|k| k.value);
-            raw.into_iter()
-                .map(|v| {
-                    let v = match prev {
-                        Some(p) => p + wrap(v - p),
-                        None => v,
-                    };
-                    prev = Some(v);
-                    v
-                })
-                .collect()
+            let prev = keys.keys.last().map(|k| k.value);
+            let mut angles: Vec<f32> = prev.into_iter().chain(raw).collect();
+            unwrap_angles(&mut angles);
+            angles.split_off(usize::from(prev.is_some()))
         };
         let root: Vec<f32> = samples.iter().map(|s| s.1.angle(Bone::Torso)).collect();
         let root = unwrap_from(&self.angle, root, skip);

@@ -2,7 +2,7 @@
 //! body, as data, embedded in the binary and scaled to the skeleton by the
 //! synthesizer. The file's comments say what each number means.
 
-use doodle_curves::{Interp, Key, Track};
+use doodle_curves::{Curve, Interp, Key, Track};
 use doodle_sketch::MotionKind;
 use serde::Deserialize;
 use std::collections::BTreeMap;

@@ -5,7 +5,8 @@
 use super::body::{Anatomy, Body, FootGoal};
 use super::library::{Gait, Library, Upper};
 use doodle_character::{Joint, Side};
-use doodle_curves::{TimingCurve, TimingFn};
+use doodle_curves::smoothstep as smooth;
+use doodle_curves::{Curve, TimingCurve};
 use doodle_segment::Motion;
 use doodle_sketch::MotionKind;
 use glam::Vec2;
@@ -79,11 +80,6 @@ fn other(side: Side) -> Side {
         Side::Near => Side::Far,
         Side::Far => Side::Near,
     }
-}
-
-fn smooth(x: f32) -> f32 {
-    let x = x.clamp(0.0, 1.0);
-    x * x * (3.0 - 2.0 * x)
 }
 
 /// The heel lift, degrees, at which the stance foot of a long step pushes
@@ -207,7 +203,7 @@ impl<'a> Plan<'a> {
     /// The motion's progress at clip time t: the pen's own where it has one.
     fn progress(&self, u: f32) -> f32 {
         let s = match &self.timing {
-            Some(tc) => tc.s(u as f64) as f32,
+            Some(tc) => tc.sample(u as f64) as f32,
             None => smooth(u),
         };
         if s.is_finite() {
