@@ -15,6 +15,17 @@
 //! Catmull–Rom between its second and second-to-last key, so every library
 //! samples that range. The three agree on the values (checked at setup).
 //!
+//! **The limit.** A sample cannot cost less than one cubic: a Horner
+//! evaluation of a Vec2 segment, `a₀ + u(a₁ + u(a₂ + u·a₃))`, plus the
+//! `u = (t − t₀)/Δt` that feeds it. The group `cr/limit/cubic` measures
+//! exactly that (one segment, the playback times, no lookup), so every
+//! other figure reads against it: playback through a cursor should sit
+//! near it, random access adds an O(1) index on uniform keys (a binary
+//! search on uneven ones), and the 10,000-key sweep adds a new segment
+//! every sample (lookup and a 40-byte copy). The bar (issue 13): ≤ 5 ns a
+//! sample for 10,000-key playback, and ≥ 1.5× `bevy_curve` in each
+//! uniform-key group.
+//!
 //! Run: `cargo bench --bench curves -- --warm-up-time 1 --measurement-time 2`.
 
 use std::hint::black_box;
@@ -130,6 +141,31 @@ fn check_agreement(c: &Case, ours: &Track<Vec2>, uniform: bool) {
     }
 }
 
+/// The floor: one cubic segment's Horner evaluation at each time.
+fn bench_limit(c: &mut Criterion) {
+    let data = case(10_000, false);
+    let coeffs = [
+        Vec2::new(1.0, 2.0),
+        Vec2::new(0.5, -1.0),
+        Vec2::new(-0.25, 0.75),
+        Vec2::new(0.125, -0.5),
+    ];
+    let (t0, inv_dt) = (data.playback[0], 1.0 / 600.0);
+    let mut g = c.benchmark_group("cr/limit/cubic");
+    g.throughput(Throughput::Elements(data.playback.len() as u64));
+    g.bench_function("horner", |b| {
+        b.iter(|| {
+            let mut acc = Vec2::ZERO;
+            for &t in data.playback.iter() {
+                let u = (black_box(t) - t0) * inv_dt;
+                acc += coeffs[0] + (coeffs[1] + (coeffs[2] + coeffs[3] * u) * u) * u;
+            }
+            black_box(acc)
+        })
+    });
+    g.finish();
+}
+
 fn bench_tracks(c: &mut Criterion) {
     for n in [64usize, 10_000] {
         for uneven in [false, true] {
@@ -192,5 +228,5 @@ fn bench_tracks(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench_tracks);
+criterion_group!(benches, bench_limit, bench_tracks);
 criterion_main!(benches);

@@ -541,3 +541,40 @@ fn easing_families_are_monotone_where_they_should_be() {
         }
     }
 }
+
+#[test]
+fn a_track_is_a_curve_that_arc_length_and_retiming_take() {
+    use motion_doodle::curves::{ParamCurveArclen, Retimed};
+    // A straight Vec2 track, 3 px/s for 2 s: length 6 whatever the keys.
+    let times = [0.0, 0.5, 1.0, 1.5, 2.0];
+    let values: Vec<Vec2> = times.iter().map(|&t| Vec2::new(3.0 * t, 0.0)).collect();
+    let track = Track::from_values(&times, &values, Interp::Linear).unwrap();
+    assert_eq!(track.deriv(0.7), Vec2::new(3.0, 0.0));
+    let len = track.arclen(1e-4).unwrap();
+    assert!((len - 6.0).abs() <= 1e-4, "{len}");
+    let played = Retimed::new(&track, Easing::Linear, 1e-4).unwrap();
+    assert!((played.sample(0.5) - Vec2::new(3.0, 0.0)).length() < 1e-3);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::with_cases(64)
+    })]
+
+    #[test]
+    fn split_turns_leaves_no_step_over_the_maximum(turns in 0.0..40.0_f32, frames in 1..20usize) {
+        use motion_doodle::curves::planar::split_turns;
+        // An angle turning `turns` radians over `frames` frames.
+        let at = |t: f32| t * turns;
+        let turn = |a: &f32, b: &f32| (b - a).abs();
+        let mut keys = vec![(0.0, 0.0)];
+        for k in 1..=frames {
+            let t = k as f32 / frames as f32;
+            let before = keys[keys.len() - 1];
+            split_turns(before, (t, at(t)), MAX_KEY_STEP, &turn, &mut |t| at(t), &mut keys);
+        }
+        prop_assert!(keys.windows(2).all(|w| (w[1].1 - w[0].1).abs() <= MAX_KEY_STEP + 1e-4));
+        prop_assert!(keys.windows(2).all(|w| w[1].0 > w[0].0));
+    }
+}

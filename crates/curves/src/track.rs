@@ -564,13 +564,20 @@ impl<T: TrackValue> TrackCursor<'_, T> {
     #[inline]
     pub fn sample(&mut self, t: f32) -> T {
         if t >= self.t0 && t < self.t1 {
-            let u = (t - self.t0) * self.inv_dt;
-            if self.kind == SegKind::Cubic {
-                return horner(&self.c, u).finish();
-            }
-            return self.track.eval_kind(self.kind, &self.c, self.index, u);
+            return self.eval_current(t);
         }
         self.seek(t)
+    }
+
+    /// The current segment at `t`: the same arithmetic as
+    /// [`Track`]'s own sampling, from the copy.
+    #[inline(always)]
+    fn eval_current(&self, t: f32) -> T {
+        let u = (t - self.t0) * self.inv_dt;
+        if self.kind == SegKind::Cubic {
+            return horner(&self.c, u).finish();
+        }
+        self.track.eval_kind(self.kind, &self.c, self.index, u)
     }
 
     fn seek(&mut self, t: f32) -> T {
@@ -604,6 +611,6 @@ impl<T: TrackValue> TrackCursor<'_, T> {
         self.inv_dt = spans[i].inv_dt;
         self.c = track.coeffs[i];
         self.kind = track.kind(i);
-        track.eval_segment(i, t)
+        self.eval_current(t)
     }
 }

@@ -35,7 +35,7 @@ pub use sampler::{Sampler, pose_at};
 
 use body::{Anatomy, Body, FootGoal};
 use doodle_character::{Bone, Character, Joint, Side};
-use doodle_curves::planar::unwrap_angles;
+use doodle_curves::planar::{MAX_KEY_STEP, planar_quat_keys, unwrap_angles};
 use doodle_curves::{AnyTrack, Clip, Interp, Key, Track, smoothstep};
 use doodle_segment::Motion;
 use doodle_sketch::{MotionKind, Sketch};
@@ -49,7 +49,8 @@ pub mod tracks {
     /// The root's turn from rest, radians, counter-clockwise on screen,
     /// unwrapped: a scalar track.
     pub const ROOT_ANGLE: &str = "root.angle";
-    /// The same turn as a rotation about +z, keys at most 120° apart.
+    /// The same turn as a rotation about +z, keys at most
+    /// [`MAX_KEY_STEP`](doodle_curves::planar::MAX_KEY_STEP) (120°) apart.
     pub const ROOT_ROTATION: &str = "root.rotation";
 }
 
@@ -288,18 +289,26 @@ impl Synth {
         );
         clip.tracks
             .insert(tracks::ROOT_ANGLE.into(), track(&self.angle.keys));
-        let rotation: Vec<Key<Quat>> = self
-            .angle
-            .keys
-            .iter()
-            .map(|k| {
-                let interp = match k.interp {
-                    Interp::Constant => Interp::Constant,
-                    _ => Interp::Linear,
-                };
-                Key::new(k.time, Quat::from_rotation_z(k.value), interp)
-            })
-            .collect();
+        // One quaternion a key, and between keys more than MAX_KEY_STEP
+        // apart the curves library's evenly spaced ones, so slerp between
+        // neighbours turns the way the angle does.
+        let mut rotation: Vec<Key<Quat>> = Vec::with_capacity(self.angle.keys.len());
+        for (i, k) in self.angle.keys.iter().enumerate() {
+            let prev = i.checked_sub(1).map(|j| &self.angle.keys[j]);
+            if let Some(p) = prev.filter(|p| p.interp != Interp::Constant) {
+                let ends = [(p.time, p.value), (k.time, k.value)];
+                let split = planar_quat_keys(&ends, MAX_KEY_STEP).expect("finite keys");
+                let inner = &split[1..split.len() - 1];
+                for &(t, q) in inner.iter().filter(|(t, _)| *t > p.time && *t < k.time) {
+                    rotation.push(Key::new(t, q, Interp::Linear));
+                }
+            }
+            let interp = match k.interp {
+                Interp::Constant => Interp::Constant,
+                _ => Interp::Linear,
+            };
+            rotation.push(Key::new(k.time, Quat::from_rotation_z(k.value), interp));
+        }
         clip.tracks.insert(
             tracks::ROOT_ROTATION.into(),
             AnyTrack::Quat(Track::new(rotation).expect("keys are in time order")),
