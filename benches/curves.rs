@@ -22,7 +22,13 @@
 //! other figure reads against it: playback through a cursor should sit
 //! near it, random access adds an O(1) index on uniform keys (a binary
 //! search on uneven ones), and the 10,000-key sweep adds a new segment
-//! every sample (lookup and a 40-byte copy). The bar (issue 13): ≤ 5 ns a
+//! every sample (lookup and a 40-byte copy). On this project's 2-core AMD
+//! EPYC a cubic costs 1–2 ns idle; loaded by other builds (load average
+//! 11–15) the same loop measured 8–23 ns, so compare figures only within
+//! one run. The sweep over 10,000 keys is bounded by that lookup, not the
+//! cubic: it changes segment every sample, and keeping `u = (t − tᵢ)/Δtᵢ`
+//! exact (the exports' bytes depend on it) costs two loads more than
+//! bevy's `t − ⌊t⌋`. The bar (issue 13): ≤ 5 ns a
 //! sample for 10,000-key playback, and ≥ 1.5× `bevy_curve` in each
 //! uniform-key group.
 //!
