@@ -16,7 +16,7 @@
 //! is not in this format version.)
 
 use super::view::Camera;
-use doodle_curves::{AnyTrack, Clip, Track};
+use doodle_curves::{AnyTrack, Clip, Curve, Track};
 use doodle_synth::tracks::ROOT_POSITION;
 use glam::Vec2;
 

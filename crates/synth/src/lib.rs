@@ -28,13 +28,15 @@ mod pipeline;
 mod plan;
 mod sampler;
 
-pub use body::wrap;
+/// An angle wrapped into (−π, π] (the curves library's).
+pub use doodle_curves::planar::wrap_angle as wrap;
 pub use pipeline::{Animation, Pipeline, Read, animate, read};
 pub use sampler::{Sampler, pose_at};
 
 use body::{Anatomy, Body, FootGoal};
 use doodle_character::{Bone, Character, Joint, Side};
-use doodle_curves::{AnyTrack, Clip, Interp, Key, Track};
+use doodle_curves::planar::{MAX_KEY_STEP, planar_quat_keys, unwrap_angles};
+use doodle_curves::{AnyTrack, Clip, Interp, Key, Track, smoothstep};
 use doodle_segment::Motion;
 use doodle_sketch::{MotionKind, Sketch};
 use glam::{Quat, Vec2};
@@ -47,7 +49,8 @@ pub mod tracks {
     /// The root's turn from rest, radians, counter-clockwise on screen,
     /// unwrapped: a scalar track.
     pub const ROOT_ANGLE: &str = "root.angle";
-    /// The same turn as a rotation about +z, keys at most 120° apart.
+    /// The same turn as a rotation about +z, keys at most
+    /// [`MAX_KEY_STEP`](doodle_curves::planar::MAX_KEY_STEP) (120°) apart.
     pub const ROOT_ROTATION: &str = "root.rotation";
 }
 
@@ -124,8 +127,7 @@ impl Carry {
 
     /// `body` at `since` seconds into its motion, carried.
     fn apply(&self, mut body: Body, since: f32) -> Body {
-        let x = (since / CARRY).clamp(0.0, 1.0);
-        let fade = 1.0 - x * x * (3.0 - 2.0 * x);
+        let fade = 1.0 - smoothstep(since / CARRY);
         if fade <= 0.0 {
             return body;
         }
@@ -338,17 +340,10 @@ impl Synth {
         let positions: Vec<Vec2> = samples.iter().map(|s| s.1.root).collect();
         append(&mut self.position.keys, &times, &positions, interp, skip);
         let unwrap = |keys: &Keys<f32>, raw: Vec<f32>| -> Vec<f32> {
-            let mut prev = keys.keys.last().map(|k| k.value);
-            raw.into_iter()
-                .map(|v| {
-                    let v = match prev {
-                        Some(p) => p + wrap(v - p),
-                        None => v,
-                    };
-                    prev = Some(v);
-                    v
-                })
-                .collect()
+            let prev = keys.keys.last().map(|k| k.value);
+            let mut angles: Vec<f32> = prev.into_iter().chain(raw).collect();
+            unwrap_angles(&mut angles);
+            angles.split_off(usize::from(prev.is_some()))
         };
         let root: Vec<f32> = samples.iter().map(|s| s.1.angle(Bone::Torso)).collect();
         let root = unwrap_from(&self.angle, root, skip);
@@ -417,32 +412,28 @@ static STANDING: std::sync::LazyLock<Motion> = std::sync::LazyLock::new(|| Motio
 
 /// The root's turn as rotations about +z, one key per angle key, with keys
 /// added wherever the turn between two steps more than
-/// [`MAX_KEY_STEP`](doodle_curves::planar::MAX_KEY_STEP): below 180°,
+/// [`MAX_KEY_STEP`] (the curves library's evenly spaced keys): below 180°,
 /// slerp's shortest arc between neighbours is then the turn that was meant
 /// (a fast flip's included). Holds stay holds.
 fn rotation_keys(angles: &[Key<f32>]) -> Vec<Key<Quat>> {
-    use doodle_curves::planar::MAX_KEY_STEP;
-    let mut out = Vec::with_capacity(angles.len());
+    let mut rotation: Vec<Key<Quat>> = Vec::with_capacity(angles.len());
     for (i, k) in angles.iter().enumerate() {
+        let prev = i.checked_sub(1).map(|j| &angles[j]);
+        if let Some(p) = prev.filter(|p| p.interp != Interp::Constant) {
+            let ends = [(p.time, p.value), (k.time, k.value)];
+            let split = planar_quat_keys(&ends, MAX_KEY_STEP).expect("finite keys");
+            let inner = &split[1..split.len() - 1];
+            for &(t, q) in inner.iter().filter(|(t, _)| *t > p.time && *t < k.time) {
+                rotation.push(Key::new(t, q, Interp::Linear));
+            }
+        }
         let interp = match k.interp {
             Interp::Constant => Interp::Constant,
             _ => Interp::Linear,
         };
-        out.push(Key::new(k.time, Quat::from_rotation_z(k.value), interp));
-        let Some(next) = angles.get(i + 1).filter(|_| interp == Interp::Linear) else {
-            continue;
-        };
-        let pieces = ((next.value - k.value).abs() / MAX_KEY_STEP)
-            .ceil()
-            .max(1.0) as usize;
-        for j in 1..pieces {
-            let f = j as f32 / pieces as f32;
-            let angle = k.value + (next.value - k.value) * f;
-            let time = k.time + (next.time - k.time) * f;
-            out.push(Key::new(time, Quat::from_rotation_z(angle), Interp::Linear));
-        }
+        rotation.push(Key::new(k.time, Quat::from_rotation_z(k.value), interp));
     }
-    out
+    rotation
 }
 
 /// Synthesizes every motion at once: the same as appending them one by one.
@@ -457,7 +448,6 @@ pub fn synthesize(character: &Character, settings: Settings, motions: &[Motion])
 #[cfg(test)]
 mod tests {
     use super::*;
-    use doodle_curves::planar::MAX_KEY_STEP;
     use std::f32::consts::TAU;
 
     #[test]
