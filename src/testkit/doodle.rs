@@ -13,6 +13,7 @@
 //! drawn well inside a class must never be misread).
 
 use super::hand::{Hand, Pen, Rng, Slant};
+use super::quirks::Quirks;
 use crate::sketch::{Direction, Facing, MotionKind, Stroke};
 use glam::Vec2;
 use std::f32::consts::{PI, TAU};
@@ -35,6 +36,25 @@ pub struct Gesture {
     pub radius: f32,
     /// How long a pause holds, s.
     pub hold: f64,
+    /// How far the landing lies above the take-off, px (a baseline that
+    /// wanders off the ground line; negative: below). The whole gesture is
+    /// sheared vertically to reach it, so its heights over its own chord
+    /// are unchanged.
+    pub rise: f32,
+    /// The gesture leans the way of travel by this many px per px above its
+    /// baseline (negative: back); its touch-downs stay put.
+    pub lean: f32,
+    /// A flip's loop as an ellipse: its axes' ratio (1: a circle; the area
+    /// kept) and the tilt of its axes, radians.
+    pub loop_aspect: f32,
+    pub loop_tilt: f32,
+    /// A jump in place drawn fast: the down stroke crosses the up stroke,
+    /// landing this many px behind the take-off (0: a plain spike).
+    pub cross: f32,
+    /// A stomp in place drawn after an arc: the pen first runs this far
+    /// along the ground (too short for a shuffle), so that the V is not the
+    /// arc's own. Its take-off is at the end of the run.
+    pub lead: f32,
 }
 
 /// What a gesture is, as the reader should read it.
@@ -118,6 +138,12 @@ impl Gesture {
             loops: 0,
             radius: 0.0,
             hold: 0.0,
+            rise: 0.0,
+            lean: 0.0,
+            loop_aspect: 1.0,
+            loop_tilt: 0.0,
+            cross: 0.0,
+            lead: 0.0,
         };
         let in_place = direction == Direction::InPlace;
         match kind {
@@ -216,17 +242,69 @@ impl Gesture {
             }
             // Tall and long arcs: parabolas.
             Hop | Jump | Leap => (along(&|s| Vec2::new(l * s, 4.0 * h * s * (1.0 - s))), None),
+            JumpInPlace if self.cross > 0.0 => (self.crossed_spike(), None),
             JumpInPlace => (
                 vec![Vec2::ZERO, Vec2::new(l * 0.5, h), Vec2::new(l, 0.0)],
                 None,
             ),
-            StompInPlace => (
-                vec![Vec2::ZERO, Vec2::new(l * 0.5, -self.dip), Vec2::new(l, 0.0)],
-                None,
-            ),
+            StompInPlace => {
+                let r = self.lead;
+                let mut v = vec![Vec2::ZERO];
+                if r > 0.0 {
+                    v.push(Vec2::new(r, 0.0));
+                }
+                v.extend([Vec2::new(r + l * 0.5, -self.dip), Vec2::new(r + l, 0.0)]);
+                (v, None)
+            }
             Pause => (vec![Vec2::ZERO], None),
             FrontFlip | BackFlip => self.flip_path(loop_left_turn, n),
         }
+    }
+
+    /// Leans the path by `lean` and shears it vertically so that it lands
+    /// `rise` above its take-off: both keep every height over the chord.
+    fn wander(&self, path: &mut [Vec2], centre: &mut Option<Vec2>) {
+        if self.lean == 0.0 && self.rise == 0.0 {
+            return;
+        }
+        let n = path.len();
+        let u_end = path.last().map_or(0.0, |p| p.x);
+        let lean = self.lean;
+        let rise = self.rise;
+        // In place (no length to shear along): by the pen's progress.
+        let frac = |i: usize, p: Vec2| {
+            if u_end.abs() >= 1.0 {
+                p.x / u_end
+            } else {
+                i as f32 / (n.max(2) - 1) as f32
+            }
+        };
+        for (i, p) in path.iter_mut().enumerate() {
+            p.x += lean * p.y;
+            p.y += rise * frac(i, *p);
+        }
+        if let Some(c) = centre {
+            c.x += lean * c.y;
+            c.y += rise * frac(n / 2, *c);
+        }
+    }
+
+    /// A spike flicked up and down: the up stroke leans forward, the pen
+    /// turns over a small round tip and comes down across the up stroke to
+    /// land `cross` behind the take-off.
+    fn crossed_spike(&self) -> Vec<Vec2> {
+        let (h, e) = (self.height, self.cross);
+        let lean = self.length.max(0.3 * e);
+        let tip_r = (0.06 * h).max(2.0);
+        let top = Vec2::new(lean, h - tip_r);
+        let mut pts = vec![Vec2::ZERO, top];
+        // Over the tip: half a turn and a little, clockwise in (u, v).
+        for i in 1..=12 {
+            let a = PI - PI * 1.1 * i as f32 / 12.0;
+            pts.push(top + Vec2::new(tip_r, 0.0) + tip_r * Vec2::new(a.cos(), a.sin()));
+        }
+        pts.push(Vec2::new(-e, 0.0));
+        pts
     }
 
     /// An arc with `loops` loops at its apex. The loop sits on top of the
@@ -244,13 +322,18 @@ impl Gesture {
         let apex = arc(0.5);
         // The tangent at the apex is +u; the loop starts and ends there.
         let side = if left_turn { 1.0 } else { -1.0 };
-        let centre = apex + Vec2::new(0.0, side * r);
+        // An ellipse of the circle's area, its axes tilted; it starts and
+        // ends at the apex, so its centre sits off the apex along the
+        // tilted minor axis.
+        let (ax, ay) = (r * self.loop_aspect.sqrt(), r / self.loop_aspect.sqrt());
+        let tilt = Vec2::from_angle(self.loop_tilt);
+        let centre = apex + tilt.rotate(Vec2::new(0.0, side * ay));
         let steps = (TAU * r).max(24.0) as usize * self.loops as usize;
         let creep = 0.25 * r; // each turn moves on a little, as drawn
         for i in 1..=steps {
             let phi = TAU * self.loops as f32 * i as f32 / steps as f32;
             let c = centre + Vec2::new(creep * phi / TAU, 0.0);
-            pts.push(c + r * Vec2::new(phi.sin(), -side * phi.cos()));
+            pts.push(c + tilt.rotate(Vec2::new(ax * phi.sin(), -side * ay * phi.cos())));
         }
         let shift = Vec2::new(creep * self.loops as f32, 0.0);
         // Down from where the loop ended to the landing at (L, 0).
@@ -271,6 +354,11 @@ pub fn flip_is_clockwise(kind: MotionKind, facing: Facing) -> bool {
 
 /// Draws a doodle with its truth.
 pub fn draw(spec: &DoodleSpec, rng: &mut Rng) -> Doodle {
+    draw_with(spec, Quirks::NONE, rng)
+}
+
+/// Draws a doodle with its truth, the pen with `quirks`.
+pub fn draw_with(spec: &DoodleSpec, quirks: Quirks, rng: &mut Rng) -> Doodle {
     let mut strokes = Vec::new();
     let mut truth = Vec::new();
     let slant = Slant {
@@ -278,7 +366,7 @@ pub fn draw(spec: &DoodleSpec, rng: &mut Rng) -> Doodle {
         shear: spec.shear,
         drift: spec.drift,
     };
-    let mut pen = Pen::new(spec.hand, rng.fork());
+    let mut pen = Pen::new(spec.hand, rng.fork()).with_quirks(quirks);
     let mut t = spec.t0;
     // The pen's place on the ideal (unslanted) ground.
     let mut at = spec.start;
@@ -312,7 +400,15 @@ pub fn draw(spec: &DoodleSpec, rng: &mut Rng) -> Doodle {
         // Clockwise on screen is clockwise in (u, v) seen normally; the
         // mirror for −x travel flips it.
         let left_turn = !clockwise ^ mirrored;
-        let (local, centre) = g.local_path(left_turn, rng);
+        let (mut local, mut centre) = g.local_path(left_turn, rng);
+        // The apex and a flip's height (its loop's top) as meant, over the
+        // gesture's own chord, before it leans and wanders.
+        let (apex_at, top) =
+            local.iter().enumerate().fold(
+                (0, 0.0f32),
+                |b, (i, p)| if p.y > b.1 { (i, p.y) } else { b },
+            );
+        g.wander(&mut local, &mut centre);
         let to_world = |p: Vec2| at + Vec2::new(travel * p.x, -p.y);
         let start_mark = pen.mark();
         if g.kind == MotionKind::Pause {
@@ -326,16 +422,14 @@ pub fn draw(spec: &DoodleSpec, rng: &mut Rng) -> Doodle {
         }
         let end_mark = pen.mark();
         let end = to_world(*local.last().unwrap_or(&Vec2::ZERO));
-        let apex_local = local
-            .iter()
-            .copied()
-            .max_by(|a, b| a.y.total_cmp(&b.y))
-            .unwrap_or_default();
+        let apex_local = local[apex_at];
+        let flip = matches!(g.kind, MotionKind::FrontFlip | MotionKind::BackFlip);
         let flat = matches!(
             g.kind,
             MotionKind::Shuffle | MotionKind::StompInPlace | MotionKind::Pause
         );
-        let x0 = slant.apply(at).x;
+        // A stomp in place takes off where its lead along the ground ends.
+        let x0 = slant.apply(to_world(Vec2::new(g.lead, 0.0))).x;
         let x1 = slant.apply(end).x;
         pending.push((
             GestureTruth {
@@ -345,7 +439,11 @@ pub fn draw(spec: &DoodleSpec, rng: &mut Rng) -> Doodle {
                 t1: 0.0,
                 x0,
                 x1,
-                height: if flat { 0.0 } else { g.height },
+                height: match (flat, flip) {
+                    (true, _) => 0.0,
+                    (false, true) => top,
+                    (false, false) => g.height,
+                },
                 dip: g.dip,
                 loops: g.loops,
                 apex: slant.apply(to_world(apex_local)),
@@ -356,7 +454,8 @@ pub fn draw(spec: &DoodleSpec, rng: &mut Rng) -> Doodle {
         ));
         at = end;
         if spec.lifts.contains(&i) && i + 1 < spec.gestures.len() {
-            let done = std::mem::replace(&mut pen, Pen::new(spec.hand, rng.fork()));
+            let fresh = Pen::new(spec.hand, rng.fork()).with_quirks(quirks);
+            let done = std::mem::replace(&mut pen, fresh);
             let end_t = finish(done, &mut pending, &mut strokes, &mut truth, t);
             // The lift is a pause at the place the pen left.
             let x = slant.apply(at).x;

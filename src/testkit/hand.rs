@@ -14,6 +14,7 @@
 //!
 //! Everything is seeded ([`Rng`]), so a seed always draws the same stroke.
 
+use super::quirks::{Drawn, Quirks};
 use crate::sketch::{Sample, Stroke};
 use glam::Vec2;
 
@@ -143,6 +144,7 @@ pub struct Pen {
     /// Dense path points with the extra time the pen rests on each.
     path: Vec<(Vec2, f64)>,
     marks: Vec<usize>,
+    quirks: Drawn,
 }
 
 impl Pen {
@@ -152,7 +154,14 @@ impl Pen {
             rng,
             path: Vec::new(),
             marks: Vec::new(),
+            quirks: Drawn::new(Quirks::NONE, &mut Rng::new(0)),
         }
+    }
+
+    /// The same pen with a real device's and a tense hand's [`Quirks`].
+    pub fn with_quirks(mut self, quirks: Quirks) -> Self {
+        self.quirks = Drawn::new(quirks, &mut self.rng);
+        self
     }
 
     /// The last point of the path, if any.
@@ -245,7 +254,7 @@ impl Pen {
                 let ramp_in = (travelled / 25.0).min(1.0);
                 let ramp_out = ((total - travelled) / 25.0).min(1.0);
                 let ramp = 0.35 + 0.65 * ramp_in.min(ramp_out);
-                let v = speed * corner * ramp;
+                let v = speed * corner * ramp * self.quirks.speed_at(travelled);
                 t += d / v.max(1.0);
             }
             let arrive = t;
@@ -285,11 +294,19 @@ impl Pen {
         let mut points = Vec::new();
         let mut seg = 0;
         let mut k = 0u64;
+        let mut t_uneven = start;
         loop {
             // The clock ticks at the rate with a little jitter, never
-            // backward; the last sample is the pen lifting at the end.
+            // backward (or, on an uneven device, at intervals drawn afresh);
+            // the last sample is the pen lifting at the end.
             let jitter = self.rng.range(-0.15, 0.15) as f64 * dt;
-            let mut t = start + k as f64 * dt + if k == 0 { 0.0 } else { jitter };
+            let mut t = match self.quirks.interval(dt) {
+                Some(step) if k > 0 => {
+                    t_uneven += step;
+                    t_uneven
+                }
+                _ => start + k as f64 * dt + if k == 0 { 0.0 } else { jitter },
+            };
             let last = t >= end;
             if last {
                 t = end;
@@ -306,8 +323,12 @@ impl Pen {
             let tremor = self.hand.tremor * Vec2::new(self.rng.normal(), self.rng.normal());
             // Pointer APIs report to a fraction of a pixel and of a
             // millisecond; rounding keeps the sample files small.
-            let p = ((pos + wob + tremor) * 100.0).round() / 100.0;
-            points.push(Sample::new(p.x, p.y, (t * 1e5).round() / 1e5));
+            let p = self
+                .quirks
+                .report(pos + wob + tremor + self.quirks.shake_at(t));
+            if k == 0 || last || !self.quirks.dropped() {
+                points.push(Sample::new(p.x, p.y, (t * 1e5).round() / 1e5));
+            }
             if last {
                 break;
             }

@@ -8,13 +8,19 @@
 //! - [`hand`]: a seeded pen that times and samples a path like a hand.
 //! - [`character`]: seven-link characters, well formed or not.
 //! - [`doodle`]: every gesture of the vocabulary, and sequences of them.
+//! - [`quirks`]: what a tense hand and a cheap device add to a stroke.
+//! - [`hands`]: the hands the segmenter is measured on (clean, hasty,
+//!   mouse, tablet, trackpad), each a documented parameter set.
 
 pub mod character;
 pub mod doodle;
 pub mod hand;
+pub mod hands;
 pub mod picture;
+pub mod quirks;
 pub mod samples;
 pub mod score;
+pub mod tally;
 
 pub use character::{
     CharacterSpec, CharacterTruth, Details, DrawnCharacter, DrawnJoints, Malformation, Proportions,
