@@ -1,111 +1,165 @@
-//! The segmenter on a corpus of hand-drawn doodles from the test kit: many
-//! seeds, H from 100 to 240, both facings, slant, speed and jitter varied,
-//! both directions, mixed sequences of 1 to 8 gestures. Prints the accuracy,
-//! every confusion, and the height and distance errors.
+//! The segmenter on doodles drawn by every hand of the test kit
+//! (`testkit::hands`: clean, hasty, mouse, tablet, and the trackpad hand it
+//! was never designed against), H from 100 to 230 px, both facings, every
+//! kind in every direction, single gestures and mixed sequences of 1 to 8.
+//!
+//! Every figure here is computed on the **held-back** seeds
+//! (`hands::HELD_OUT` on); the reader's thresholds were fitted on the
+//! tuning seeds below it only (`docs/gestures.md`, How the reader is
+//! measured). The test prints, per hand, the accuracy (1 − edit distance
+//! between the drawn and read (kind, direction) sequences / gestures
+//! drawn), the accuracy per kind, every confusion, the confusion table and
+//! the median height and distance errors, and asserts the bar of issue 15.
 
-use motion_doodle::segment::{Motion, read_strokes};
-use motion_doodle::sketch::{Direction, MotionKind};
-use motion_doodle::testkit::GestureTruth;
-use motion_doodle::testkit::doodle;
-use motion_doodle::testkit::score::{Step, align};
-use std::collections::BTreeMap;
+use motion_doodle::segment::read_strokes;
+use motion_doodle::sketch::MotionKind;
+use motion_doodle::testkit::hands::{self, HELD_OUT, Style};
+use motion_doodle::testkit::tally::Tally;
 
-struct Tally {
-    gestures: usize,
-    errors: usize,
-    confusions: BTreeMap<String, usize>,
-    height_err: Vec<f32>,
-    distance_err: Vec<f32>,
-}
+/// Mixed doodles per hand, and single gestures per hand (15 of each of the
+/// vocabulary's 23 (kind, direction) pairs).
+const MIXED: u64 = 300;
+const SINGLE: u64 = 23 * 10;
 
-fn label(kind: MotionKind, dir: Direction) -> String {
-    format!("{kind}/{dir}")
-}
-
-fn score(t: &mut Tally, truth: &[GestureTruth], read: &[Motion]) {
-    let tl: Vec<_> = truth.iter().map(|g| (g.kind, g.direction)).collect();
-    let rl: Vec<_> = read.iter().map(|m| (m.kind, m.direction)).collect();
-    let (d, steps) = align(&tl, &rl);
-    t.gestures += tl.len();
-    t.errors += d;
-    for s in steps {
-        let key = match s {
-            Step::Match(i, j) => {
-                let (g, m) = (&truth[i], &read[j]);
-                if g.height > 0.0 {
-                    t.height_err.push((m.height - g.height).abs() / g.height);
-                }
-                if g.distance() > 0.2 * 100.0 {
-                    t.distance_err
-                        .push((m.distance - g.distance()).abs() / g.distance());
-                }
-                continue;
-            }
-            Step::Substitute(i, j) => format!(
-                "{} read as {}",
-                label(tl[i].0, tl[i].1),
-                label(rl[j].0, rl[j].1)
-            ),
-            Step::Miss(i) => format!("{} missed", label(tl[i].0, tl[i].1)),
-            Step::Extra(j) => format!("extra {}", label(rl[j].0, rl[j].1)),
-        };
-        *t.confusions.entry(key).or_default() += 1;
-    }
-}
-
-fn median(v: &mut [f32]) -> f32 {
-    v.sort_by(f32::total_cmp);
-    v.get(v.len() / 2).copied().unwrap_or(0.0)
-}
-
-fn corpus(seeds: u64, single: bool) -> Tally {
-    let mut t = Tally {
-        gestures: 0,
-        errors: 0,
-        confusions: BTreeMap::new(),
-        height_err: Vec::new(),
-        distance_err: Vec::new(),
-    };
-    for seed in 0..seeds {
-        let (spec, drawn) = doodle::corpus_case(seed, single);
+fn read_corpus(style: Style, first_seed: u64, n: u64, single: bool) -> Tally {
+    let mut t = Tally::default();
+    for seed in first_seed..first_seed + n {
+        let (spec, drawn) = hands::case(style, seed, single);
         let reading = read_strokes(&drawn.strokes, spec.h, spec.facing, 600.0);
-        score(&mut t, &drawn.truth, &reading.motions);
+        t.add(&drawn.truth, &reading.motions, spec.h);
     }
     t
 }
 
-fn report(name: &str, t: &mut Tally) -> f64 {
-    let accuracy = 1.0 - t.errors as f64 / t.gestures as f64;
-    println!(
-        "{name}: {} gestures, accuracy {:.2}% (1 - edit distance / length)",
-        t.gestures,
-        accuracy * 100.0
-    );
-    let mut c: Vec<_> = t.confusions.iter().collect();
-    c.sort_by(|a, b| b.1.cmp(a.1));
-    for (what, n) in c {
-        println!("  {n:4} × {what}");
+/// The bar on mixed doodles: (accuracy, median height and distance error).
+fn bar(style: Style) -> (f64, f32) {
+    match style {
+        Style::Clean | Style::Mouse | Style::Tablet => (0.99, 0.03),
+        Style::Hasty => (0.95, 0.03),
+        // Not designed against: what it reads is reported; the bar only
+        // guards against collapse.
+        Style::Trackpad => (0.90, 0.05),
     }
-    println!(
-        "  median height error {:.1}%, median distance error {:.1}%",
-        median(&mut t.height_err) * 100.0,
-        median(&mut t.distance_err) * 100.0
-    );
-    accuracy
 }
 
 #[test]
-fn every_gesture_alone_reads_right() {
-    let mut t = corpus(23 * 12, true);
-    let accuracy = report("single gestures", &mut t);
-    assert!(accuracy >= 0.97, "accuracy {accuracy}");
+fn every_gesture_alone_reads_right_per_kind_on_every_hand() {
+    let mut failures = Vec::new();
+    for style in Style::ALL {
+        let t = read_corpus(style, HELD_OUT, SINGLE, true);
+        println!(
+            "{}",
+            t.report(&format!("held-back single gestures, {}", style.name()))
+        );
+        // Every kind alone reads right on the clean hand, and at the bar's
+        // accuracy on every other one.
+        let need = if style == Style::Clean {
+            1.0
+        } else {
+            bar(style).0
+        };
+        for kind in MotionKind::ALL {
+            let acc = t.kind_accuracy(kind).unwrap_or(0.0);
+            if acc < need {
+                failures.push(format!("{} {kind}: {:.1}%", style.name(), acc * 100.0));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:?}");
 }
 
 #[test]
-fn mixed_doodles_read_at_97_percent() {
-    let mut t = corpus(600, false);
-    let accuracy = report("mixed doodles", &mut t);
-    assert!(accuracy >= 0.97, "accuracy {accuracy}");
-    assert!(median(&mut t.height_err) <= 0.10);
-    assert!(median(&mut t.distance_err) <= 0.10);
+fn mixed_doodles_meet_the_bar_on_every_hand() {
+    let mut failures = Vec::new();
+    for style in Style::ALL {
+        let t = read_corpus(style, HELD_OUT, MIXED, false);
+        println!(
+            "{}",
+            t.report(&format!("held-back mixed doodles, {}", style.name()))
+        );
+        println!("{}", t.table());
+        let (acc, size) = bar(style);
+        if t.accuracy() < acc {
+            failures.push(format!(
+                "{} accuracy {:.2}%",
+                style.name(),
+                t.accuracy() * 100.0
+            ));
+        }
+        if t.median_height_err() > size || t.median_distance_err() > size {
+            failures.push(format!(
+                "{} sizes {:.1}% {:.1}%",
+                style.name(),
+                t.median_height_err() * 100.0,
+                t.median_distance_err() * 100.0
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// The same report on the tuning seeds, for fitting: `cargo test --test
+/// segment_corpus -- --ignored --nocapture`. Never asserted.
+#[test]
+#[ignore]
+fn tuning_report() {
+    for style in Style::ALL {
+        if style == Style::Trackpad {
+            continue; // never looked at while tuning
+        }
+        let t = read_corpus(style, 0, MIXED, false);
+        println!("{}", t.report(&format!("TUNING mixed, {}", style.name())));
+        println!("{}", t.table());
+        let s = read_corpus(style, 0, SINGLE, true);
+        println!("{}", s.report(&format!("TUNING single, {}", style.name())));
+    }
+}
+
+/// What was drawn and what was read for one tuning case, for fitting:
+/// `HAND=hasty SEED=12 SINGLE=1 cargo test --test segment_corpus show_case
+/// -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn show_case() {
+    let var = |k: &str| std::env::var(k).unwrap_or_default();
+    let style = Style::ALL
+        .into_iter()
+        .find(|s| s.name() == var("HAND"))
+        .unwrap_or(Style::Clean);
+    let single = !var("SINGLE").is_empty();
+    for seed in var("SEED").split(',').filter_map(|s| s.parse::<u64>().ok()) {
+        assert!(seed < HELD_OUT, "held-back seeds are not for looking at");
+        let (spec, drawn) = hands::case(style, seed, single);
+        let reading = read_strokes(&drawn.strokes, spec.h, spec.facing, 600.0);
+        let mut t = Tally::default();
+        t.add(&drawn.truth, &reading.motions, spec.h);
+        if !var("ERRORS").is_empty() && t.errors == 0 {
+            continue;
+        }
+        println!("seed {seed}: H {:.0}, facing {}", spec.h, spec.facing);
+        for g in &drawn.truth {
+            println!(
+                "  drawn {:<15} {:<9} x {:7.1} → {:7.1}  h {:5.1}  t {:.2}–{:.2}",
+                g.kind.as_str(),
+                g.direction.as_str(),
+                g.x0,
+                g.x1,
+                g.height,
+                g.t0,
+                g.t1
+            );
+        }
+        for m in &reading.motions {
+            println!(
+                "  read  {:<15} {:<9} x {:7.1} → {:7.1}  h {:5.1}  t {:.2}–{:.2}",
+                m.kind.as_str(),
+                m.direction.as_str(),
+                m.x0,
+                m.x1,
+                m.height,
+                m.t0,
+                m.t1
+            );
+        }
+    }
 }

@@ -1,5 +1,5 @@
 //! Shape measures of a stretch of the resampled curve: height over a
-//! baseline, turning, loops, and how pointed an apex is.
+//! baseline, turning, loops, and the area a loop encloses.
 
 use super::prep::Point;
 use glam::Vec2;
@@ -72,6 +72,9 @@ pub struct Loops {
     pub window: (usize, usize),
 }
 
+/// How far short of a full turn a drawn loop may fall and still count.
+const SHORT_OF_A_TURN: f32 = 0.15;
+
 pub fn loops(turn: &[f32]) -> Option<Loops> {
     // Largest rise and largest fall of the cumulative turning.
     let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
@@ -90,14 +93,20 @@ pub fn loops(turn: &[f32]) -> Option<Loops> {
     let turns = span / std::f32::consts::TAU;
     // A loop drawn a little short of a full turn still counts: the arc
     // around it adds its own turning to the window.
-    let count = (turns + 0.15).floor() as u32;
+    let count = (turns + SHORT_OF_A_TURN).floor() as u32;
     if count == 0 {
         return None;
     }
     Some(Loops {
         count,
         clockwise,
-        window: shortest_turn(turn, clockwise, std::f32::consts::TAU * 0.92),
+        // The window that turns as much as a counted loop must: it always
+        // exists, so the loop's evidence is measured on the loop itself.
+        window: shortest_turn(
+            turn,
+            clockwise,
+            std::f32::consts::TAU * (1.0 - SHORT_OF_A_TURN),
+        ),
     })
 }
 
@@ -121,49 +130,69 @@ fn shortest_turn(turn: &[f32], clockwise: bool, amount: f32) -> (usize, usize) {
     best
 }
 
-/// How much of a stretch's turning happens near its apex: about 1 for a
-/// pointed arc (two straight strokes meeting at a corner, a tiptoe), well
-/// under 1/2 for a rounded one.
-pub fn pointedness(pts: &[Point], a: usize, b: usize, apex: usize) -> f32 {
-    let turn = turning(pts, a, b);
-    let total = turn.last().copied().unwrap_or(0.0).abs();
-    if total < 1e-3 || b <= a {
-        return 0.0;
-    }
-    let reach = 0.12 * (pts[b].s - pts[a].s);
-    let s_apex = pts[apex].s;
-    let lo = (a..=apex)
-        .find(|&i| pts[i].s >= s_apex - reach)
-        .unwrap_or(a);
-    let hi = (apex..=b)
-        .rev()
-        .find(|&i| pts[i].s <= s_apex + reach)
-        .unwrap_or(b);
-    ((turn[hi - a] - turn[lo - a]).abs() / total).min(1.0)
-}
-
 /// The mean position of pts[a..=b].
 pub fn centroid(pts: &[Point], a: usize, b: usize) -> Vec2 {
     let sum: Vec2 = pts[a..=b].iter().map(|p| p.pos).sum();
     sum / (b + 1 - a) as f32
 }
 
-/// How far the two halves of pts[a..=b], split at `apex`, bow from their
-/// chords, relative to the chords' lengths (the larger of the two): about 0
-/// for a pointed arc drawn as two strokes, about 0.05 to 0.1 for a rounded
-/// one.
-pub fn half_bow(pts: &[Point], a: usize, b: usize, apex: usize) -> f32 {
-    let bow = |i: usize, j: usize| {
-        let (p, q) = (pts[i].pos, pts[j].pos);
-        let chord = p.distance(q);
-        if chord < 1e-3 {
-            return 0.0;
-        }
-        let n = (q - p).perp() / chord;
-        let far = (i..=j)
-            .map(|k| (pts[k].pos - p).dot(n).abs())
-            .fold(0.0, f32::max);
-        far / chord
+/// The area pts[a..=b] encloses, closed by its chord (the shoelace
+/// formula, px², unsigned), and how round that is: the isoperimetric
+/// quotient 4πA / P², 1 for a circle, about 0.8 for an ellipse twice as
+/// long as wide, near 0 for a spike whose strokes run back along each other
+/// (or cross, their lobes cancelling).
+pub fn enclosed(pts: &[Point], a: usize, b: usize) -> (f32, f32) {
+    if b <= a + 1 {
+        return (0.0, 0.0);
+    }
+    let o = pts[a].pos;
+    let mut twice = 0.0f32;
+    let mut perimeter = pts[b].pos.distance(o);
+    for w in pts[a..=b].windows(2) {
+        let (p, q) = (w[0].pos - o, w[1].pos - o);
+        twice += p.perp_dot(q);
+        perimeter += (q - p).length();
+    }
+    let area = 0.5 * twice.abs();
+    let round = if perimeter > 1e-3 {
+        4.0 * std::f32::consts::PI * area / (perimeter * perimeter)
+    } else {
+        0.0
     };
-    bow(a, apex).max(bow(apex, b))
+    (area, round)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn pts(f: impl Fn(f32) -> Vec2, n: usize) -> Vec<Point> {
+        (0..=n)
+            .map(|i| Point {
+                pos: f(i as f32 / n as f32),
+                t: i as f64,
+                s: i as f32,
+            })
+            .collect()
+    }
+
+    proptest! {
+        /// A circle of any size, anywhere, encloses πr² and is round; a
+        /// spike up and back down the same way encloses almost nothing.
+        #[test]
+        fn circles_are_round_and_spikes_are_not(
+            r in 5.0f32..200.0, cx in -500.0f32..500.0, cy in -500.0f32..500.0,
+            w in 0.5f32..2.0,
+        ) {
+            let c = Vec2::new(cx, cy);
+            let circle = pts(|u| c + r * Vec2::from_angle(std::f32::consts::TAU * u), 200);
+            let (area, round) = enclosed(&circle, 0, 200);
+            prop_assert!((area / (std::f32::consts::PI * r * r) - 1.0).abs() < 0.01);
+            prop_assert!(round > 0.98);
+            let spike = pts(|u| c + Vec2::new(w * u, -10.0 * r * (1.0 - (2.0 * u - 1.0).abs())), 200);
+            let (_, round) = enclosed(&spike, 0, 200);
+            prop_assert!(round < 0.1, "{round}");
+        }
+    }
 }

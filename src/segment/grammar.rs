@@ -22,6 +22,7 @@
 use super::Params;
 use super::features::{self, Loops};
 use super::prep::{Hold, Point, index_at};
+use super::shape;
 use crate::sketch::{Direction, Facing, MotionKind};
 use glam::Vec2;
 
@@ -42,7 +43,8 @@ pub(crate) struct Context<'a> {
     /// the reader asks only when someone looks).
     pub tentative: bool,
     /// Set by a pending parse: the pen's arc length at which the answer may
-    /// change without anything else happening (a landing's finality).
+    /// change without anything else happening (a landing's finality; −∞:
+    /// at the next point).
     pub check_at: std::cell::Cell<f32>,
 }
 
@@ -98,6 +100,20 @@ impl Context<'_> {
         multiple * self.h
     }
 
+    /// How far the pen went along the ground from point i to point j: a
+    /// shuffle's L, which a trembling pen does not lengthen as it does the
+    /// arc length.
+    fn travel(&self, i: usize, j: usize) -> f32 {
+        (self.pts[j].pos.x - self.pts[i].pos.x).abs()
+    }
+
+    /// The answer may change with the next point (a touch-down not yet
+    /// settled): parse again then. Otherwise it changes only where the
+    /// labels change, a hold begins or ends, or at `check_at`.
+    fn more(&self) {
+        self.check_at.set(f32::NEG_INFINITY);
+    }
+
     /// Not final yet; names the gesture under the pen if asked to.
     fn pending(&self, tentative: impl FnOnce() -> Option<Gesture>) -> Step {
         Step::Pending(if self.tentative { tentative() } else { None })
@@ -132,6 +148,7 @@ impl Context<'_> {
                 }
             }
         }
+        self.more();
         Step::Pending(None)
     }
 
@@ -225,7 +242,7 @@ impl Context<'_> {
         };
         if let Some(hold) = hold {
             let at = index_at(pts, hold.t0).max(from);
-            if pts[at].s - pts[from].s >= shuffle {
+            if self.travel(from, at) >= shuffle {
                 return Some(self.finish(self.gesture(MotionKind::Shuffle, from, at, 0.0, None)));
             }
             let b = index_at(pts, hold.t1).max(from);
@@ -240,14 +257,14 @@ impl Context<'_> {
         }
         if r0.closed {
             let a = self.takeoff(h_of, r0, true);
-            if pts[a].s - pts[from].s >= shuffle {
+            if self.travel(from, a) >= shuffle {
                 return Some(self.finish(self.gesture(MotionKind::Shuffle, from, a, 0.0, None)));
             }
             return None;
         }
         let last = r0.end;
         Some(self.pending(|| {
-            (pts[last].s - pts[from].s >= shuffle)
+            (self.travel(from, last) >= shuffle)
                 .then(|| self.gesture(MotionKind::Shuffle, from, last, 0.0, None))
         }))
     }
@@ -272,6 +289,7 @@ impl Context<'_> {
             _ => Some(r2.start),
         };
         let Some(b) = landing else {
+            self.more();
             return Parsed::Step(self.pending(|| self.classify_arc(a, last)));
         };
         // Nothing about this gesture is final before the pen is far enough
@@ -314,6 +332,7 @@ impl Context<'_> {
             Some(b) => b,
             None if self.ended => last,
             None => {
+                self.more();
                 return self.pending(|| {
                     let mut g = arc;
                     g.kind = MotionKind::Stomp;
@@ -341,7 +360,10 @@ impl Context<'_> {
         let b = match regions.get(k + 1).and_then(|r| self.landing(h_of, *r)) {
             Some(b) => b,
             None if self.ended => last,
-            None => return self.pending(|| Some(self.v(a, last))),
+            None => {
+                self.more();
+                return self.pending(|| Some(self.v(a, last)));
+            }
         };
         self.finish(self.v(a, b))
     }
@@ -362,7 +384,7 @@ impl Context<'_> {
         let l = (pts[b].pos.x - pts[a].pos.x).abs();
         let (h, apex) = features::apex(pts, a, b);
         let turn = features::turning(pts, a, b);
-        let loops = features::loops(&turn);
+        let loops = features::loops(&turn).filter(|l| self.encloses(a, l));
         let in_place = l < self.sz(p.in_place);
         let kind = if let Some(Loops { clockwise, .. }) = loops {
             // The loop's sense is the way the body turns (gestures.md).
@@ -380,7 +402,7 @@ impl Context<'_> {
             if l <= self.sz(p.jump) { Hop } else { Jump }
         } else if l > self.sz(p.leap) {
             Leap
-        } else if l <= self.sz(p.tiptoe) && pointed(pts, a, b, apex) {
+        } else if l <= self.sz(p.tiptoe) && self.pointed(a, b) {
             Tiptoe
         } else {
             Walk
@@ -394,6 +416,30 @@ impl Context<'_> {
             g.direction = Direction::InPlace;
         }
         Some(g)
+    }
+
+    /// A pointed arc (a tiptoe) is two near-straight strokes meeting at the
+    /// apex: it is explained better by two lines than by a rounded arc.
+    fn pointed(&self, a: usize, b: usize) -> bool {
+        if std::env::var_os("DEBUG_SHAPE").is_some() {
+            eprintln!(
+                "shape {:?} L {:.2}H h {:.2}H n {}",
+                shape::costs(self.pts, a, b),
+                (self.pts[b].pos.x - self.pts[a].pos.x).abs() / self.h,
+                features::apex(self.pts, a, b).0 / self.h,
+                b - a
+            );
+        }
+        shape::costs(self.pts, a, b)
+            .is_some_and(|(pointed, rounded)| pointed < self.p.pointed * rounded)
+    }
+
+    /// Whether a loop found by its turning is one: its window must enclose
+    /// area, roundly. Tremor adds turning to a spike's tip (and a flicked
+    /// spike's strokes cross), but a spike encloses next to nothing.
+    fn encloses(&self, a: usize, l: &Loops) -> bool {
+        let (area, round) = features::enclosed(self.pts, a + l.window.0, a + l.window.1);
+        area >= self.p.loop_area * self.h * self.h && round >= self.p.loop_round
     }
 
     fn gesture(
@@ -441,8 +487,9 @@ impl Context<'_> {
     }
 
     /// The touch-down where an excursion comes back to ground region `r`:
-    /// the first point where the pen stops coming down (or crosses the
-    /// baseline), once the point after it is drawn.
+    /// the first point at or below the baseline, or else the lowest point
+    /// of the descent once the pen has gone `settle` H past it without
+    /// coming lower (a tremor's pause in the descent is no touch-down).
     fn landing(&self, h_of: &dyn Fn(usize) -> f32, r: Region) -> Option<usize> {
         if r.label != Label::Ground {
             return None;
@@ -450,62 +497,68 @@ impl Context<'_> {
         if h_of(r.start) < 0.0 {
             return self.rise_out(h_of, r);
         }
-        let (eps, touch) = (self.sz(0.002), self.sz(self.p.touch));
-        for i in r.start..=r.end {
-            if h_of(i) <= 0.0 {
-                let better = i > r.start && h_of(i - 1).abs() < h_of(i).abs();
-                return Some(if better { i - 1 } else { i });
-            }
-            if i < r.end {
-                if h_of(i) < touch && h_of(i + 1) > h_of(i) - eps {
-                    return Some(i);
-                }
-            } else if r.closed || self.ended {
-                return Some(i);
-            }
-        }
-        None
+        self.settled(h_of, r, 1.0)
     }
 
     /// Where the pen, coming up out of a dip, is back on the ground: the
-    /// first point at the baseline, or where it stops rising.
+    /// first point at the baseline, or the highest point of the rise once
+    /// the pen has gone `settle` H past it without coming higher.
     fn rise_out(&self, h_of: &dyn Fn(usize) -> f32, r: Region) -> Option<usize> {
-        let (eps, touch) = (self.sz(0.002), self.sz(self.p.touch));
+        self.settled(h_of, r, -1.0)
+    }
+
+    /// The end of a descent (`sign` 1) or a rise (−1) into ground region
+    /// `r`, as [`landing`](Self::landing) and [`rise_out`](Self::rise_out)
+    /// define it; None until the pen has gone far enough to tell.
+    fn settled(&self, h_of: &dyn Fn(usize) -> f32, r: Region, sign: f32) -> Option<usize> {
+        let (touch, settle) = (self.sz(self.p.touch), self.sz(self.p.settle));
+        let h = |i: usize| sign * h_of(i);
+        let mut low = r.start;
         for i in r.start..=r.end {
-            if h_of(i) >= 0.0 {
-                let better = i > r.start && h_of(i - 1).abs() < h_of(i).abs();
+            if h(i) <= 0.0 {
+                let better = i > r.start && h(i - 1).abs() < h(i).abs();
                 return Some(if better { i - 1 } else { i });
             }
-            if i < r.end {
-                if h_of(i).abs() < touch && h_of(i + 1) < h_of(i) + eps {
-                    return Some(i);
-                }
-            } else if r.closed || self.ended {
-                return Some(i);
+            if h(i) < h(low) {
+                low = i;
+            }
+            if h(low) < touch && self.pts[i].s - self.pts[low].s >= settle {
+                return Some(low);
             }
         }
-        None
+        // A pen held still after its lowest point has settled there, though
+        // it draws no more path.
+        let t_low = self.pts[low].t;
+        let held = self
+            .ongoing_hold
+            .iter()
+            .chain(self.holds)
+            .any(|h| h.t1 > t_low);
+        (r.closed || self.ended || held).then_some(low)
     }
 
-    /// The take-off from ground region `r` into what follows: the last point
-    /// before the pen starts to rise (or to dip) for good.
+    /// The take-off from ground region `r` into what follows: going back
+    /// from the region's end, the first point at or below the baseline (or
+    /// above it, before a dip), or else the lowest point once `settle` H
+    /// further back comes no lower.
     fn takeoff(&self, h_of: &dyn Fn(usize) -> f32, r: Region, rising: bool) -> usize {
-        let eps = self.sz(0.002);
+        let settle = self.sz(self.p.settle);
         let sign = if rising { 1.0 } else { -1.0 };
-        let mut i = r.end;
-        while i > r.start && sign * h_of(i - 1) < sign * h_of(i) - eps && sign * h_of(i) > 0.0 {
-            i -= 1;
+        let h = |i: usize| sign * h_of(i);
+        let mut low = r.end;
+        for i in (r.start..=r.end).rev() {
+            if h(i) <= 0.0 {
+                return i;
+            }
+            if h(i) < h(low) {
+                low = i;
+            }
+            if self.pts[low].s - self.pts[i].s >= settle {
+                break;
+            }
         }
-        i
+        low
     }
-}
-
-/// A pointed arc is two near-straight strokes meeting at a sharp apex: most
-/// of its turning at the apex, and halves that hardly bow. One score of the
-/// two, its threshold fitted on the test kit's walks and tiptoes (they part
-/// at about −0.57 and +0.46).
-fn pointed(pts: &[Point], a: usize, b: usize, apex: usize) -> bool {
-    features::pointedness(pts, a, b, apex) - 10.0 * features::half_bow(pts, a, b, apex) >= -0.1
 }
 
 /// The height of point i over the running ground line `base`, and its

@@ -27,6 +27,8 @@ mod features;
 mod grammar;
 pub mod prep;
 mod reader;
+mod shape;
+pub mod still;
 pub mod tokens;
 
 pub use edits::{EditReport, apply_edits};
@@ -50,6 +52,10 @@ pub struct Params {
     pub air: f32,
     /// A touch-down comes within this height of the baseline.
     pub touch: f32,
+    /// A descent has touched down where the pen has gone this far past its
+    /// lowest point without coming lower: longer than a tremor's wiggle
+    /// (2–3 px at 7–13 Hz is a few px of path), well short of `final_after`.
+    pub settle: f32,
     /// A dip at least this deep below the baseline is a stomp's V.
     pub dip: f32,
     /// An arc at least this high is a gesture, lower it is the ground's
@@ -59,6 +65,12 @@ pub struct Params {
     pub final_after: f32,
     /// Take-off and landing closer than this: in place.
     pub in_place: f32,
+    /// A loop's window encloses at least `loop_area` H² (a flip's loop of
+    /// radius 0.15 H encloses 0.07 H²), and is at least `loop_round` round
+    /// (4πA / P²: a circle 1, an ellipse three times as long as wide 0.7, a
+    /// spike's tip under 0.2).
+    pub loop_area: f32,
+    pub loop_round: f32,
     /// A jump in place rises at least this high.
     pub spike: f32,
     /// A shuffle is at least this long.
@@ -68,11 +80,23 @@ pub struct Params {
     pub jump: f32,
     /// Tiptoe steps are at most this long.
     pub tiptoe: f32,
+    /// An arc is pointed (a tiptoe) when two lines explain its points with
+    /// less than this fraction of the squared residual a rounded arc leaves
+    /// (`shape`); 1: whichever explains them better.
+    pub pointed: f32,
     /// Tall arcs (hop, jump) rise at least this fraction of their length.
     pub tall: f32,
-    /// A pen held within `hold_radius` for `hold_time` seconds is a pause.
+    /// A pen whose position, averaged over `hold_smooth` seconds, stays in
+    /// a box of half-side `hold_radius` for `hold_time` seconds is a pause.
+    /// The average takes out a tremor of 7–13 Hz however large (a period
+    /// is 0.08–0.14 s), and keeps a pen that moves, however slowly.
+    /// And the averaged pen travels at most `hold_speed` H/s in it: a pen
+    /// rounding a sharp touch-down slowly stays in a small box as long, but
+    /// travels (a tablet hand at 1.2 H/s slows to 0.24 H/s there).
     pub hold_radius: f32,
     pub hold_time: f64,
+    pub hold_smooth: f64,
+    pub hold_speed: f32,
     /// A new stroke starting further than this from where the last ended
     /// is walked to.
     pub walk_to: f32,
@@ -89,18 +113,24 @@ impl Default for Params {
             jitter: 0.006,
             air: 0.06,
             touch: 0.03,
+            settle: 0.04,
             dip: 0.08,
             min_arc: 0.07,
             final_after: 0.1,
             in_place: 0.2,
             spike: 0.3,
+            loop_area: 0.015,
+            loop_round: 0.3,
             shuffle: 0.3,
             leap: 1.2,
             jump: 0.6,
             tiptoe: 0.7,
+            pointed: 1.0,
             tall: 0.6,
-            hold_radius: 0.025,
+            hold_radius: 0.02,
             hold_time: 0.25,
+            hold_smooth: 0.15,
+            hold_speed: 0.12,
             walk_to: 0.2,
             corner_min: 0.02,
             corner_max: 0.05,

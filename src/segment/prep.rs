@@ -19,21 +19,14 @@ pub struct Point {
     pub s: f32,
 }
 
-/// The pen held still: within a small radius for a while.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Hold {
-    pub pos: Vec2,
-    pub t0: f64,
-    pub t1: f64,
-}
+pub use super::still::Hold;
+use super::still::Still;
 
 /// Incremental preprocessing of one stroke.
 #[derive(Clone, Debug)]
 pub struct Prep {
     step: f32,
     jitter: f32,
-    hold_radius: f32,
-    hold_time: f64,
     /// The last sample kept, and the arc length there.
     kept: Option<(Vec2, f64, f32)>,
     /// Time of the latest sample seen.
@@ -46,26 +39,28 @@ pub struct Prep {
     pub points: Vec<Point>,
     /// Holds found so far, in time order.
     pub holds: Vec<Hold>,
-    /// The window of samples within `hold_radius` of its first.
-    still: Option<(Vec2, f64)>,
+    /// The latest samples that fit in a hold's box.
+    still: Still,
     finished: bool,
 }
 
 impl Prep {
-    /// `step`, `jitter` and `hold_radius` in px; `hold_time` in seconds.
-    pub fn new(step: f32, jitter: f32, hold_radius: f32, hold_time: f64) -> Self {
+    /// `step` and `jitter` in px; `hold`: the half-side of a hold's box (px)
+    /// and its least duration (s);
+    /// `hold.2` in seconds too: the pen's position is averaged over it
+    /// before a hold is looked for, and travels at most `hold.3` px/s in
+    /// one.
+    pub fn new(step: f32, jitter: f32, hold: (f32, f64, f64, f32)) -> Self {
         Prep {
             step: step.max(0.1),
             jitter: jitter.max(0.0),
-            hold_radius,
-            hold_time,
             kept: None,
             latest: f64::NEG_INFINITY,
             next_s: 0.0,
             raw: Vec::new(),
             points: Vec::new(),
             holds: Vec::new(),
-            still: None,
+            still: Still::new(hold.0, hold.1, hold.2, hold.3),
             finished: false,
         }
     }
@@ -83,12 +78,7 @@ impl Prep {
 
     /// The hold going on now, if the pen has been still long enough.
     pub fn ongoing_hold(&self) -> Option<Hold> {
-        let (pos, t0) = self.still?;
-        (self.latest - t0 >= self.hold_time && !self.finished).then_some(Hold {
-            pos,
-            t0,
-            t1: self.latest,
-        })
+        self.still.current().filter(|_| !self.finished)
     }
 
     /// Feeds one sample. Samples that are not finite, or earlier than the
@@ -101,7 +91,9 @@ impl Prep {
             return;
         }
         let p = s.pos();
-        self.track_hold(p, s.t);
+        if let Some(hold) = self.still.push(p, s.t) {
+            self.holds.push(hold);
+        }
         self.latest = s.t;
         match self.kept {
             None => {
@@ -145,14 +137,8 @@ impl Prep {
                 self.emit(Point { pos: p, t, s });
             }
         }
-        if let Some((pos, t0)) = self.still
-            && self.latest - t0 >= self.hold_time
-        {
-            self.holds.push(Hold {
-                pos,
-                t0,
-                t1: self.latest,
-            });
+        if let Some(hold) = self.still.current() {
+            self.holds.push(hold);
         }
         if let Some(&last) = self.raw.last()
             && self.points.len() < self.raw.len()
@@ -160,23 +146,6 @@ impl Prep {
             self.points.push(last);
         }
         self.finished = true;
-    }
-
-    fn track_hold(&mut self, p: Vec2, t: f64) {
-        match self.still {
-            Some((anchor, t0)) if anchor.distance(p) > self.hold_radius => {
-                if self.latest - t0 >= self.hold_time {
-                    self.holds.push(Hold {
-                        pos: anchor,
-                        t0,
-                        t1: self.latest,
-                    });
-                }
-                self.still = Some((p, t));
-            }
-            Some(_) => {}
-            None => self.still = Some((p, t)),
-        }
     }
 
     /// A resampled point: smoothing with the [1 2 1] / 4 kernel makes the
@@ -213,7 +182,7 @@ mod tests {
 
     #[test]
     fn resamples_evenly_and_keeps_time() {
-        let mut prep = Prep::new(2.0, 0.5, 3.0, 0.25);
+        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY));
         for s in line(101, 1.0, 0.01) {
             prep.push(s);
         }
@@ -229,7 +198,7 @@ mod tests {
 
     #[test]
     fn a_still_pen_is_a_hold_and_adds_no_points() {
-        let mut prep = Prep::new(2.0, 0.5, 3.0, 0.25);
+        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY));
         for i in 0..120 {
             let wiggle = if i % 2 == 0 { 0.2 } else { -0.2 };
             prep.push(Sample::new(10.0 + wiggle, 5.0, i as f64 / 120.0));
@@ -244,7 +213,7 @@ mod tests {
 
     #[test]
     fn bad_samples_are_ignored() {
-        let mut prep = Prep::new(2.0, 0.5, 3.0, 0.25);
+        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY));
         prep.push(Sample::new(f32::NAN, 0.0, 0.0));
         prep.push(Sample::new(0.0, 0.0, 1.0));
         prep.push(Sample::new(5.0, 0.0, 0.5));

@@ -74,7 +74,7 @@ impl Current {
         let mut changed = false;
         while self.tracked < pts.len() {
             let (_, label) = grammar::step_label(pts, self.tracked, &mut self.track_base, h, p);
-            changed |= self.track_label != Some(label) || label == Label::Ground;
+            changed |= self.track_label != Some(label);
             self.track_label = Some(label);
             self.tracked += 1;
         }
@@ -179,7 +179,16 @@ impl Reader {
                 self.reading.motions.push(m);
             }
         }
-        let prep = Prep::new(p.step * h, p.jitter * h, p.hold_radius * h, p.hold_time);
+        let prep = Prep::new(
+            p.step * h,
+            p.jitter * h,
+            (
+                p.hold_radius * h,
+                p.hold_time,
+                p.hold_smooth,
+                p.hold_speed * h,
+            ),
+        );
         self.stroke = Some(Current {
             prep,
             from: 0,
