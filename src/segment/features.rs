@@ -38,21 +38,24 @@ pub fn deepest(pts: &[Point], a: usize, b: usize) -> (f32, usize) {
 /// Cumulative signed turning along pts[a..=b], one value per point:
 /// positive is clockwise on screen (canvas y down), as `gestures.md`
 /// defines a loop's sense by the cross products x₁y₂ − x₂y₁ of successive
-/// directions.
-pub fn turning(pts: &[Point], a: usize, b: usize) -> Vec<f32> {
+/// directions. Directions are taken between points at least `scale` px
+/// apart: a tremor's curls smaller than that (where the pen slows, at a
+/// spike's tip) add no turning, a drawn loop keeps all of its.
+pub fn turning(pts: &[Point], a: usize, b: usize, scale: f32) -> Vec<f32> {
     let mut out = Vec::with_capacity(b + 1 - a);
     out.push(0.0);
     let mut total = 0.0;
     let mut prev: Option<Vec2> = None;
-    for i in a..b {
-        let d = pts[i + 1].pos - pts[i].pos;
-        if let Some(p) = prev
-            && d.length_squared() > 1e-8
-        {
-            total += p.perp_dot(d).atan2(p.dot(d));
-        }
-        if d.length_squared() > 1e-8 {
+    let mut anchor = pts[a].pos;
+    let reach = scale.max(1e-4);
+    for p in &pts[a + 1..=b] {
+        let d = p.pos - anchor;
+        if d.length() >= reach {
+            if let Some(q) = prev {
+                total += q.perp_dot(d).atan2(q.dot(d));
+            }
             prev = Some(d);
+            anchor = p.pos;
         }
         out.push(total);
     }

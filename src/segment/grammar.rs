@@ -216,7 +216,7 @@ impl Context<'_> {
         let r1 = regions[k];
         match r1.label {
             Label::Up => self.arc(a, k, regions, &h_of),
-            Label::Down => Parsed::Step(self.stomp_in_place(a, k, regions, &h_of)),
+            Label::Down => self.stomp_in_place(a, k, regions, &h_of),
             Label::Ground => Parsed::Step(Step::Pending(None)),
         }
     }
@@ -330,6 +330,7 @@ impl Context<'_> {
         let end = regions.get(d + 1).and_then(|r| self.landing(h_of, *r));
         let b = match end {
             Some(b) => b,
+            None if self.ended && !self.came_up(arc.b, last) => return self.finish(arc),
             None if self.ended => last,
             None => {
                 self.more();
@@ -355,17 +356,28 @@ impl Context<'_> {
         k: usize,
         regions: &[Region],
         h_of: &dyn Fn(usize) -> f32,
-    ) -> Step {
+    ) -> Parsed {
         let last = self.pts.len() - 1;
         let b = match regions.get(k + 1).and_then(|r| self.landing(h_of, *r)) {
             Some(b) => b,
+            // A stroke that ends down there without coming back up has
+            // landed low (a wandering baseline): no V.
+            None if self.ended && !self.came_up(a, last) => return Parsed::Ground(k),
             None if self.ended => last,
             None => {
                 self.more();
-                return self.pending(|| Some(self.v(a, last)));
+                return Parsed::Step(self.pending(|| Some(self.v(a, last))));
             }
         };
-        self.finish(self.v(a, b))
+        Parsed::Step(self.finish(self.v(a, b)))
+    }
+
+    /// Whether the pen came back up out of the dip in pts[a..=b] by at least
+    /// half its depth: a V goes down and back up.
+    fn came_up(&self, a: usize, b: usize) -> bool {
+        let (depth, i) = features::deepest(self.pts, a, b);
+        let rise = self.pts[i].pos.y - self.pts[b].pos.y;
+        rise >= 0.5 * depth
     }
 
     fn v(&self, a: usize, b: usize) -> Gesture {
@@ -383,7 +395,7 @@ impl Context<'_> {
         let pts = self.pts;
         let l = (pts[b].pos.x - pts[a].pos.x).abs();
         let (h, apex) = features::apex(pts, a, b);
-        let turn = features::turning(pts, a, b);
+        let turn = features::turning(pts, a, b, self.sz(p.turn_scale));
         let loops = features::loops(&turn).filter(|l| self.encloses(a, l));
         let in_place = l < self.sz(p.in_place);
         let kind = if let Some(Loops { clockwise, .. }) = loops {
@@ -421,15 +433,6 @@ impl Context<'_> {
     /// A pointed arc (a tiptoe) is two near-straight strokes meeting at the
     /// apex: it is explained better by two lines than by a rounded arc.
     fn pointed(&self, a: usize, b: usize) -> bool {
-        if std::env::var_os("DEBUG_SHAPE").is_some() {
-            eprintln!(
-                "shape {:?} L {:.2}H h {:.2}H n {}",
-                shape::costs(self.pts, a, b),
-                (self.pts[b].pos.x - self.pts[a].pos.x).abs() / self.h,
-                features::apex(self.pts, a, b).0 / self.h,
-                b - a
-            );
-        }
         shape::costs(self.pts, a, b)
             .is_some_and(|(pointed, rounded)| pointed < self.p.pointed * rounded)
     }

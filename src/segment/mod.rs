@@ -71,6 +71,10 @@ pub struct Params {
     /// spike's tip under 0.2).
     pub loop_area: f32,
     pub loop_round: f32,
+    /// Turning is measured between points at least this far apart: a loop
+    /// (radius 0.13 H and more) keeps all of its, a tremor's curls of a few
+    /// px where the pen slows add none.
+    pub turn_scale: f32,
     /// A jump in place rises at least this high.
     pub spike: f32,
     /// A shuffle is at least this long.
@@ -121,6 +125,7 @@ impl Default for Params {
             spike: 0.3,
             loop_area: 0.015,
             loop_round: 0.3,
+            turn_scale: 0.02,
             shuffle: 0.3,
             leap: 1.2,
             jump: 0.6,

@@ -81,7 +81,7 @@ pub(crate) fn of(pts: &[Point], g: &Gesture, h: f32, p: &Params) -> Vec<Token> {
         .map(|w| {
             let (a, b) = (w[0], w[1]);
             if g.loop_window == Some((a, b)) {
-                let turn = features::turning(pts, a, b);
+                let turn = features::turning(pts, a, b, p.turn_scale * h);
                 let cw = turn.last().copied().unwrap_or(0.0) > 0.0;
                 let kind = if cw {
                     TokenKind::LoopCw
