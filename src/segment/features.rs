@@ -114,21 +114,28 @@ pub fn loops(turn: &[f32]) -> Option<Loops> {
 }
 
 /// The shortest window (i, j) over which the turning changes by at least
-/// `amount` in the given sense. Quadratic, but only run on a gesture that
-/// has a loop (a few hundred points).
+/// `amount` in the given sense (the whole stretch if none does). For each
+/// j, the latest i with a low enough value is found by binary search among
+/// the indices whose values rise (a later, lower value makes an earlier one
+/// useless): O(n log n).
 fn shortest_turn(turn: &[f32], clockwise: bool, amount: f32) -> (usize, usize) {
     let sign = if clockwise { 1.0 } else { -1.0 };
+    let v = |k: usize| sign * turn[k];
     let mut best = (0, turn.len().saturating_sub(1));
-    for i in 0..turn.len() {
-        for j in i + 1..turn.len() {
-            if j - i >= best.1 - best.0 {
-                break;
-            }
-            if sign * (turn[j] - turn[i]) >= amount {
+    let mut rising: Vec<usize> = Vec::with_capacity(turn.len());
+    for j in 0..turn.len() {
+        let target = v(j) - amount;
+        let n = rising.partition_point(|&i| v(i) <= target);
+        if n > 0 {
+            let i = rising[n - 1];
+            if j - i < best.1 - best.0 {
                 best = (i, j);
-                break;
             }
         }
+        while rising.last().is_some_and(|&i| v(i) >= v(j)) {
+            rising.pop();
+        }
+        rising.push(j);
     }
     best
 }
@@ -180,7 +187,33 @@ mod tests {
             .collect()
     }
 
+    /// The quadratic search the fast one replaces.
+    fn shortest_by_brute_force(turn: &[f32], cw: bool, amount: f32) -> (usize, usize) {
+        let sign = if cw { 1.0 } else { -1.0 };
+        let mut best = (0, turn.len().saturating_sub(1));
+        for i in 0..turn.len() {
+            for j in i + 1..turn.len() {
+                if sign * (turn[j] - turn[i]) >= amount && j - i < best.1 - best.0 {
+                    best = (i, j);
+                }
+            }
+        }
+        best
+    }
+
     proptest! {
+        /// The shortest window turning far enough is as short as the brute
+        /// force finds.
+        #[test]
+        fn shortest_turn_is_shortest(
+            steps in prop::collection::vec(-0.5f32..0.6, 2..120), cw: bool,
+        ) {
+            let turn: Vec<f32> = steps.iter().scan(0.0, |t, d| { *t += d; Some(*t) }).collect();
+            let (i, j) = shortest_turn(&turn, cw, 2.0);
+            let (bi, bj) = shortest_by_brute_force(&turn, cw, 2.0);
+            prop_assert_eq!(j - i, bj - bi);
+        }
+
         /// A circle of any size, anywhere, encloses πr² and is round; a
         /// spike up and back down the same way encloses almost nothing.
         #[test]

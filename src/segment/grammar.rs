@@ -299,10 +299,12 @@ impl Context<'_> {
             self.check_at.set(self.check_at.get().min(final_at));
             return Parsed::Step(self.pending(|| self.classify_arc(a, b)));
         }
-        let Some(arc) = self.classify_arc(a, b) else {
+        // Walk or tiptoe is decided only when neither a stomp's V nor more
+        // points can change the answer (the shapes' fit is the costly part).
+        let Some(arc) = self.sized_arc(a, b) else {
             return Parsed::Ground(k);
         };
-        let walk_like = matches!(arc.kind, MotionKind::Walk | MotionKind::Tiptoe);
+        let walk_like = arc.kind == MotionKind::Walk;
         // A V straight out of a walk-like landing makes it a stomp.
         let dip = match r2.label {
             Label::Down => Some(k + 1),
@@ -315,7 +317,7 @@ impl Context<'_> {
         if let (true, Some(d)) = (walk_like, dip) {
             return Parsed::Step(self.stomp(arc, d, regions, h_of));
         }
-        Parsed::Step(self.finish(arc))
+        Parsed::Step(self.finish(self.pointed_or_not(arc)))
     }
 
     /// A walk-like arc landing in the V of regions[d].
@@ -390,6 +392,21 @@ impl Context<'_> {
     /// Names an arc from `a` to `b` by its sizes, or None for an arc too
     /// small to be a gesture.
     fn classify_arc(&self, a: usize, b: usize) -> Option<Gesture> {
+        self.sized_arc(a, b).map(|g| self.pointed_or_not(g))
+    }
+
+    /// A walk that is pointed is a tiptoe.
+    fn pointed_or_not(&self, mut g: Gesture) -> Gesture {
+        let l = (g.x1 - g.x0).abs();
+        if g.kind == MotionKind::Walk && l <= self.sz(self.p.tiptoe) && self.pointed(g.a, g.b) {
+            g.kind = MotionKind::Tiptoe;
+        }
+        g
+    }
+
+    /// Names an arc by its sizes and loops, as [`classify_arc`]
+    /// (Self::classify_arc) does, but a tiptoe is still a walk here.
+    fn sized_arc(&self, a: usize, b: usize) -> Option<Gesture> {
         use MotionKind::*;
         let p = self.p;
         let pts = self.pts;
@@ -414,8 +431,6 @@ impl Context<'_> {
             if l <= self.sz(p.jump) { Hop } else { Jump }
         } else if l > self.sz(p.leap) {
             Leap
-        } else if l <= self.sz(p.tiptoe) && self.pointed(a, b) {
-            Tiptoe
         } else {
             Walk
         };

@@ -113,7 +113,9 @@ impl Still {
         if (hi - lo).max_element() <= self.side {
             self.window.push_back((p, t, path));
             (self.lo, self.hi) = (lo, hi);
-            self.calm = self.calm.min(self.path_before(self.window.len() - 1));
+            if t - self.window.front().map_or(t, |e| e.1) >= self.time {
+                self.calm = self.calm.min(self.path_before(self.window.len() - 1));
+            }
             return None;
         }
         let ended = self.current();
@@ -137,9 +139,16 @@ impl Still {
         self.window.drain(..drop);
         self.window.push_back((p, t, path));
         (self.lo, self.hi) = (lo, hi);
-        self.calm = (0..self.window.len())
-            .map(|i| self.path_before(i))
-            .fold(f32::INFINITY, f32::min);
+        // Only a window that lasts long enough has a stretch to measure.
+        let span =
+            self.window.back().map_or(0.0, |e| e.1) - self.window.front().map_or(0.0, |e| e.1);
+        self.calm = if span < self.time {
+            f32::INFINITY
+        } else {
+            (0..self.window.len())
+                .map(|i| self.path_before(i))
+                .fold(f32::INFINITY, f32::min)
+        };
         ended
     }
 
