@@ -9,15 +9,21 @@
 //! - [`character`]: seven-link characters, well formed or not.
 //! - [`doodle`]: every gesture of the vocabulary, and sequences of them.
 //! - [`cheat_sheet`]: the window's gesture pictures, drawn by that hand.
+//! - [`quirks`]: what a tense hand and a cheap device add to a stroke.
+//! - [`hands`]: the hands the segmenter is measured on (clean, hasty,
+//!   mouse, tablet, trackpad), each a documented parameter set.
 
 pub mod character;
 pub mod cheat_sheet;
 pub mod doodle;
 pub mod hand;
+pub mod hands;
 pub mod picture;
 pub mod pipeline_case;
+pub mod quirks;
 pub mod samples;
 pub mod score;
+pub mod tally;
 
 pub use character::{
     CharacterSpec, CharacterTruth, Details, DrawnCharacter, DrawnJoints, Malformation, Proportions,
