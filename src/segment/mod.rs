@@ -94,7 +94,9 @@ pub struct Params {
     /// a box of half-side `hold_radius` for `hold_time` seconds is a pause.
     /// The average takes out a tremor of 7–13 Hz however large (a period
     /// is 0.08–0.14 s), and keeps a pen that moves, however slowly.
-    /// And the averaged pen travels at most `hold_speed` H/s in it: a pen
+    /// And the averaged pen travels at most `hold_speed` H/s over some
+    /// `hold_time` of it (fitted on the tuning seeds between the hasty
+    /// hand's pauses and the tablet's slow touch-downs): a pen
     /// rounding a sharp touch-down slowly stays in a small box as long, but
     /// travels (a tablet hand at 1.2 H/s slows to 0.24 H/s there).
     pub hold_radius: f32,
@@ -135,7 +137,7 @@ impl Default for Params {
             hold_radius: 0.02,
             hold_time: 0.25,
             hold_smooth: 0.15,
-            hold_speed: 0.12,
+            hold_speed: 0.15,
             walk_to: 0.2,
             corner_min: 0.02,
             corner_max: 0.05,

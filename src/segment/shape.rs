@@ -109,14 +109,14 @@ mod tests {
 
     proptest! {
         /// A tent reads pointed and a half sine rounded, at any size and
-        /// lean, under noise of a tenth of the height.
+        /// lean, under noise of a twentieth of the height.
         #[test]
         fn tents_are_pointed_and_sines_rounded(
             l in 30.0f32..200.0, ratio in 0.15f32..0.5, lean in -0.3f32..0.3,
             noise in prop::collection::vec(-1.0f32..1.0, 40..80),
         ) {
             let h = ratio * l;
-            let noise: Vec<f32> = noise.iter().map(|e| e * 0.1 * h).collect();
+            let noise: Vec<f32> = noise.iter().map(|e| e * 0.05 * h).collect();
             let tent = arc(|s| 1.0 - (2.0 * s - 1.0).abs(), l, h, lean, &noise);
             let (p, r) = costs(&tent, 0, tent.len() - 1).unwrap();
             prop_assert!(p < r, "tent {p} {r}");

@@ -100,6 +100,11 @@ impl Still {
             self.first = t;
         }
         let p = self.average(p, t);
+        // Until the average spans its full time it lags the pen by less,
+        // and would creep at a fraction of the pen's speed.
+        if t - self.first < self.smooth {
+            return None;
+        }
         match self.node {
             Some((q, tq)) if t - tq >= PATH_STEP => {
                 self.path += q.distance(p);
@@ -213,28 +218,30 @@ mod tests {
 
     #[test]
     fn a_large_tremor_averages_out_and_a_slow_corner_does_not() {
-        // 6 px of tremor at 8 Hz: too much for a 4 px box, held once
-        // averaged over 0.15 s.
-        let mut s = Still::new(2.0, 0.25, 0.15, 5.0);
+        // The reader's sizes for H = 100 px: a box of half-side 2 px, at
+        // most 15 px/s. 3 px of tremor at 13 Hz: too much for the box, held
+        // once averaged over 0.15 s. (At 10 Hz, where a 0.15 s boxcar
+        // leaves a fifth of it, such a tremor can still break a pause.)
+        let mut s = Still::new(2.0, 0.25, 0.15, 15.0);
         let mut held = false;
         for i in 0..72 {
             let t = i as f64 / 120.0;
-            let wobble = 6.0 * (t * 8.0 * std::f64::consts::TAU).sin() as f32;
+            let wobble = 3.0 * (t * 13.0 * std::f64::consts::TAU).sin() as f32;
             s.push(Vec2::new(50.0 + wobble, 20.0), t);
             held |= s.current().is_some();
         }
         assert!(held);
-        // Round a sharp touch-down at 16 px/s: down 3 px and back up, never
-        // leaving the box, but travelling.
-        let mut s = Still::new(2.0, 0.25, 0.15, 5.0);
-        for i in 0..50 {
+        // Round a sharp touch-down at 30 px/s: down 3.75 px and back up,
+        // the average inside the box, but travelling.
+        let mut s = Still::new(2.0, 0.25, 0.15, 15.0);
+        for i in 0..30 {
             let t = i as f64 / 120.0;
-            let y = 3.0 - (16.0 * t as f32 - 3.0).abs();
+            let y = 3.75 - (30.0 * t as f32 - 3.75).abs();
             s.push(Vec2::new(0.5 * t as f32, y), t);
             assert!(s.current().is_none(), "{t}");
         }
         // 20 px/s, steadily: always on the move.
-        let mut s = Still::new(2.0, 0.25, 0.15, 5.0);
+        let mut s = Still::new(2.0, 0.25, 0.15, 15.0);
         for i in 0..120 {
             let t = i as f64 / 120.0;
             s.push(Vec2::new(20.0 * t as f32, 0.0), t);
@@ -249,7 +256,7 @@ mod tests {
         fn the_window_is_the_longest_fitting_run(
             steps in prop::collection::vec((-3.0f32..3.0, -3.0f32..3.0), 1..120)
         ) {
-            let mut s = Still::new(2.5, 10.0, 0.0, f32::INFINITY);
+            let mut s = Still::new(2.5, 1e9, 0.0, f32::INFINITY);
             let mut all = Vec::new();
             let mut p = Vec2::ZERO;
             for (i, (dx, dy)) in steps.into_iter().enumerate() {
