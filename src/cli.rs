@@ -55,6 +55,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         }),
         Some(Command::Info { file }) => info(&file),
         Some(Command::Parse { file, json }) => parse(&file, json),
+        Some(Command::Check { file, json }) => check(&file, json),
         Some(Command::Export {
             file,
             output,
@@ -70,6 +71,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             replay,
             follow,
             onion,
+            strip,
             transparent,
             skinning,
         }) => render(
@@ -80,6 +82,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 size,
                 fps,
                 replay,
+                strip,
                 look: motion_doodle::render::film::Look {
                     skinning: match skinning {
                         crate::Skinning::Dqs => motion_doodle::render::Skinning::Dqs,
@@ -263,6 +266,32 @@ fn parse(path: &Path, json: bool) -> Result<(), Failure> {
     } else {
         emit(&table(path, h, facing, &reading.motions))
     }
+}
+
+/// `doodle check`: the report on stdout; exit 1 naming what is out.
+fn check(path: &Path, json: bool) -> Result<(), Failure> {
+    let sketch = Sketch::load(path)?;
+    let anim = animate(path, &sketch)?;
+    let report = synth::check::check(&anim, synth::limits::Limits::builtin());
+    if json {
+        let text = serde_json::to_string_pretty(&report).map_err(Failure::other)?;
+        emit(&(text + "\n"))?;
+    } else {
+        emit(&report.text(&path.display().to_string()))?;
+    }
+    if report.ok {
+        return Ok(());
+    }
+    let mut out: Vec<&str> = Vec::new();
+    if report.outside > 0 {
+        out.push("joint limits");
+    }
+    out.extend(report.figures.iter().filter(|f| !f.ok).map(|f| f.name));
+    Err(Failure::other(format!(
+        "{}: not within its limits: {}",
+        path.display(),
+        out.join(", ")
+    )))
 }
 
 /// Writes to stdout; a reader that went away (`| head`) is no error.

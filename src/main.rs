@@ -41,6 +41,16 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Whether the animation is one a body could make: joint limits, foot
+    /// skate and ground penetration, landings and apexes against the
+    /// doodle, the centre of mass in flight, the largest key-to-key step.
+    /// Exit 0 when all are within their limits, 1 when something is not.
+    Check {
+        file: PathBuf,
+        /// Print the report as JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Keyframes, in the format of OUT's extension: .clip.ron, .clip.json,
     /// .csv, .glb, .gltf, .bvh.
     Export {
@@ -83,6 +93,10 @@ pub enum Command {
         /// Ghost poses before and after, N each side.
         #[arg(long, value_name = "N")]
         onion: Option<u32>,
+        /// A contact sheet: N poses evenly spaced over the clip, side by side
+        /// on one PNG (OUT must be a .png).
+        #[arg(long, value_name = "N")]
+        strip: Option<u32>,
         /// Leave the background clear in PNG output.
         #[arg(long)]
         transparent: bool,

@@ -51,6 +51,8 @@ pub struct RenderJob {
     /// Draw the trail only as far as the pen had drawn it.
     pub replay: bool,
     pub look: Look,
+    /// A contact sheet of N poses side by side (PNG only).
+    pub strip: Option<u32>,
 }
 
 impl Default for RenderJob {
@@ -61,6 +63,7 @@ impl Default for RenderJob {
             fps: 30.0,
             replay: false,
             look: Look::default(),
+            strip: None,
         }
     }
 }
@@ -75,6 +78,11 @@ pub enum JobError {
     UnknownFormat { path: PathBuf, hint: &'static str },
     #[error("--fps {0}: frames per second must be above 0 and at most 240")]
     Fps(f64),
+    #[error(
+        "{}: --strip makes one PNG contact sheet; name a .png output (and give N from 1 to {})",
+        .0.display(), super::strip::MOST
+    )]
+    Strip(PathBuf),
     #[error("--at {0}: not a time")]
     At(f64),
     #[error(
@@ -102,7 +110,10 @@ impl JobError {
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
-            JobError::UnknownFormat { .. } | JobError::Fps(_) | JobError::At(_)
+            JobError::UnknownFormat { .. }
+                | JobError::Fps(_)
+                | JobError::At(_)
+                | JobError::Strip(_)
         )
     }
 }
@@ -127,6 +138,11 @@ pub fn check(output: &Path, job: &RenderJob) -> Result<Picture, JobError> {
     if !(job.fps.is_finite() && job.fps > 0.0 && job.fps <= 240.0) {
         return Err(JobError::Fps(job.fps));
     }
+    if let Some(n) = job.strip
+        && (picture != Picture::Png || n == 0 || n > super::strip::MOST)
+    {
+        return Err(JobError::Strip(output.to_owned()));
+    }
     if let Some(t) = job.at.filter(|t| !t.is_finite()) {
         return Err(JobError::At(t));
     }
@@ -146,6 +162,9 @@ pub fn render_file(
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<(), JobError> {
     let picture = check(output, job)?;
+    if let Some(n) = job.strip {
+        return strip(output, sketch, anim, job, n);
+    }
     let (w, h) = job.size.unwrap_or((
         sketch.canvas.width.round().clamp(1.0, 16384.0) as u32,
         sketch.canvas.height.round().clamp(1.0, 16384.0) as u32,
@@ -200,6 +219,49 @@ pub fn render_file(
             result
         }
     }
+}
+
+/// The contact sheet: each pose rendered over the whole canvas at 1 px a
+/// canvas px and cut to its cell ([`super::strip`]).
+fn strip(
+    output: &Path,
+    sketch: &Sketch,
+    anim: &Animation,
+    job: &RenderJob,
+    n: u32,
+) -> Result<(), JobError> {
+    use super::strip;
+    let (w, h) = (
+        sketch.canvas.width.round().clamp(1.0, 16384.0) as u32,
+        sketch.canvas.height.round().clamp(1.0, 16384.0) as u32,
+    );
+    let mut screen = Offscreen::new(w, h)?;
+    let film = Film::new(
+        screen.renderer(),
+        sketch,
+        &anim.character,
+        anim.clip.clone(),
+    )?;
+    let times = strip::times(n, film.clip().duration);
+    let look = Look {
+        follow: false,
+        onion: 0,
+        ..job.look
+    };
+    let mut frames = Vec::new();
+    for &t in &times {
+        frames.push(film.frame(t, f32::INFINITY, &look, |frame| screen.render(frame))?);
+    }
+    let cuts = strip::cells(anim, &times, sketch.ground);
+    let fill = if job.look.transparent {
+        image::Rgba([0, 0, 0, 0])
+    } else {
+        image::Rgba(Palette::default().paper)
+    };
+    Ok(output::write_png(
+        output,
+        &strip::compose(&frames, &cuts, fill),
+    )?)
 }
 
 /// ffmpeg turns the frame folder into `output` (through a temp file, so a

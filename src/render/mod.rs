@@ -20,6 +20,7 @@ pub mod output;
 pub mod rig;
 pub mod sample;
 pub mod skin;
+pub mod strip;
 pub mod view;
 
 pub use gpu::{Background, Figure, Frame, MeshHandle, Palette, RenderError, Renderer, TrailDraw};

@@ -4,12 +4,21 @@
 
 use super::ik;
 use super::library::Upper;
+use super::limits::Limits;
+use super::measure::{Angles, Gauge};
 use crate::character::{Bone, Joint, Pose, Side, Skeleton, screen_angle, turn};
 use glam::Vec2;
-use std::f32::consts::{PI, TAU};
+use std::f32::consts::{FRAC_PI_2, PI, TAU};
 
 /// The soft part of a free leg's reach ([`ik::solve_soft`]).
 const SOFT_REACH: f32 = 0.08;
+
+/// How far above the floor a free foot's toe stays, px: just over what
+/// counts as on the ground (0.5 px), so a foot in the air never drags.
+const FREE_TOE_CLEARANCE: f32 = 0.6;
+
+/// Rounds of raising a free foot whose toe touches the floor.
+const FREE_TOE_ROUNDS: usize = 12;
 
 /// What one foot is doing.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,6 +46,9 @@ pub struct Body {
     /// The leg that swings: the arms swing against it.
     pub swing: Side,
     pub feet: [FootGoal; 2],
+    /// A leap's back leg in flight, whose hip may extend past the usual
+    /// limit (`assets/limits.ron`, the one exception).
+    pub split: Option<Side>,
 }
 
 /// What the synthesizer needs to know of a skeleton, measured once.
@@ -55,17 +67,27 @@ pub struct Rig {
     pub hip: Vec2,
     /// Pelvis minus ankle at rest.
     pub pelvis_over_ankle: Vec2,
-    /// Heights above the ground when standing: pelvis, ankle, knee.
+    /// Heights above the ground when standing: pelvis, ankle.
     pub stand: f32,
     pub ankle_h: f32,
-    pub knee_h: f32,
+    /// The joint limits every pose keeps to.
+    pub limits: &'static Limits,
+    /// The rest pose's measured angles ([`Gauge`]): a pose angle `a` of a
+    /// bone reads `rest + s·a` at its joint, s = ±fwd ([`Rig::reads`]).
+    pub rest: Angles,
+    /// The drawn trunk's forward lean at rest, radians.
+    pub rest_lean: f32,
 }
 
 impl Rig {
     pub fn new(skeleton: &Skeleton, h: f32, fwd: f32, ground: f32) -> Rig {
         let placed = skeleton.forward(&skeleton.placement(ground, 0.0));
         let j = |joint: Joint| placed.joint(joint);
+        let up = j(Joint::Neck) - j(Joint::Pelvis);
         Rig {
+            limits: Limits::builtin(),
+            rest: Gauge::new(skeleton, fwd).angles(&placed.joints),
+            rest_lean: fwd * (FRAC_PI_2 - screen_angle(up)),
             skeleton: skeleton.clone(),
             h,
             fwd,
@@ -77,8 +99,16 @@ impl Rig {
             pelvis_over_ankle: j(Joint::Pelvis) - j(Joint::NearAnkle),
             stand: ground - j(Joint::Pelvis).y,
             ankle_h: ground - j(Joint::NearAnkle).y,
-            knee_h: ground - j(Joint::NearKnee).y,
         }
+    }
+
+    /// How far an ankle rises under the hip when the knee bends by
+    /// `knee` radians: the leg's length standing less the hip–ankle
+    /// distance of a knee so bent (law of cosines).
+    pub fn lift_for_knee(&self, knee: f32) -> f32 {
+        let (a, b) = (self.thigh, self.shin);
+        let d = (a * a + b * b + 2.0 * a * b * knee.cos()).max(0.0).sqrt();
+        (self.stand - self.ankle_h - d).max(0.0)
     }
 
     /// The standing pelvis over an ankle at x.
@@ -98,12 +128,17 @@ impl Rig {
         toe - turn(self.foot, -self.fwd * heel)
     }
 
-    /// The pose of `body`.
+    /// The pose of `body`, every joint within its limits: a planted leg
+    /// that would overextend its hip has the trunk lean and the pelvis
+    /// lower first ([`Rig::adapt`]); whatever is still out is clamped (a
+    /// free foot's reach falls short).
     pub fn pose(&self, body: &Body) -> Pose {
         let fwd = self.fwd;
         let u = &body.upper;
-        let mut pose = Pose::at(body.pelvis);
-        let torso = body.turn - fwd * u.lean;
+        let lean = self.lean_within(u.lean);
+        let (pelvis, lean) = self.adapt(body, lean);
+        let mut pose = Pose::at(pelvis);
+        let torso = body.turn - fwd * lean;
         pose.set_angle(Bone::Torso, torso);
         pose.set_angle(Bone::Head, -fwd * u.neck);
         for side in [Side::Near, Side::Far] {
@@ -115,15 +150,109 @@ impl Rig {
             );
             pose.set_angle(Bone::of(crate::sketch::Link::LowerArm, side), fwd * u.elbow);
         }
-        let hip = body.pelvis + turn(self.hip, torso);
+        let hip = pelvis + turn(self.hip, torso);
         for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
-            self.leg(&mut pose, side, hip, torso, body.turn, body.feet[i]);
+            self.leg(
+                &mut pose,
+                side,
+                hip,
+                torso,
+                body.turn,
+                body.feet[i],
+                body.split,
+            );
         }
+        self.keep_within(&mut pose, body.split);
         pose
     }
 
+    /// A planted leg: the heel raised until the leg reaches the ankle (the
+    /// toe never moves), and further while the ankle would dorsiflex past
+    /// its limit (a deep crouch comes up on the toes, as people's heels do),
+    /// up to the ankle's plantarflexion limit; the leg solved and the heel
+    /// lift it stands on.
+    pub(super) fn plant(&self, side: Side, hip: Vec2, toe: Vec2, heel: f32) -> (ik::Leg, f32) {
+        let reach = (self.thigh + self.shin) * 0.999;
+        let ankle_range = self.limits.range(super::limits::Measure::Ankle);
+        let step = 1f32.to_radians();
+        let mut lift = heel;
+        let solve = |lift: f32| {
+            let ankle = self.ankle_for(toe, lift);
+            (
+                ankle,
+                ik::solve(hip, ankle, self.thigh, self.shin, self.fwd),
+            )
+        };
+        let (mut ankle, mut leg) = solve(lift);
+        while lift < ankle_range.max
+            && (hip.distance(ankle) > reach
+                || self.ankle_reading(side, leg.ankle - leg.knee, lift) < ankle_range.min)
+        {
+            lift = (lift + step).min(ankle_range.max);
+            (ankle, leg) = solve(lift);
+        }
+        (leg, lift)
+    }
+
+    /// A free leg reaching for `target` within its limits, and the foot's
+    /// pitch within the ankle's: a foot whose toe would then touch the
+    /// floor (a shank tilted back turns a toe-down foot further down) is
+    /// raised until its toe clears it by [`FREE_TOE_CLEARANCE`] px.
+    fn free(
+        &self,
+        side: Side,
+        hip: Vec2,
+        target: Vec2,
+        pitch: f32,
+        torso: f32,
+        split: Option<Side>,
+    ) -> (ik::Leg, f32) {
+        let ankle_range = self.limits.range(super::limits::Measure::Ankle);
+        let floor = self.ground - FREE_TOE_CLEARANCE;
+        let mut aim = target;
+        let mut out = (ik::solve(hip, aim, self.thigh, self.shin, self.fwd), pitch);
+        // Raising the ankle bends the knee, which tilts the shank and the
+        // clamped foot further toe-down: a few rounds, each raising by what
+        // is still missing.
+        for _ in 0..FREE_TOE_ROUNDS {
+            let leg = ik::solve_soft(hip, aim, self.thigh, self.shin, self.fwd, SOFT_REACH);
+            let leg = self.free_within(side, hip, aim, torso, split, leg);
+            // The reading rises one for one with the pitch.
+            let read = self.ankle_reading(side, leg.ankle - leg.knee, pitch);
+            let pitch = pitch + ankle_range.clamp_turn(read) - read;
+            out = (leg, pitch);
+            let toe = leg.ankle + turn(self.foot, -self.fwd * pitch);
+            let below = toe.y - floor;
+            if below <= 1e-3 {
+                break;
+            }
+            aim.y -= below;
+        }
+        out
+    }
+
+    /// The ankle's reading for a shank along `shank` and a foot pitched by
+    /// `lift` (see [`super::measure`]).
+    fn ankle_reading(&self, side: Side, shank: Vec2, lift: f32) -> f32 {
+        let b_shin = Bone::of(crate::sketch::Link::LowerLeg, side);
+        let shin_d = screen_angle(shank) - self.skeleton.rest_angle(b_shin);
+        let a_foot = wrap(-self.fwd * lift - shin_d);
+        let i = super::measure::side_index(side);
+        wrap(self.rest.ankle[i] - self.fwd * a_foot)
+    }
+
     /// Sets one leg's three angles for its goal.
-    fn leg(&self, pose: &mut Pose, side: Side, hip: Vec2, torso: f32, root: f32, goal: FootGoal) {
+    #[allow(clippy::too_many_arguments)]
+    fn leg(
+        &self,
+        pose: &mut Pose,
+        side: Side,
+        hip: Vec2,
+        torso: f32,
+        root: f32,
+        goal: FootGoal,
+        split: Option<Side>,
+    ) {
         use crate::sketch::Link;
         let sk = &self.skeleton;
         let (b_thigh, b_shin, b_foot) = (
@@ -146,7 +275,7 @@ impl Rig {
                 )
             }
             FootGoal::Free { ankle, pitch } => {
-                let leg = ik::solve_soft(hip, ankle, self.thigh, self.shin, self.fwd, SOFT_REACH);
+                let (leg, pitch) = self.free(side, hip, ankle, pitch, torso, split);
                 let (tw, sw) = (
                     screen_angle(leg.knee - hip),
                     screen_angle(leg.ankle - leg.knee),
@@ -154,16 +283,7 @@ impl Rig {
                 (tw - r_thigh, sw - r_shin, -self.fwd * pitch)
             }
             FootGoal::Planted { toe, heel } => {
-                // Raise the heel until the leg reaches the ankle (the toe
-                // never moves), up to 75°.
-                let reach = (self.thigh + self.shin) * 0.999;
-                let mut lift = heel;
-                let mut ankle = self.ankle_for(toe, lift);
-                while hip.distance(ankle) > reach && lift < 75f32.to_radians() {
-                    lift += 1f32.to_radians();
-                    ankle = self.ankle_for(toe, lift);
-                }
-                let leg = ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
+                let (leg, lift) = self.plant(side, hip, toe, heel);
                 let (tw, sw) = (
                     screen_angle(leg.knee - hip),
                     screen_angle(leg.ankle - leg.knee),

@@ -45,6 +45,14 @@ struct KindFile {
     tuck_knee: f32,
     #[serde(default)]
     split: f32,
+    #[serde(default = "default_knee_peak")]
+    knee_peak: f32,
+}
+
+/// A step's knee peak when the kind gives none, degrees: the normative
+/// walk's swing peak (Winter 1991).
+fn default_knee_peak() -> f32 {
+    60.0
 }
 
 #[derive(Deserialize)]
@@ -92,6 +100,8 @@ pub struct Gait {
     pub tuck_hip: f32,
     pub tuck_knee: f32,
     pub split: f32,
+    /// The most a step bends its swinging knee, radians.
+    pub knee_peak: f32,
 }
 
 impl Gait {
@@ -164,6 +174,7 @@ impl Library {
                 tuck_hip: k.tuck_hip.to_radians(),
                 tuck_knee: k.tuck_knee.to_radians(),
                 split: k.split,
+                knee_peak: k.knee_peak.to_radians(),
             };
             if kind.is_airborne()
                 && !(gait.takeoff > 0.0 && gait.landing > 0.0 && gait.takeoff + gait.landing < 0.9)

@@ -23,9 +23,13 @@
 
 mod animate;
 mod body;
+pub mod check;
 pub mod ik;
 pub mod library;
+pub mod limits;
+pub mod measure;
 mod plan;
+mod reach;
 mod sampler;
 
 pub use animate::{Animation, animate};
@@ -203,6 +207,7 @@ impl Synth {
                     ankle: Vec2::ZERO,
                     pitch: 0.0,
                 }; 2],
+                split: None,
             },
         };
         // Clip time 0: standing.

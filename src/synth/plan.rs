@@ -87,13 +87,36 @@ fn smooth(x: f32) -> f32 {
 }
 
 /// The heel lift, degrees, at which the stance foot of a long step pushes
-/// off rather than rise further on its toe.
-const RELEASE_HEEL: f32 = 55.0;
+/// off rather than rise further on its toe: short of the ankle's 50° of
+/// plantarflexion (`assets/limits.ron`), as a push-off is.
+const RELEASE_HEEL: f32 = 45.0;
+
+/// The least height a swinging toe keeps above the floor mid-swing, in H
+/// (rising from 0 at lift-off and falling to 0 at contact): about 2 cm for
+/// a body of 1.7 m, a little above walking's minimum toe clearance
+/// (Winter 1991: 1–2 cm), so the toe never drags.
+const TOE_CLEARANCE: f32 = 0.012;
+
+/// Where the pelvis stands between the feet when a step lands, as a share
+/// of the step from the trailing foot: a third, so the trailing hip
+/// extends about half as far as the leading one flexes (Winter 1991: about
+/// 10–15° of extension against 25–30° of flexion at double support).
+const CONTACT_SHARE: f32 = 0.35;
 
 /// The parts of a flip's flight in which the legs fold into the tuck and
 /// after which they unfold for landing.
 const FOLD: f32 = 0.15;
 const UNFOLD: f32 = 0.8;
+
+/// Seconds the arms and head of an airborne motion lag its pelvis: three
+/// frames at 60 fps.
+const LAG: f32 = 0.05;
+
+/// The anticipation of a take-off, scaled by the drawn height: a crouch of
+/// the library's depth for a rise of [`CROUCH_FOR`] H, deeper for a higher
+/// one, shallower for a lower, within [`CROUCH_SCALE`].
+const CROUCH_FOR: f32 = 0.6;
+const CROUCH_SCALE: (f32, f32) = (0.6, 1.3);
 
 /// How long a new motion takes to blend from the last one's upper body.
 const BLEND: f32 = 0.12;
@@ -145,7 +168,7 @@ impl<'a> Plan<'a> {
         // A step ends with the pelvis between the feet, but never farther
         // from the landing foot than the leg reaches.
         let stance_ankle = start.feet[idx(start.lead)].ankle(rig).x;
-        let mid = 0.5 * (stance_ankle + x1);
+        let mid = stance_ankle + CONTACT_SHARE * (x1 - stance_ankle);
         let reach = 0.9
             * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * 0.85)
                 .max(0.0)
@@ -219,7 +242,16 @@ impl<'a> Plan<'a> {
 
     /// The upper body at u, blended in from where the last motion left it.
     fn upper(&self, u: f32, t: f32) -> Upper {
-        let own = self.gait.at(u);
+        let mut own = self.gait.at(u);
+        if self.motion.kind.is_airborne() {
+            // Follow-through and overlapping action (Thomas & Johnston,
+            // The Illusion of Life): the arms and head arrive a few frames
+            // after the pelvis.
+            let lagged = self.gait.at(u - LAG / (self.t1 - self.t0));
+            own.swing = lagged.swing;
+            own.elbow = lagged.elbow;
+            own.neck = lagged.neck;
+        }
         let blend = smooth((t - self.t0) / BLEND);
         self.start.upper.lerp(own, blend)
     }
@@ -286,6 +318,7 @@ impl<'a> Plan<'a> {
             upper,
             swing: self.swing,
             feet,
+            split: None,
         }
     }
 
@@ -351,8 +384,11 @@ impl<'a> Plan<'a> {
         };
         // (A step drawn in less than DIP_TIME lifts its foot less: a knee
         // cannot rise and stamp in a few hundredths of a second.)
+        // At most what bends the knee to the kind's `knee_peak` with the
+        // foot under the hip: a higher arc marches (hip and knee up in front),
+        // never past that.
         let lift = (self.gait.lift * drawn * self.within(1.0))
-            .min(rig.knee_h - rig.ankle_h)
+            .min(rig.lift_for_knee(self.gait.knee_peak))
             .max(0.0);
         let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
         let arc = if stomping {
@@ -371,10 +407,14 @@ impl<'a> Plan<'a> {
                 heel,
             }
         } else {
-            FootGoal::Free {
-                ankle: Vec2::new(x, base_y - lift * arc),
-                pitch: from_pitch + (heel - from_pitch) * smooth(s),
-            }
+            // The toe clears the floor from the moment it leaves (a foot
+            // pitched toe-down would drag its toe along otherwise).
+            let pitch = from_pitch + (heel - from_pitch) * smooth(s);
+            let mut ankle = Vec2::new(x, base_y - lift * arc);
+            let toe_y = ankle.y + crate::character::turn(rig.foot, -rig.fwd * pitch).y;
+            let floor = rig.ground - TOE_CLEARANCE * rig.h * (PI * s).sin();
+            ankle.y -= (toe_y - floor).max(0.0);
+            FootGoal::Free { ankle, pitch }
         };
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
         feet[idx(self.swing)] = swing_goal;
@@ -491,6 +531,12 @@ impl<'a> Plan<'a> {
         (part * (self.t1 - self.t0) / DIP_TIME).clamp(0.0, 1.0)
     }
 
+    /// How deep the crouch is for the drawn height (see [`CROUCH_FOR`]).
+    fn anticipation(&self) -> f32 {
+        let rise = self.motion.height / (CROUCH_FOR * self.rig.h);
+        rise.clamp(CROUCH_SCALE.0, CROUCH_SCALE.1)
+    }
+
     /// Crouch, push off, fly ballistically through the drawn apex (the
     /// pelvis rising by the drawn height, g = 8h / T²), land and absorb.
     fn flight(&self, u: f32, t: f32) -> Body {
@@ -546,7 +592,13 @@ impl<'a> Plan<'a> {
             let p = self.start.pelvis.lerp(lo, smooth(v));
             Vec2::new(
                 p.x,
-                p.y + g.crouch * self.within(a) * rig.h * (PI * v).sin(),
+                // Eased in from standing (sin², not sin: near straight the
+                // knee bends fastest for the first pixels of the dip).
+                p.y + g.crouch
+                    * self.anticipation()
+                    * self.within(a)
+                    * rig.h
+                    * (PI * v).sin().powi(2),
             )
         } else if u <= b {
             let w = (u - a) / (b - a);
@@ -587,7 +639,19 @@ impl<'a> Plan<'a> {
                 td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin(),
             )
         };
-        self.upright(pelvis, upper, feet)
+        // A leap's trailing leg (the one that does not land) may split
+        // past the hip's usual extension: the limits' one exception.
+        let split = (self.motion.kind == MotionKind::Leap)
+            .then(|| {
+                [Side::Near, Side::Far]
+                    .into_iter()
+                    .find(|s| !on.contains(s))
+            })
+            .flatten();
+        Body {
+            split,
+            ..self.upright(pelvis, upper, feet)
+        }
     }
 
     /// A jump that turns a whole turn per loop about the centre of mass,
@@ -683,6 +747,7 @@ impl<'a> Plan<'a> {
             upper: self.upper(u, t),
             swing: self.swing,
             feet: [folded, folded],
+            split: None,
         }
     }
 

@@ -199,6 +199,16 @@ pub fn doodle_samples() -> Vec<Sample> {
 /// feet of the one gesture given, or of 1 to 8 random ones, on a canvas
 /// 3000 px wide.
 pub fn generated(seed: u64, single: Option<(MotionKind, Direction)>) -> Sketch {
+    generated_with(seed, single, &Variety::default())
+}
+
+/// [`generated`] by another hand: `variety`'s pen speed, unsteadiness,
+/// slant and lifts (its height range is the drawn character's).
+pub fn generated_with(
+    seed: u64,
+    single: Option<(MotionKind, Direction)>,
+    hand: &Variety,
+) -> Sketch {
     let mut rng = Rng::new(seed);
     let facing = if rng.chance(0.5) {
         Facing::Right
@@ -227,7 +237,7 @@ pub fn generated(seed: u64, single: Option<(MotionKind, Direction)>) -> Sketch {
     };
     let variety = Variety {
         h: (figure.truth.height, figure.truth.height),
-        ..Variety::default()
+        ..*hand
     };
     let t0 = sketch.next_stroke_time();
     let start = Vec2::new(x + facing.sign() * 5.0, 600.0);

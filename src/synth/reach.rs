@@ -1,0 +1,188 @@
+//! Keeping a pose within the joint limits (`assets/limits.ron`), the way a
+//! body does it: when a planted leg cannot reach its foot without
+//! extending the hip past its limit, the trunk leans forward (which turns
+//! the trunk line toward the trailing thigh) and then the pelvis lowers
+//! (the knee takes up what the hip cannot); only what remains is clamped,
+//! joint by joint, so a free foot's reach falls short rather than a joint
+//! bending past its limit.
+//!
+//! Each joint's measured angle ([`super::measure`]) is its rest reading
+//! plus ±fwd times its bone's pose angle (angles are relative to the
+//! parent bone, so the measure at one joint depends on that bone alone):
+//! the clamp is exact, and every export shows the same clamped pose.
+
+use super::body::{Body, FootGoal, Rig, wrap};
+use super::limits::{Measure, Range};
+use super::measure::side_index;
+use crate::character::{Bone, Pose, Side, screen_angle, turn};
+use crate::sketch::Link;
+use glam::Vec2;
+
+/// How far the body adapts before a planted hip would be clamped.
+#[derive(Clone, Copy, Debug)]
+pub struct Adaptation {
+    /// The most the trunk leans forward beyond the pose library's lean,
+    /// radians: about what a person leans into a long stride or a lunge.
+    pub lean: f32,
+    /// The most the pelvis lowers, in legs (thigh + shin): a deep lunge.
+    pub drop: f32,
+    /// Halvings of the search for the least drop that suffices: 2⁻¹² of
+    /// the range, far below a pixel.
+    pub steps: u32,
+}
+
+pub const ADAPT: Adaptation = Adaptation {
+    lean: 0.26, // 15°
+    drop: 0.35,
+    steps: 12,
+};
+
+impl Rig {
+    /// What a bone's pose angle reads at its joint: the measure, the rest
+    /// reading and the sign (reading = rest + sign · angle).
+    fn reads(&self, bone: Bone, i: usize) -> Option<(Measure, f32, f32)> {
+        let (f, r) = (self.fwd, &self.rest);
+        Some(match bone.link() {
+            Link::UpperLeg => (Measure::Hip, r.hip[i], f),
+            Link::LowerLeg => (Measure::Knee, r.knee[i], -f),
+            Link::Foot => (Measure::Ankle, r.ankle[i], -f),
+            Link::UpperArm => (Measure::Shoulder, r.shoulder[i], f),
+            Link::LowerArm => (Measure::Elbow, r.elbow[i], f),
+            Link::Head => (Measure::Neck, r.neck, -f),
+            Link::Torso => return None,
+        })
+    }
+
+    fn range_of(&self, m: Measure, side: Option<Side>, split: Option<Side>) -> Range {
+        if m == Measure::Hip {
+            self.limits.hip(side.is_some() && side == split)
+        } else {
+            self.limits.range(m)
+        }
+    }
+
+    /// The library's lean kept within the trunk's range (the drawn trunk's
+    /// own lean counted).
+    pub(super) fn lean_within(&self, lean: f32) -> f32 {
+        self.limits
+            .range(Measure::Lean)
+            .clamp(self.rest_lean + lean)
+            - self.rest_lean
+    }
+
+    /// Every joint of `pose` clamped into its range.
+    pub(super) fn keep_within(&self, pose: &mut Pose, split: Option<Side>) {
+        for bone in Bone::ALL {
+            let i = bone.side().map_or(0, side_index);
+            let Some((m, rest, s)) = self.reads(bone, i) else {
+                continue;
+            };
+            let a = pose.angle(bone);
+            let read = wrap(rest + s * a);
+            let within = self.range_of(m, bone.side(), split).clamp_turn(read);
+            if within != read {
+                pose.set_angle(bone, a + s * (within - read));
+            }
+        }
+    }
+
+    /// A free leg whose hip would leave its range: the thigh stops at the
+    /// limit, and the shank aims at the target; a foot that would then
+    /// hang lower than its target folds up to its height instead (the
+    /// heel toward the buttock, as a runner's swing leg does), so the reach
+    /// falls short and never through the ground.
+    pub(super) fn free_within(
+        &self,
+        side: Side,
+        hip: Vec2,
+        target: Vec2,
+        torso: f32,
+        split: Option<Side>,
+        leg: super::ik::Leg,
+    ) -> super::ik::Leg {
+        let i = side_index(side);
+        let bone = Bone::of(Link::UpperLeg, side);
+        let r_thigh = self.skeleton.rest_angle(bone);
+        let a = wrap(screen_angle(leg.knee - hip) - r_thigh - torso);
+        let read = wrap(self.rest.hip[i] + self.fwd * a);
+        let range = self.range_of(Measure::Hip, Some(side), split);
+        let within = range.clamp_turn(read);
+        if within == read {
+            return leg;
+        }
+        let tw = r_thigh + torso + wrap(a + self.fwd * (within - read));
+        let knee = hip + self.thigh * Vec2::new(tw.cos(), -tw.sin());
+        let mut sw = screen_angle(target - knee);
+        let ankle = |sw: f32| knee + self.shin * Vec2::new(sw.cos(), -sw.sin());
+        if ankle(sw).y > target.y {
+            // Folded back: the shank's angle that puts the ankle at the
+            // target's height, on the side behind the knee.
+            let v = ((knee.y - target.y) / self.shin).clamp(-1.0, 1.0);
+            let up = v.asin();
+            sw = if self.fwd > 0.0 {
+                std::f32::consts::PI - up
+            } else {
+                up
+            };
+        }
+        super::ik::Leg {
+            knee,
+            ankle: ankle(sw),
+            reached: false,
+        }
+    }
+
+    /// How far the planted legs' hips are past their ranges with the
+    /// pelvis at `pelvis` and the trunk leaning `lean`, radians (0: none).
+    fn overreach(&self, body: &Body, pelvis: Vec2, lean: f32) -> f32 {
+        let torso = body.turn - self.fwd * lean;
+        let hip = pelvis + turn(self.hip, torso);
+        let mut worst = 0.0f32;
+        for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
+            let FootGoal::Planted { toe, heel } = body.feet[i] else {
+                continue;
+            };
+            let (leg, _) = self.plant(side, hip, toe, heel);
+            let bone = Bone::of(Link::UpperLeg, side);
+            let a = wrap(screen_angle(leg.knee - hip) - self.skeleton.rest_angle(bone) - torso);
+            let read = wrap(self.rest.hip[i] + self.fwd * a);
+            worst = worst.max(
+                self.range_of(Measure::Hip, Some(side), body.split)
+                    .excess(read),
+            );
+        }
+        worst
+    }
+
+    /// The pelvis and lean with which every planted hip is within its
+    /// range: leaning first, then lowering as little as suffices (the
+    /// reading falls as the pelvis lowers: the knee bends forward of the
+    /// hip–ankle line faster than that line tilts back).
+    pub(super) fn adapt(&self, body: &Body, lean: f32) -> (Vec2, f32) {
+        let pelvis = body.pelvis;
+        let over = self.overreach(body, pelvis, lean);
+        if over <= 0.0 {
+            return (pelvis, lean);
+        }
+        let room = (self.limits.range(Measure::Lean).max - self.rest_lean - lean).max(0.0);
+        let lean = lean + over.min(ADAPT.lean).min(room);
+        if self.overreach(body, pelvis, lean) <= 0.0 {
+            return (pelvis, lean);
+        }
+        let down = |d: f32| pelvis + Vec2::new(0.0, d);
+        let most = ADAPT.drop * (self.thigh + self.shin);
+        let (mut lo, mut hi) = (0.0f32, most);
+        if self.overreach(body, down(hi), lean) > 0.0 {
+            return (down(hi), lean);
+        }
+        for _ in 0..ADAPT.steps {
+            let mid = 0.5 * (lo + hi);
+            if self.overreach(body, down(mid), lean) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        (down(hi), lean)
+    }
+}
