@@ -17,8 +17,10 @@ const SOFT_REACH: f32 = 0.08;
 /// counts as on the ground (0.5 px), so a foot in the air never drags.
 const FREE_TOE_CLEARANCE: f32 = 0.6;
 
-/// Rounds of raising a free foot whose toe touches the floor.
+/// Rounds of raising a free foot whose toe touches the floor, each by what
+/// the toe is still below it, and the most it is raised, in H.
 const FREE_TOE_ROUNDS: usize = 12;
+const FREE_TOE_RAISE: f32 = 0.3;
 
 /// What one foot is doing.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -173,7 +175,7 @@ impl Rig {
     /// lift it stands on.
     pub(super) fn plant(&self, side: Side, hip: Vec2, toe: Vec2, heel: f32) -> (ik::Leg, f32) {
         let reach = (self.thigh + self.shin) * 0.999;
-        let ankle_range = self.limits.range(super::limits::Measure::Ankle);
+        let ankle_range = self.limits.kept(super::limits::Measure::Ankle);
         let step = 1f32.to_radians();
         let mut lift = heel;
         let solve = |lift: f32| {
@@ -207,28 +209,39 @@ impl Rig {
         torso: f32,
         split: Option<Side>,
     ) -> (ik::Leg, f32) {
-        let ankle_range = self.limits.range(super::limits::Measure::Ankle);
+        let ankle_range = self.limits.kept(super::limits::Measure::Ankle);
         let floor = self.ground - FREE_TOE_CLEARANCE;
-        let mut aim = target;
-        let mut out = (ik::solve(hip, aim, self.thigh, self.shin, self.fwd), pitch);
-        // Raising the ankle bends the knee, which tilts the shank and the
-        // clamped foot further toe-down: a few rounds, each raising by what
-        // is still missing.
-        for _ in 0..FREE_TOE_ROUNDS {
+        let reach = |aim: Vec2| {
             let leg = ik::solve_soft(hip, aim, self.thigh, self.shin, self.fwd, SOFT_REACH);
             let leg = self.free_within(side, hip, aim, torso, split, leg);
             // The reading rises one for one with the pitch.
             let read = self.ankle_reading(side, leg.ankle - leg.knee, pitch);
             let pitch = pitch + ankle_range.clamp_turn(read) - read;
-            out = (leg, pitch);
             let toe = leg.ankle + turn(self.foot, -self.fwd * pitch);
-            let below = toe.y - floor;
-            if below <= 1e-3 {
+            (leg, pitch, toe.y - floor)
+        };
+        let (leg, pitch_0, below) = reach(target);
+        if below <= 1e-3 {
+            return (leg, pitch_0);
+        }
+        // Raising the ankle bends the knee, which tilts the shank and the
+        // clamped foot further toe-down, so the toe may rise by less than
+        // the ankle: raise by growing steps until it clears (the highest
+        // tried if none does).
+        let mut best = (leg, pitch_0, below);
+        let (mut raise, mut missing) = (0.0f32, below);
+        for _ in 0..FREE_TOE_ROUNDS {
+            raise = (raise + missing.max(0.25)).min(FREE_TOE_RAISE * self.h);
+            let tried = reach(target - Vec2::new(0.0, raise));
+            missing = tried.2;
+            if tried.2 < best.2 {
+                best = tried;
+            }
+            if tried.2 <= 1e-3 {
                 break;
             }
-            aim.y -= below;
         }
-        out
+        (best.0, best.1)
     }
 
     /// The ankle's reading for a shank along `shank` and a foot pitched by

@@ -52,11 +52,13 @@ pub mod limit {
     pub const LANDING: f32 = 0.05;
     /// Pelvis rise off the drawn height, as a fraction of it.
     pub const APEX: f32 = 0.10;
-    /// Centre of mass off its parabola while no foot is down, in H: the
-    /// limbs move about the pelvis in flight, and a body's centre of mass
-    /// cannot follow them; a few hundredths of H is what the arm swing of a
-    /// jump shifts it.
-    pub const PARABOLA: f32 = 0.05;
+    /// Centre of mass off its parabola while no foot is down, in H. A
+    /// body in flight cannot leave its parabola; the synthesizer flies the
+    /// pelvis ballistically while the limbs move about it (a few hundredths
+    /// of H), and a flip bends its centre of mass through the drawn loop's
+    /// centre (issue 12's bar: within 0.1 H of it), which costs up to about
+    /// 0.07 H.
+    pub const PARABOLA: f32 = 0.08;
     /// Degrees any angle may turn from one key (1/60 s) to the next: 2,700
     /// °/s, twice the fastest knee of a sprint; a flip's root turns 15°.
     pub const KEY_STEP: f32 = 45.0;

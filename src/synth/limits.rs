@@ -55,6 +55,10 @@ impl fmt::Display for Measure {
     }
 }
 
+/// How far inside its limits the synthesizer keeps a joint, radians
+/// (0.2°).
+pub const MARGIN: f32 = 0.2 * std::f32::consts::PI / 180.0;
+
 /// A range, radians.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Range {
@@ -79,6 +83,13 @@ impl Range {
             self.min
         } else {
             self.max
+        }
+    }
+
+    fn inset(self, by: f32) -> Range {
+        Range {
+            min: self.min + by,
+            max: self.max - by,
         }
     }
 
@@ -206,6 +217,13 @@ impl Limits {
         self.ranges[m as usize]
     }
 
+    /// The range the synthesizer poses within: the limit less [`MARGIN`]
+    /// at each end, so a joint held at its limit still reads inside it
+    /// after the exports round its joints.
+    pub fn kept(&self, m: Measure) -> Range {
+        self.ranges[m as usize].inset(MARGIN)
+    }
+
     /// The hip's range, for a leg in a leap's split or not.
     pub fn hip(&self, split: bool) -> Range {
         if split {
@@ -213,6 +231,11 @@ impl Limits {
         } else {
             self.range(Measure::Hip)
         }
+    }
+
+    /// [`Limits::hip`] less the margin, as the synthesizer keeps it.
+    pub fn hip_kept(&self, split: bool) -> Range {
+        self.hip(split).inset(MARGIN)
     }
 }
 

@@ -4,6 +4,7 @@
 
 use super::body::{Body, FootGoal, Rig};
 use super::library::{Gait, Library, Upper};
+use super::reach::ADAPT;
 use crate::character::{Joint, Side};
 use crate::curves::{TimingCurve, TimingFn};
 use crate::segment::Motion;
@@ -64,6 +65,14 @@ const DIP_TIME: f32 = 0.12;
 /// Seconds over which a long step's stance heel rises before push-off.
 const HEEL_OFF: f32 = 0.15;
 
+/// How much of the rig's deepest lowering a step may use before its stance
+/// foot is released (the step becomes a run): none, so a step the legs
+/// cannot reach standing becomes a run at once. (Lunging first kept more
+/// walk steps in the hip and knee envelope, but the stance ankle then
+/// dorsiflexed past its limit and the clamp pushed the toe through the
+/// floor; see docs/motion.md.)
+const LUNGE: f32 = 0.0;
+
 /// The fewest seconds a released stance foot takes to lift off.
 const RELEASE_LIFT: f32 = 0.1;
 
@@ -96,6 +105,13 @@ const RELEASE_HEEL: f32 = 45.0;
 /// a body of 1.7 m, a little above walking's minimum toe clearance
 /// (Winter 1991: 1–2 cm), so the toe never drags.
 const TOE_CLEARANCE: f32 = 0.012;
+
+/// The part of a step's progress in which the swinging foot, planted
+/// when the step starts, rolls onto its toe before it leaves (pre-swing,
+/// about a fifth of the swing in Perry & Burnfield's phases), and the
+/// heel lift it leaves with, degrees: a toe-off's plantarflexion.
+const PRE_SWING: f32 = 0.15;
+const PRE_SWING_HEEL: f32 = 35.0;
 
 /// Where the pelvis stands between the feet when a step lands, as a share
 /// of the step from the trailing foot: a third, so the trailing hip
@@ -210,7 +226,10 @@ impl<'a> Plan<'a> {
             .map(|i| i as f32 / 100.0)
             .find(|&u| {
                 let t = self.t0 + u * (self.t1 - self.t0);
-                let hip = self.pelvis_at(u, t) + self.rig.hip;
+                // The body lunges before it runs: the pelvis may lower
+                // as far as the rig's adaptation goes.
+                let lunge = Vec2::new(0.0, LUNGE * ADAPT.drop * (self.rig.thigh + self.rig.shin));
+                let hip = self.pelvis_at(u, t) + self.rig.hip + lunge;
                 hip.distance(ankle) > reach
             })
             .unwrap_or(f32::INFINITY)
@@ -368,12 +387,36 @@ impl<'a> Plan<'a> {
         let kind = self.motion.kind;
         let in_place = kind == MotionKind::StompInPlace;
         let pelvis = self.pelvis_at(u, t);
-        // The swing foot: from where it was to the landing.
+        // The swing foot: from where it was to the landing. A planted one
+        // first rolls onto its toe (pre-swing: the toe stays put while the
+        // heel rises), then leaves pitched as it rolled.
         let heel = self.heel(t);
-        let from = self.start_ankle(self.swing);
-        // The swing foot leaves pitched as the last motion left it (a
-        // raised heel, a released foot's toe-down).
-        let from_pitch = self.start_pitch(self.swing);
+        let preswing = match self.start.feet[idx(self.swing)] {
+            Foot::Planted { toe, heel: h0 } => Some((toe, h0)),
+            Foot::Air { .. } => None,
+        };
+        let (s_off, toe_off_pitch) = match preswing {
+            Some((_, h0)) => (PRE_SWING, h0.max(PRE_SWING_HEEL.to_radians())),
+            None => (0.0, self.start_pitch(self.swing)),
+        };
+        if let Some((toe, h0)) = preswing
+            && s < s_off
+        {
+            let k = smooth(s / s_off);
+            let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
+            feet[idx(self.swing)] = FootGoal::Planted {
+                toe,
+                heel: h0 + (toe_off_pitch - h0) * k,
+            };
+            return self.stance(u, t, pelvis, upper, feet);
+        }
+        let from = match preswing {
+            Some((toe, _)) => rig.ankle_for(toe, toe_off_pitch),
+            None => self.start_ankle(self.swing),
+        };
+        let from_pitch = toe_off_pitch;
+        // The swing's own progress, after the pre-swing.
+        let s = ((s - s_off) / (1.0 - s_off)).clamp(0.0, 1.0);
         let to_x = if in_place { from.x } else { self.x1 };
         // The toe rises with the drawn height, at most to the knee; a stomp
         // lifts high early and strikes down late.
@@ -418,6 +461,13 @@ impl<'a> Plan<'a> {
         };
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
         feet[idx(self.swing)] = swing_goal;
+        self.stance(u, t, pelvis, upper, feet)
+    }
+
+    /// A step's stance foot: planted, its heel rising before a long step's
+    /// push-off, then released (the step becomes a run).
+    fn stance(&self, u: f32, _t: f32, pelvis: Vec2, upper: Upper, mut feet: [FootGoal; 2]) -> Body {
+        let rig = self.rig;
         if self.release.is_finite() && u < self.release {
             // Heel-off: before a long step's stance foot pushes off, its heel
             // rises to the push-off's over HEEL_OFF seconds, so the release

@@ -55,9 +55,9 @@ impl Rig {
 
     fn range_of(&self, m: Measure, side: Option<Side>, split: Option<Side>) -> Range {
         if m == Measure::Hip {
-            self.limits.hip(side.is_some() && side == split)
+            self.limits.hip_kept(side.is_some() && side == split)
         } else {
-            self.limits.range(m)
+            self.limits.kept(m)
         }
     }
 
@@ -133,7 +133,8 @@ impl Rig {
     }
 
     /// How far the planted legs' hips are past their ranges with the
-    /// pelvis at `pelvis` and the trunk leaning `lean`, radians (0: none).
+    /// pelvis at `pelvis` and the trunk leaning `lean`, radians, or their
+    /// feet out of reach, in legs (0: neither).
     fn overreach(&self, body: &Body, pelvis: Vec2, lean: f32) -> f32 {
         let torso = body.turn - self.fwd * lean;
         let hip = pelvis + turn(self.hip, torso);
@@ -142,7 +143,10 @@ impl Rig {
             let FootGoal::Planted { toe, heel } = body.feet[i] else {
                 continue;
             };
-            let (leg, _) = self.plant(side, hip, toe, heel);
+            let (leg, lift) = self.plant(side, hip, toe, heel);
+            // A foot the leg cannot reach even on its toe: lower.
+            let short = hip.distance(self.ankle_for(toe, lift)) - (self.thigh + self.shin) * 0.999;
+            let _ = short;
             let bone = Bone::of(Link::UpperLeg, side);
             let a = wrap(screen_angle(leg.knee - hip) - self.skeleton.rest_angle(bone) - torso);
             let read = wrap(self.rest.hip[i] + self.fwd * a);
@@ -164,7 +168,7 @@ impl Rig {
         if over <= 0.0 {
             return (pelvis, lean);
         }
-        let room = (self.limits.range(Measure::Lean).max - self.rest_lean - lean).max(0.0);
+        let room = (self.limits.kept(Measure::Lean).max - self.rest_lean - lean).max(0.0);
         let lean = lean + over.min(ADAPT.lean).min(room);
         if self.overreach(body, pelvis, lean) <= 0.0 {
             return (pelvis, lean);
