@@ -51,6 +51,9 @@ pub struct Body {
     /// A leap's back leg in flight, whose hip may extend past the usual
     /// limit (`assets/limits.ron`, the one exception).
     pub split: Option<Side>,
+    /// Both arms swing together (a take-off's arm swing), not against the
+    /// legs.
+    pub together: bool,
 }
 
 /// What the synthesizer needs to know of a skeleton, measured once.
@@ -145,7 +148,11 @@ impl Rig {
         pose.set_angle(Bone::Head, -fwd * u.neck);
         for side in [Side::Near, Side::Far] {
             // The arm on the swinging leg's side swings back.
-            let sign = if side == body.swing { -1.0 } else { 1.0 };
+            let sign = if side == body.swing && !body.together {
+                -1.0
+            } else {
+                1.0
+            };
             pose.set_angle(
                 Bone::of(crate::sketch::Link::UpperArm, side),
                 fwd * sign * u.swing,
@@ -164,7 +171,8 @@ impl Rig {
                 body.split,
             );
         }
-        self.keep_within(&mut pose, body.split);
+        let planted = body.feet.map(|f| matches!(f, FootGoal::Planted { .. }));
+        self.keep_within(&mut pose, body.split, planted);
         pose
     }
 

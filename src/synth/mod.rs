@@ -208,6 +208,7 @@ impl Synth {
                     pitch: 0.0,
                 }; 2],
                 split: None,
+                together: false,
             },
         };
         // Clip time 0: standing.

@@ -338,6 +338,7 @@ impl<'a> Plan<'a> {
             swing: self.swing,
             feet,
             split: None,
+            together: self.motion.kind.is_airborne(),
         }
     }
 
@@ -798,6 +799,7 @@ impl<'a> Plan<'a> {
             swing: self.swing,
             feet: [folded, folded],
             split: None,
+            together: self.motion.kind.is_airborne(),
         }
     }
 

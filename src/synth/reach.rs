@@ -70,10 +70,16 @@ impl Rig {
             - self.rest_lean
     }
 
-    /// Every joint of `pose` clamped into its range.
-    pub(super) fn keep_within(&self, pose: &mut Pose, split: Option<Side>) {
+    /// Every joint of `pose` clamped into its range, but for the ankle of a
+    /// planted foot: turning it would move the planted toe (skate, or a toe
+    /// through the floor), and [`Rig::plant`] has already raised its heel
+    /// as far as the ankle allows.
+    pub(super) fn keep_within(&self, pose: &mut Pose, split: Option<Side>, planted: [bool; 2]) {
         for bone in Bone::ALL {
             let i = bone.side().map_or(0, side_index);
+            if bone.link() == Link::Foot && planted[i] {
+                continue;
+            }
             let Some((m, rest, s)) = self.reads(bone, i) else {
                 continue;
             };
