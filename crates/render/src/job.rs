@@ -54,6 +54,8 @@ pub struct RenderJob {
     /// Draw the trail only as far as the pen had drawn it.
     pub replay: bool,
     pub look: Look,
+    /// A contact sheet of N poses side by side (PNG only).
+    pub strip: Option<u32>,
 }
 
 impl Default for RenderJob {
@@ -64,6 +66,7 @@ impl Default for RenderJob {
             fps: 30.0,
             replay: false,
             look: Look::default(),
+            strip: None,
         }
     }
 }
@@ -79,6 +82,11 @@ pub enum JobError {
     /// `--fps`, `--size`, `--onion` or the clip's length past its bound.
     #[error(transparent)]
     Bounds(#[from] OutOfBounds),
+    #[error(
+        "{}: --strip makes one PNG contact sheet; name a .png output (and give N from 1 to {})",
+        .0.display(), super::strip::MOST
+    )]
+    Strip(PathBuf),
     #[error("--at {0}: not a time")]
     At(f64),
     #[error(
@@ -106,7 +114,10 @@ impl JobError {
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
-            JobError::UnknownFormat { .. } | JobError::Bounds(_) | JobError::At(_)
+            JobError::UnknownFormat { .. }
+                | JobError::Bounds(_)
+                | JobError::At(_)
+                | JobError::Strip(_)
         )
     }
 }
@@ -127,6 +138,11 @@ pub fn check(output: &Path, job: &RenderJob) -> Result<Picture, JobError> {
         bounds::check_size(size)?;
     }
     bounds::check_onion(job.look.onion)?;
+    if let Some(n) = job.strip
+        && (picture != Picture::Png || n == 0 || n > super::strip::MOST)
+    {
+        return Err(JobError::Strip(output.to_owned()));
+    }
     if let Some(t) = job.at.filter(|t| !t.is_finite()) {
         return Err(JobError::At(t));
     }
@@ -149,6 +165,9 @@ pub fn render_file(
 ) -> Result<Written, JobError> {
     let picture = check(output, job)?;
     bounds::check_clip(anim.clip.duration as f64)?;
+    if let Some(n) = job.strip {
+        return strip(output, sketch, anim, job, n);
+    }
     let (w, h) = job
         .size
         .unwrap_or_else(|| bounds::fitted_size(sketch.canvas.width, sketch.canvas.height));
@@ -213,6 +232,53 @@ pub fn render_file(
         }
     };
     Written::of(output, holds).map_err(io(output))
+}
+
+/// The contact sheet: each pose rendered over the whole canvas at 1 px a
+/// canvas px and cut to its cell ([`super::strip`]).
+fn strip(
+    output: &Path,
+    sketch: &Sketch,
+    anim: &Animation,
+    job: &RenderJob,
+    n: u32,
+) -> Result<Written, JobError> {
+    use super::strip;
+    let (w, h) = bounds::fitted_size(sketch.canvas.width, sketch.canvas.height);
+    let mut screen = Offscreen::new(w, h)?;
+    let film = Film::new(
+        screen.renderer(),
+        sketch,
+        &anim.character,
+        anim.clip.clone(),
+    )?;
+    let times = strip::times(n, film.clip().duration);
+    let look = Look {
+        follow: false,
+        onion: 0,
+        ..job.look
+    };
+    let mut frames = Vec::new();
+    for &t in &times {
+        frames.push(film.frame(t, f32::INFINITY, &look, |frame| screen.render(frame))?);
+    }
+    let cuts = strip::cells(anim, &times, sketch.ground);
+    let fill = if job.look.transparent {
+        image::Rgba([0, 0, 0, 0])
+    } else {
+        image::Rgba(Palette::default().paper)
+    };
+    let sheet = strip::compose(&frames, &cuts, fill);
+    output::write_png(output, &sheet)?;
+    let holds = Holds::Strip {
+        poses: times.len(),
+        size: sheet.dimensions(),
+        seconds: film.clip().duration,
+    };
+    Written::of(output, holds).map_err(|source| JobError::Io {
+        path: output.to_owned(),
+        source,
+    })
 }
 
 /// ffmpeg turns the frame folder into `output` (through a temp file, so a

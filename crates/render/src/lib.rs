@@ -18,6 +18,7 @@ pub mod gpu;
 pub mod headless;
 pub mod job;
 pub mod output;
+pub mod strip;
 pub mod view;
 
 pub use gpu::{Background, Figure, Frame, MeshHandle, RenderError, Renderer, TrailDraw};

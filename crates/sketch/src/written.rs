@@ -31,6 +31,13 @@ pub enum Holds {
     },
     /// One picture at clip time `at`.
     Picture { size: (u32, u32), at: f32 },
+    /// A contact sheet: `poses` poses evenly spaced over `seconds`, side by
+    /// side on one picture of `size`.
+    Strip {
+        poses: usize,
+        size: (u32, u32),
+        seconds: f32,
+    },
     /// Frames of the clip (GIF, MP4, a folder of PNGs).
     Frames {
         frames: usize,
@@ -104,6 +111,11 @@ impl fmt::Display for Holds {
                 seconds,
                 fps,
             } => write!(f, "{frames} frames of {w}×{h}, {seconds:.1} s at {fps} fps"),
+            Holds::Strip {
+                poses,
+                size: (w, h),
+                seconds,
+            } => write!(f, "{poses} poses over {seconds:.1} s on one {w}×{h} sheet"),
         }
     }
 }

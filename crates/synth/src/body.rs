@@ -4,12 +4,24 @@
 
 use super::ik;
 use super::library::Upper;
+use super::limits::Limits;
+use super::measure::{Angles, Gauge};
 use doodle_character::{Bone, Joint, Pose, Side, Skeleton, screen_angle, turn};
 use doodle_curves::planar::wrap_angle as wrap;
 use glam::Vec2;
+use std::f32::consts::FRAC_PI_2;
 
 /// The soft part of a free leg's reach ([`ik::solve_soft`]).
 const SOFT_REACH: f32 = 0.08;
+
+/// How far above the floor a free foot's toe stays, px: just over what
+/// counts as on the ground (0.5 px), so a foot in the air never drags.
+const FREE_TOE_CLEARANCE: f32 = 0.6;
+
+/// Rounds of raising a free foot whose toe touches the floor, each by what
+/// the toe is still below it, and the most it is raised, in H.
+const FREE_TOE_ROUNDS: usize = 12;
+const FREE_TOE_RAISE: f32 = 0.3;
 
 /// What one foot is doing.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,6 +49,12 @@ pub struct Body {
     /// The leg that swings: the arms swing against it.
     pub swing: Side,
     pub feet: [FootGoal; 2],
+    /// A leap's back leg in flight, whose hip may extend past the usual
+    /// limit (`assets/limits.ron`, the one exception).
+    pub split: Option<Side>,
+    /// Both arms swing together (a take-off's arm swing), not against the
+    /// legs.
+    pub together: bool,
 }
 
 /// What the synthesizer needs to know of a skeleton, measured once: its
@@ -56,17 +74,27 @@ pub struct Anatomy {
     pub hip: Vec2,
     /// Pelvis minus ankle at rest.
     pub pelvis_over_ankle: Vec2,
-    /// Heights above the ground when standing: pelvis, ankle, knee.
+    /// Heights above the ground when standing: pelvis, ankle.
     pub stand: f32,
     pub ankle_h: f32,
-    pub knee_h: f32,
+    /// The joint limits every pose keeps to.
+    pub limits: &'static Limits,
+    /// The rest pose's measured angles ([`Gauge`]): a pose angle `a` of a
+    /// bone reads `rest + s·a` at its joint, s = ±fwd ([`Anatomy::reads`]).
+    pub rest: Angles,
+    /// The drawn trunk's forward lean at rest, radians.
+    pub rest_lean: f32,
 }
 
 impl Anatomy {
     pub fn new(skeleton: &Skeleton, h: f32, fwd: f32, ground: f32) -> Anatomy {
         let placed = skeleton.forward(&skeleton.placement(ground, 0.0));
         let j = |joint: Joint| placed.joint(joint);
+        let up = j(Joint::Neck) - j(Joint::Pelvis);
         Anatomy {
+            limits: Limits::builtin(),
+            rest: Gauge::new(skeleton, fwd).angles(&placed.joints),
+            rest_lean: fwd * (FRAC_PI_2 - screen_angle(up)),
             skeleton: skeleton.clone(),
             h,
             fwd,
@@ -78,8 +106,16 @@ impl Anatomy {
             pelvis_over_ankle: j(Joint::Pelvis) - j(Joint::NearAnkle),
             stand: ground - j(Joint::Pelvis).y,
             ankle_h: ground - j(Joint::NearAnkle).y,
-            knee_h: ground - j(Joint::NearKnee).y,
         }
+    }
+
+    /// How far an ankle rises under the hip when the knee bends by
+    /// `knee` radians: the leg's length standing less the hip–ankle
+    /// distance of a knee so bent (law of cosines).
+    pub fn lift_for_knee(&self, knee: f32) -> f32 {
+        let (a, b) = (self.thigh, self.shin);
+        let d = (a * a + b * b + 2.0 * a * b * knee.cos()).max(0.0).sqrt();
+        (self.stand - self.ankle_h - d).max(0.0)
     }
 
     /// The standing pelvis over an ankle at x.
@@ -99,32 +135,147 @@ impl Anatomy {
         toe - turn(self.foot, -self.fwd * heel)
     }
 
-    /// The pose of `body`.
+    /// The pose of `body`, every joint within its limits: a planted leg
+    /// that would overextend its hip has the trunk lean and the pelvis
+    /// lower first ([`Anatomy::adapt`]); whatever is still out is clamped (a
+    /// free foot's reach falls short).
     pub fn pose(&self, body: &Body) -> Pose {
         let fwd = self.fwd;
         let u = &body.upper;
-        let mut pose = Pose::at(body.pelvis);
-        let torso = body.turn - fwd * u.lean;
+        let lean = self.lean_within(u.lean);
+        let (pelvis, lean) = self.adapt(body, lean);
+        let mut pose = Pose::at(pelvis);
+        let torso = body.turn - fwd * lean;
         pose.set_angle(Bone::Torso, torso);
         pose.set_angle(Bone::Head, -fwd * u.neck);
         for side in [Side::Near, Side::Far] {
             // The arm on the swinging leg's side swings back.
-            let sign = if side == body.swing { -1.0 } else { 1.0 };
+            let sign = if side == body.swing && !body.together {
+                -1.0
+            } else {
+                1.0
+            };
             pose.set_angle(
                 Bone::of(doodle_sketch::Link::UpperArm, side),
                 fwd * sign * u.swing,
             );
             pose.set_angle(Bone::of(doodle_sketch::Link::LowerArm, side), fwd * u.elbow);
         }
-        let hip = body.pelvis + turn(self.hip, torso);
+        let hip = pelvis + turn(self.hip, torso);
         for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
-            self.leg(&mut pose, side, hip, torso, body.turn, body.feet[i]);
+            self.leg(
+                &mut pose,
+                side,
+                hip,
+                torso,
+                body.turn,
+                body.feet[i],
+                body.split,
+            );
         }
+        let planted = body.feet.map(|f| matches!(f, FootGoal::Planted { .. }));
+        self.keep_within(&mut pose, body.split, planted);
         pose
     }
 
+    /// A planted leg: the heel raised until the leg reaches the ankle (the
+    /// toe never moves), and further while the ankle would dorsiflex past
+    /// its limit (a deep crouch comes up on the toes, as people's heels do),
+    /// up to the ankle's plantarflexion limit; the leg solved and the heel
+    /// lift it stands on.
+    pub(super) fn plant(&self, side: Side, hip: Vec2, toe: Vec2, heel: f32) -> (ik::Leg, f32) {
+        let reach = (self.thigh + self.shin) * 0.999;
+        let ankle_range = self.limits.kept(super::limits::Measure::Ankle);
+        let step = 1f32.to_radians();
+        let mut lift = heel;
+        let solve = |lift: f32| {
+            let ankle = self.ankle_for(toe, lift);
+            (
+                ankle,
+                ik::solve(hip, ankle, self.thigh, self.shin, self.fwd),
+            )
+        };
+        let (mut ankle, mut leg) = solve(lift);
+        while lift < ankle_range.max
+            && (hip.distance(ankle) > reach
+                || self.ankle_reading(side, leg.ankle - leg.knee, lift) < ankle_range.min)
+        {
+            lift = (lift + step).min(ankle_range.max);
+            (ankle, leg) = solve(lift);
+        }
+        (leg, lift)
+    }
+
+    /// A free leg reaching for `target` within its limits, and the foot's
+    /// pitch within the ankle's: a foot whose toe would then touch the
+    /// floor (a shank tilted back turns a toe-down foot further down) is
+    /// raised until its toe clears it by [`FREE_TOE_CLEARANCE`] px.
+    fn free(
+        &self,
+        side: Side,
+        hip: Vec2,
+        target: Vec2,
+        pitch: f32,
+        torso: f32,
+        split: Option<Side>,
+    ) -> (ik::Leg, f32) {
+        let ankle_range = self.limits.kept(super::limits::Measure::Ankle);
+        let floor = self.ground - FREE_TOE_CLEARANCE;
+        let reach = |aim: Vec2| {
+            let leg = ik::solve_soft(hip, aim, self.thigh, self.shin, self.fwd, SOFT_REACH);
+            let leg = self.free_within(side, hip, aim, torso, split, leg);
+            // The reading rises one for one with the pitch.
+            let read = self.ankle_reading(side, leg.ankle - leg.knee, pitch);
+            let pitch = pitch + ankle_range.clamp_turn(read) - read;
+            let toe = leg.ankle + turn(self.foot, -self.fwd * pitch);
+            (leg, pitch, toe.y - floor)
+        };
+        let (leg, pitch_0, below) = reach(target);
+        if below <= 1e-3 {
+            return (leg, pitch_0);
+        }
+        // Raising the ankle bends the knee, which tilts the shank and the
+        // clamped foot further toe-down, so the toe may rise by less than
+        // the ankle: raise by growing steps until it clears (the highest
+        // tried if none does).
+        let mut best = (leg, pitch_0, below);
+        let (mut raise, mut missing) = (0.0f32, below);
+        for _ in 0..FREE_TOE_ROUNDS {
+            raise = (raise + missing.max(0.25)).min(FREE_TOE_RAISE * self.h);
+            let tried = reach(target - Vec2::new(0.0, raise));
+            missing = tried.2;
+            if tried.2 < best.2 {
+                best = tried;
+            }
+            if tried.2 <= 1e-3 {
+                break;
+            }
+        }
+        (best.0, best.1)
+    }
+
+    /// The ankle's reading for a shank along `shank` and a foot pitched by
+    /// `lift` (see [`super::measure`]).
+    fn ankle_reading(&self, side: Side, shank: Vec2, lift: f32) -> f32 {
+        let b_shin = Bone::of(doodle_sketch::Link::LowerLeg, side);
+        let shin_d = screen_angle(shank) - self.skeleton.rest_angle(b_shin);
+        let a_foot = wrap(-self.fwd * lift - shin_d);
+        let i = super::measure::side_index(side);
+        wrap(self.rest.ankle[i] - self.fwd * a_foot)
+    }
+
     /// Sets one leg's three angles for its goal.
-    fn leg(&self, pose: &mut Pose, side: Side, hip: Vec2, torso: f32, root: f32, goal: FootGoal) {
+    #[allow(clippy::too_many_arguments)]
+    fn leg(
+        &self,
+        pose: &mut Pose,
+        side: Side,
+        hip: Vec2,
+        torso: f32,
+        root: f32,
+        goal: FootGoal,
+        split: Option<Side>,
+    ) {
         use doodle_sketch::Link;
         let sk = &self.skeleton;
         let (b_thigh, b_shin, b_foot) = (
@@ -147,7 +298,7 @@ impl Anatomy {
                 )
             }
             FootGoal::Free { ankle, pitch } => {
-                let leg = ik::solve_soft(hip, ankle, self.thigh, self.shin, self.fwd, SOFT_REACH);
+                let (leg, pitch) = self.free(side, hip, ankle, pitch, torso, split);
                 let (tw, sw) = (
                     screen_angle(leg.knee - hip),
                     screen_angle(leg.ankle - leg.knee),
@@ -155,16 +306,7 @@ impl Anatomy {
                 (tw - r_thigh, sw - r_shin, -self.fwd * pitch)
             }
             FootGoal::Planted { toe, heel } => {
-                // Raise the heel until the leg reaches the ankle (the toe
-                // never moves), up to 75°.
-                let reach = (self.thigh + self.shin) * 0.999;
-                let mut lift = heel;
-                let mut ankle = self.ankle_for(toe, lift);
-                while hip.distance(ankle) > reach && lift < 75f32.to_radians() {
-                    lift += 1f32.to_radians();
-                    ankle = self.ankle_for(toe, lift);
-                }
-                let leg = ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
+                let (leg, lift) = self.plant(side, hip, toe, heel);
                 let (tw, sw) = (
                     screen_angle(leg.knee - hip),
                     screen_angle(leg.ankle - leg.knee),

@@ -22,10 +22,14 @@
 //! file's `speed`.
 
 mod body;
+pub mod check;
 pub mod ik;
 pub mod library;
+pub mod limits;
+pub mod measure;
 mod pipeline;
 mod plan;
+mod reach;
 mod sampler;
 
 /// An angle wrapped into (−π, π] (the curves library's).
@@ -205,6 +209,8 @@ impl Synth {
                     ankle: Vec2::ZERO,
                     pitch: 0.0,
                 }; 2],
+                split: None,
+                together: false,
             },
         };
         // Clip time 0: standing.
