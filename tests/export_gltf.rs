@@ -91,15 +91,15 @@ fn cubic_writes_the_clips_own_hermite_keys_and_bakes_the_rest() {
         );
         assert!(read(name, "--fps=30").iter().all(|i| i == "LINEAR"));
     }
-    // In the walk the far leg's pose steps across a gap between two steps
-    // (a held key, then a different one): no cubic is that, so those
-    // tracks are baked; the path and the upper body stay cubic.
-    let walk = read("walk", "--cubic");
-    assert_eq!(walk[0], "CUBICSPLINE", "the pelvis's path: {walk:?}");
-    assert!(walk.iter().any(|i| i == "LINEAR"), "{walk:?}");
+    // In the mixed doodle some joint holds its pose across a gap between
+    // two motions (a held key, then a different one): no cubic is that, so
+    // those tracks are baked; the path and most joints stay cubic.
+    let mixed = read("mixed", "--cubic");
+    assert_eq!(mixed[0], "CUBICSPLINE", "the pelvis's path: {mixed:?}");
+    assert!(mixed.iter().any(|i| i == "LINEAR"), "{mixed:?}");
     assert!(
-        walk.iter().filter(|i| *i == "CUBICSPLINE").count() >= 9,
-        "{walk:?}"
+        mixed.iter().filter(|i| *i == "CUBICSPLINE").count() >= 9,
+        "{mixed:?}"
     );
 }
 

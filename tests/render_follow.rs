@@ -98,11 +98,16 @@ fn the_ground_stays_on_one_row_and_the_character_keeps_its_size() {
             rows[0]
         );
         let boxes: Vec<(Vec2, Vec2)> = frames.iter().map(ink_box).collect();
-        // Standing at the start and the end: the same size, a third of
-        // the picture tall (3 H, or more for a high jump).
+        // Standing at the start and the end: the same size (within what
+        // soft knees at the end of a motion take off its height, 4%), a
+        // third of the picture tall (3 H, or more for a high jump). A camera
+        // that zoomed would change it by far more.
         let tall = |b: &(Vec2, Vec2)| b.1.y - b.0.y;
         let (first, last) = (tall(&boxes[0]), tall(boxes.last().unwrap()));
-        assert!((first - last).abs() <= 3.0, "{name}: {first} then {last}");
+        assert!(
+            (first - last).abs() <= 0.04 * first,
+            "{name}: {first} then {last}"
+        );
         assert!(
             (0.22 * h..=0.36 * h).contains(&first),
             "{name} {size}: the character is {first} px of {h}"

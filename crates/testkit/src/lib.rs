@@ -21,6 +21,7 @@ pub mod hands;
 pub mod picture;
 pub mod pipeline_case;
 pub mod quirks;
+pub mod rng;
 pub mod samples;
 pub mod score;
 pub mod tally;

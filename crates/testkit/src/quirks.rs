@@ -8,7 +8,7 @@
 //!
 //! [`Hand`]: super::hand::Hand
 
-use super::hand::Rng;
+use super::rng::Rng;
 use glam::Vec2;
 use std::f64::consts::TAU;
 
