@@ -295,7 +295,8 @@ mod tests {
 
     #[test]
     fn the_fast_path_reads_every_sample_as_ron_does() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches");
+        // The samples at the top of the workspace, two folders up.
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sketches");
         let mut texts: Vec<String> = std::fs::read_dir(dir)
             .unwrap()
             .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
