@@ -3,6 +3,7 @@
 //! the one-gesture cases). With `DUMP=folder`, saves each as a sketch.
 
 use doodle_testkit::doodle::corpus_case;
+use doodle_testkit::tally::side_by_side;
 use motion_doodle::segment::read_strokes;
 use motion_doodle::sketch::Sketch;
 
@@ -18,30 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             spec.facing,
             drawn.strokes.len()
         );
-        for g in &drawn.truth {
-            println!(
-                "  drawn {:<15} {:<9} x {:7.1} → {:7.1}  h {:5.1}  t {:.2}–{:.2}",
-                g.kind.as_str(),
-                g.direction.as_str(),
-                g.x0,
-                g.x1,
-                g.height,
-                g.t0,
-                g.t1
-            );
-        }
-        for m in &reading.motions {
-            println!(
-                "  read  {:<15} {:<9} x {:7.1} → {:7.1}  h {:5.1}  t {:.2}–{:.2}",
-                m.kind.as_str(),
-                m.direction.as_str(),
-                m.x0,
-                m.x1,
-                m.height,
-                m.t0,
-                m.t1
-            );
-        }
+        print!("{}", side_by_side(&drawn.truth, &reading.motions));
         if let Some(dir) = std::env::var_os("DUMP") {
             let sketch = Sketch {
                 motion: drawn.strokes.clone(),

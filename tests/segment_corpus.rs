@@ -14,7 +14,7 @@
 //! while it is not reached) the bar of issue 15.
 
 use doodle_testkit::hands::{self, HELD_OUT, Style};
-use doodle_testkit::tally::Tally;
+use doodle_testkit::tally::{Tally, side_by_side};
 use motion_doodle::segment::read_strokes;
 use motion_doodle::sketch::MotionKind;
 
@@ -170,29 +170,6 @@ fn show_case() {
             continue;
         }
         println!("seed {seed}: H {:.0}, facing {}", spec.h, spec.facing);
-        for g in &drawn.truth {
-            println!(
-                "  drawn {:<15} {:<9} x {:7.1} → {:7.1}  h {:5.1}  t {:.2}–{:.2}",
-                g.kind.as_str(),
-                g.direction.as_str(),
-                g.x0,
-                g.x1,
-                g.height,
-                g.t0,
-                g.t1
-            );
-        }
-        for m in &reading.motions {
-            println!(
-                "  read  {:<15} {:<9} x {:7.1} → {:7.1}  h {:5.1}  t {:.2}–{:.2}",
-                m.kind.as_str(),
-                m.direction.as_str(),
-                m.x0,
-                m.x1,
-                m.height,
-                m.t0,
-                m.t1
-            );
-        }
+        print!("{}", side_by_side(&drawn.truth, &reading.motions));
     }
 }

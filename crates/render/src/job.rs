@@ -171,13 +171,7 @@ pub fn render_file(
     let (w, h) = job
         .size
         .unwrap_or_else(|| bounds::fitted_size(sketch.canvas.width, sketch.canvas.height));
-    let mut screen = Offscreen::new(w, h)?;
-    let film = Film::new(
-        screen.renderer(),
-        sketch,
-        &anim.character,
-        anim.clip.clone(),
-    )?;
+    let (mut screen, film) = stage((w, h), sketch, anim)?;
     let duration = film.clip().duration;
     let mut shot = |t: f32| -> Result<RgbaImage, JobError> {
         let until = if job.replay { t } else { f32::INFINITY };
@@ -234,6 +228,22 @@ pub fn render_file(
     Written::of(output, holds).map_err(io(output))
 }
 
+/// An offscreen target of `size` and the animation's film on its device.
+fn stage(
+    (w, h): (u32, u32),
+    sketch: &Sketch,
+    anim: &Animation,
+) -> Result<(Offscreen, Film), JobError> {
+    let mut screen = Offscreen::new(w, h)?;
+    let film = Film::new(
+        screen.renderer(),
+        sketch,
+        &anim.character,
+        anim.clip.clone(),
+    )?;
+    Ok((screen, film))
+}
+
 /// The contact sheet: each pose rendered over the whole canvas at 1 px a
 /// canvas px and cut to its cell ([`super::strip`]).
 fn strip(
@@ -244,14 +254,8 @@ fn strip(
     n: u32,
 ) -> Result<Written, JobError> {
     use super::strip;
-    let (w, h) = bounds::fitted_size(sketch.canvas.width, sketch.canvas.height);
-    let mut screen = Offscreen::new(w, h)?;
-    let film = Film::new(
-        screen.renderer(),
-        sketch,
-        &anim.character,
-        anim.clip.clone(),
-    )?;
+    let size = bounds::fitted_size(sketch.canvas.width, sketch.canvas.height);
+    let (mut screen, film) = stage(size, sketch, anim)?;
     let times = strip::times(n, film.clip().duration);
     let look = Look {
         follow: false,

@@ -177,3 +177,44 @@ fn median(v: &[f32]) -> f32 {
     v.sort_by(f32::total_cmp);
     v.get(v.len() / 2).copied().unwrap_or(0.0)
 }
+
+/// What was drawn and what was read, a line a gesture, for a person
+/// looking at one case.
+pub fn side_by_side(drawn: &[GestureTruth], read: &[Motion]) -> String {
+    let mut out = String::new();
+    let rows = drawn
+        .iter()
+        .map(|g| {
+            (
+                "drawn",
+                g.kind,
+                g.direction,
+                g.x0,
+                g.x1,
+                g.height,
+                g.t0,
+                g.t1,
+            )
+        })
+        .chain(read.iter().map(|m| {
+            (
+                "read ",
+                m.kind,
+                m.direction,
+                m.x0,
+                m.x1,
+                m.height,
+                m.t0,
+                m.t1,
+            )
+        }));
+    for (what, kind, direction, x0, x1, h, t0, t1) in rows {
+        let _ = writeln!(
+            out,
+            "  {what} {:<15} {:<9} x {x0:7.1} → {x1:7.1}  h {h:5.1}  t {t0:.2}–{t1:.2}",
+            kind.as_str(),
+            direction.as_str(),
+        );
+    }
+    out
+}
