@@ -11,7 +11,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::Vec2;
 use motion_doodle::figure::sample::{stick_figure, walk_pose};
-use motion_doodle::figure::{Mesh, MeshOptions, Pose, Rigid2, Skinning};
+use motion_doodle::figure::{Mesh, MeshOptions, RigPose, Rigid2, Skinning};
 use motion_doodle::render::headless::Offscreen;
 use motion_doodle::render::{Background, Figure, Frame, TrailDraw, View, gpu::onion_skin};
 use motion_doodle::sketch::{Sample, Stroke};
@@ -35,7 +35,7 @@ fn cpu(c: &mut Criterion) {
                 for _ in 0..iters {
                     let start = Instant::now();
                     phase += 0.01;
-                    let poses: Vec<Pose> = (0..count)
+                    let poses: Vec<RigPose> = (0..count)
                         .map(|i| {
                             let moved = Rigid2::from_translation(Vec2::new(i as f32 * 10.0, 0.0));
                             walk_pose(&rig, phase + i as f32 * 0.1, moved)
@@ -111,8 +111,8 @@ fn gpu(c: &mut Criterion) {
             Rigid2::from_translation(Vec2::new(150.0 * t, 0.0)),
         )
     };
-    let before: Vec<Pose> = (1..=3).rev().map(|k| at(1.0 - 0.1 * k as f32)).collect();
-    let after: Vec<Pose> = (1..=3).map(|k| at(1.0 + 0.1 * k as f32)).collect();
+    let before: Vec<RigPose> = (1..=3).rev().map(|k| at(1.0 - 0.1 * k as f32)).collect();
+    let after: Vec<RigPose> = (1..=3).map(|k| at(1.0 + 0.1 * k as f32)).collect();
     let now = at(1.0);
     let figures = onion_skin(handle, &before, &now, &after, Skinning::Dqs, 0.35);
     let view = View::fit(1280.0, 720.0);

@@ -6,7 +6,7 @@
 
 use glam::Vec2;
 use motion_doodle::figure::sample::{outlined_arm, stick_figure, walk_pose};
-use motion_doodle::figure::{Mesh, MeshOptions, Pose, Rigid2, Skinning};
+use motion_doodle::figure::{Mesh, MeshOptions, RigPose, Rigid2, Skinning};
 use motion_doodle::render::headless::Offscreen;
 use motion_doodle::render::{Background, Figure, Frame, TrailDraw, View, gpu::onion_skin, output};
 use motion_doodle::sketch::{Sample, Stroke};
@@ -29,8 +29,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let handle = off.renderer().upload_mesh(&mesh)?;
     let bend = 135f32.to_radians();
-    let dqs = Pose::from_turns(&arm, Rigid2::IDENTITY, &[0.0, bend])?;
-    let lbs = Pose::from_turns(
+    let dqs = RigPose::from_turns(&arm, Rigid2::IDENTITY, &[0.0, bend])?;
+    let lbs = RigPose::from_turns(
         &arm,
         Rigid2::from_translation(Vec2::new(220.0, 0.0)),
         &[0.0, bend],
@@ -85,11 +85,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         )
     };
     let now = 1.2;
-    let before: Vec<Pose> = (1..=3)
+    let before: Vec<RigPose> = (1..=3)
         .rev()
         .map(|k| pose_at(now - 0.12 * k as f32))
         .collect();
-    let after: Vec<Pose> = (1..=3).map(|k| pose_at(now + 0.12 * k as f32)).collect();
+    let after: Vec<RigPose> = (1..=3).map(|k| pose_at(now + 0.12 * k as f32)).collect();
     let current = pose_at(now);
     let figures = onion_skin(figure, &before, &current, &after, Skinning::Dqs, 0.35);
     off.resize(640, 480)?;

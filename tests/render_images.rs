@@ -13,7 +13,7 @@ use glam::Vec2;
 use image::{Rgba, RgbaImage};
 use motion_doodle::figure::sample::{outlined_arm, stick_figure, walk_pose};
 use motion_doodle::figure::skin::skin_point;
-use motion_doodle::figure::{DualQuat, Mesh, MeshOptions, Palette, Pose, Rig, Rigid2, Skinning};
+use motion_doodle::figure::{DualQuat, Mesh, MeshOptions, Palette, Rig, RigPose, Rigid2, Skinning};
 use motion_doodle::render::headless::Offscreen;
 use motion_doodle::render::{
     Background, Camera, Figure, Frame, MeshHandle, RenderError, TrailDraw, View, gpu::onion_skin,
@@ -47,7 +47,7 @@ fn frame<'a>(view: View, figures: &'a [Figure<'a>]) -> Frame<'a> {
     }
 }
 
-fn figure(mesh: MeshHandle, pose: &Pose) -> Figure<'_> {
+fn figure(mesh: MeshHandle, pose: &RigPose) -> Figure<'_> {
     Figure {
         mesh,
         pose,
@@ -82,7 +82,7 @@ fn drawn_box(img: &RgbaImage) -> Option<(u32, u32, u32, u32)> {
 /// target pixels: (min, max).
 fn expected_box(
     mesh: &Mesh,
-    pose: &Pose,
+    pose: &RigPose,
     skinning: Skinning,
     view: &View,
     size: (u32, u32),
@@ -171,7 +171,7 @@ fn a_positive_turn_is_clockwise_on_screen() {
     // forward (+x); clockwise on a y-down screen it now points back (−x).
     let mut turns = vec![0.0; rig.bones.len()];
     turns[rig.bone("near_upper_arm").unwrap()] = std::f32::consts::FRAC_PI_2;
-    let pose = Pose::from_turns(&rig, Rigid2::IDENTITY, &turns).unwrap();
+    let pose = RigPose::from_turns(&rig, Rigid2::IDENTITY, &turns).unwrap();
     let figures = [figure(handle, &pose)];
     let img = off
         .render(&frame(View::fit(320.0, 240.0), &figures))
@@ -221,10 +221,10 @@ fn the_far_side_is_lighter_and_behind() {
     let lum = |p: [u8; 4]| 0.3 * f32::from(p[0]) + 0.59 * f32::from(p[1]) + 0.11 * f32::from(p[2]);
 
     // At rest the far limbs lie under the near ones: all ink.
-    let rest = Pose::rest(&rig);
+    let rest = RigPose::rest(&rig);
     let figures = [figure(handle, &rest)];
     let img = off.render(&frame(view, &figures)).unwrap();
-    let bone_mid = |pose: &Pose, name: &str| {
+    let bone_mid = |pose: &RigPose, name: &str| {
         let i = rig.bone(name).unwrap();
         let child = rig.bones.iter().position(|b| b.parent == Some(i)).unwrap();
         let m = (pose.bones[i].translation + pose.bones[child].translation) * 0.5;
@@ -241,7 +241,7 @@ fn the_far_side_is_lighter_and_behind() {
     let mut turns = vec![0.0; rig.bones.len()];
     turns[rig.bone("far_upper_arm").unwrap()] = -1.0;
     turns[rig.bone("near_upper_arm").unwrap()] = 1.0;
-    let pose = Pose::from_turns(&rig, Rigid2::IDENTITY, &turns).unwrap();
+    let pose = RigPose::from_turns(&rig, Rigid2::IDENTITY, &turns).unwrap();
     let figures = [figure(handle, &pose)];
     let img = off.render(&frame(view, &figures)).unwrap();
     let far = bone_mid(&pose, "far_upper_arm");
@@ -321,7 +321,7 @@ fn dqs_and_lbs_on_the_gpu_match_the_cpu() {
     };
     let mesh = Mesh::from_rig(&arm, &options).unwrap();
     let handle = off.renderer().upload_mesh(&mesh).unwrap();
-    let pose = Pose::from_turns(&arm, Rigid2::IDENTITY, &[0.2, 135f32.to_radians()]).unwrap();
+    let pose = RigPose::from_turns(&arm, Rigid2::IDENTITY, &[0.2, 135f32.to_radians()]).unwrap();
     let view = View::fit(240.0, 160.0);
     let mut images = Vec::new();
     for skinning in [Skinning::Dqs, Skinning::Lbs] {
@@ -395,8 +395,8 @@ fn the_trail_shows_what_was_drawn_by_then() {
 fn ghosts_are_fainter_and_transparent_is_clear() {
     let Some(mut off) = gpu(320, 240) else { return };
     let (rig, _, handle) = stick(&mut off);
-    let now = Pose::rest(&rig);
-    let before = [Pose::from_turns(
+    let now = RigPose::rest(&rig);
+    let before = [RigPose::from_turns(
         &rig,
         Rigid2::from_translation(Vec2::new(-60.0, 0.0)),
         &[0.0; 12],
@@ -445,7 +445,7 @@ fn bad_frames_are_errors_not_panics() {
     let Some(mut off) = gpu(64, 64) else { return };
     let (rig, mesh, handle) = stick(&mut off);
     let view = View::fit(320.0, 240.0);
-    let short = Pose {
+    let short = RigPose {
         bones: vec![Rigid2::IDENTITY; 3],
     };
     let figures = [figure(handle, &short)];
@@ -453,7 +453,7 @@ fn bad_frames_are_errors_not_panics() {
         off.render(&frame(view, &figures)),
         Err(RenderError::PoseTooShort { needed: 12, got: 3 })
     ));
-    let mut nan = Pose::rest(&rig);
+    let mut nan = RigPose::rest(&rig);
     nan.bones[4].angle = f32::NAN;
     let figures = [figure(handle, &nan)];
     assert!(matches!(
@@ -461,7 +461,7 @@ fn bad_frames_are_errors_not_panics() {
         Err(RenderError::PoseNotFinite)
     ));
     off.renderer().remove_mesh(handle);
-    let rest = Pose::rest(&rig);
+    let rest = RigPose::rest(&rig);
     let figures = [figure(handle, &rest)];
     assert!(matches!(
         off.render(&frame(view, &figures)),

@@ -32,10 +32,16 @@ use glam::{Quat, Vec2, Vec3};
 
 use super::curve::{Curve, CurveDeriv, Interval};
 use super::easing::Easing;
-use super::hermite::{CubicHermite, horner};
+use super::hermite::horner;
 use super::monotone;
 use super::rotation::{RotationInterp, Slerp};
 use super::space::VectorSpace;
+
+mod cursor;
+mod segment;
+
+pub use cursor::TrackCursor;
+use segment::{SegKind, Segment};
 
 /// How the segment from a key to the next is interpolated.
 ///
@@ -196,25 +202,6 @@ pub enum TrackError {
     },
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum SegKind {
-    /// Horner on the coefficients (constant, straight lines, Hermite,
-    /// Catmull–Rom).
-    Cubic,
-    /// `T::interpolate(c[0], c[1], u)` (slerp).
-    Interpolate,
-    /// `lerp(c[0], c[1], s(u))` with the start key's easing.
-    Ease,
-}
-
-/// Where a segment starts and how fast its `u = (t − t0)·inv_dt` runs.
-/// Kept apart from the coefficients so searches touch 8 bytes a key.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Span {
-    t0: f32,
-    inv_dt: f32,
-}
-
 /// A keyframe track.
 ///
 /// ```
@@ -234,13 +221,11 @@ struct Span {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Track<T: TrackValue> {
     keys: Vec<Key<T>>,
-    /// Per segment: power-basis coefficients in its `u ∈ [0, 1)`.
-    coeffs: Vec<[T; 4]>,
-    /// Per key: its time and its segment's `1/Δt` (0 for the last key).
-    spans: Vec<Span>,
-    /// Per segment, or empty when every segment is cubic (the common
-    /// case, then sampling never branches on the kind).
-    kinds: Vec<SegKind>,
+    /// One record per segment (one fewer than the keys).
+    segments: Vec<Segment<T>>,
+    /// Key times alone, for the binary search on uneven keys (4 bytes a
+    /// key, so a search touches few cache lines).
+    times: Vec<f32>,
     /// First and last key: `(time, value)`, held outside the keys.
     first: (f32, T),
     last: (f32, T),
@@ -251,6 +236,11 @@ pub struct Track<T: TrackValue> {
 /// Keys count as uniform when each is within this fraction of a step of
 /// `t₀ + i·Δt` (a lookup is then corrected by one segment at most).
 const UNIFORM_TOLERANCE: f32 = 1e-3;
+
+/// The most keys a track samples in O(1) as uniform (more are searched):
+/// it keeps a uniform track's `(t − t₀)/Δt` inside an i32 (see
+/// [`floor_index`]). A 60 fps track of this many keys would last 207 days.
+const MAX_UNIFORM_KEYS: usize = 1 << 30;
 
 impl<T: TrackValue> Track<T> {
     /// Builds a track: checks the keys (at least one, finite, strictly
@@ -274,30 +264,19 @@ impl<T: TrackValue> Track<T> {
             keys[i].value = keys[i].value.align(prev);
         }
         fill_tangents(&mut keys);
-        let (kinds, coeffs): (Vec<SegKind>, Vec<[T; 4]>) =
-            keys.windows(2).map(|w| segment(&w[0], &w[1])).unzip();
-        let kinds = if kinds.iter().all(|&k| k == SegKind::Cubic) {
-            Vec::new()
-        } else {
-            kinds
-        };
-        let spans = (0..keys.len())
-            .map(|i| Span {
-                t0: keys[i].time,
-                inv_dt: keys
-                    .get(i + 1)
-                    .map_or(0.0, |b| 1.0 / (b.time - keys[i].time)),
-            })
+        let segments = keys
+            .windows(2)
+            .map(|w| Segment::between(&w[0], &w[1]))
             .collect();
+        let times = keys.iter().map(|k| k.time).collect();
         let uniform = uniform_step(&keys);
         let (a, b) = (&keys[0], &keys[keys.len() - 1]);
         Ok(Self {
             first: (a.time, a.value),
             last: (b.time, b.value),
             keys,
-            coeffs,
-            spans,
-            kinds,
+            segments,
+            times,
             uniform,
         })
     }
@@ -346,65 +325,71 @@ impl<T: TrackValue> Track<T> {
 
     /// A cursor for sampling at (mostly) increasing times.
     pub fn cursor(&self) -> TrackCursor<'_, T> {
-        TrackCursor {
-            track: self,
-            index: 0,
-            // An empty window: the first sample seeks.
-            t0: f32::INFINITY,
-            t1: f32::NEG_INFINITY,
-            inv_dt: 0.0,
-            c: [T::ZERO; 4],
-            kind: SegKind::Cubic,
-        }
+        TrackCursor::new(self)
     }
 
-    /// The segment containing `t`, or the held value outside the keys.
-    #[inline]
-    fn locate(&self, t: f32) -> Result<usize, T> {
-        // Comparisons are written so that NaN fails them all: NaN holds
-        // the first value.
+    /// The segment containing `t` and its index, or `None` outside the
+    /// keys (and at NaN, which fails every comparison here).
+    #[inline(always)]
+    fn find(&self, t: f32) -> Option<(usize, &Segment<T>)> {
         if let Some(inv) = self.uniform {
             let x = (t - self.first.0) * inv;
-            if x >= 0.0 && t < self.last.0 {
-                let n = self.coeffs.len();
-                // x ∈ [0, n]: an i32 conversion is exact and cheaper than
-                // the saturating f32 → usize one.
-                let mut i = (x as i32 as usize).min(n - 1);
-                // Key times are only nearly uniform: at most one step off.
-                // (i > 0 and i + 1 < n hold by t ≥ start and t < end.)
-                if t < self.spans[i].t0 {
-                    i -= 1;
-                } else if t >= self.spans[i + 1].t0 {
-                    i += 1;
-                }
-                return Ok(i);
+            if !(x >= 0.0 && t < self.last.0) {
+                return None;
             }
-        } else if t >= self.first.0 && t < self.last.0 {
-            return Ok(self.spans.partition_point(|s| s.t0 <= t) - 1);
+            let i = floor_index(x).min(self.segments.len() - 1);
+            let s = &self.segments[i];
+            if s.holds(t) {
+                return Some((i, s));
+            }
+            // Key times are only nearly uniform: at most one step off.
+            return Some(self.neighbour(i, t));
         }
-        Err(if t >= self.last.0 {
+        if !(t >= self.first.0 && t < self.last.0) {
+            return None;
+        }
+        let i = self.times.partition_point(|&k| k <= t) - 1;
+        Some((i, &self.segments[i]))
+    }
+
+    /// The segment beside `i` that holds `t`, when the O(1) guess on nearly
+    /// uniform keys lands one step off (`t` is inside the keys, so
+    /// `i > 0` when it is early and `i + 1 < n` when it is late).
+    #[cold]
+    #[inline(never)]
+    fn neighbour(&self, i: usize, t: f32) -> (usize, &Segment<T>) {
+        let j = if t < self.segments[i].t0 {
+            i - 1
+        } else {
+            i + 1
+        };
+        (j, &self.segments[j])
+    }
+
+    /// The value held outside the keys: the last at or after the end, the
+    /// first before the start or at NaN.
+    #[inline]
+    fn held(&self, t: f32) -> T {
+        if t >= self.last.0 {
             self.last.1
         } else {
             self.first.1
-        })
+        }
     }
 
-    fn kind(&self, i: usize) -> SegKind {
-        self.kinds.get(i).copied().unwrap_or(SegKind::Cubic)
-    }
-
-    #[inline]
-    fn eval_segment(&self, i: usize, t: f32) -> T {
-        let s = self.spans[i];
-        let u = (t - s.t0) * s.inv_dt;
-        if self.kinds.is_empty() {
-            horner(&self.coeffs[i], u).finish()
+    /// Segment `i`, `s`, at `t` (inside it or at its end).
+    #[inline(always)]
+    fn eval(&self, i: usize, s: &Segment<T>, t: f32) -> T {
+        let u = s.u(t);
+        if s.kind == SegKind::Cubic {
+            horner(&s.c, u).finish()
         } else {
-            self.eval_kind(self.kind(i), &self.coeffs[i], i, u)
+            self.eval_kind(s.kind, &s.c, i, u)
         }
     }
 
     /// A segment that may not be cubic.
+    #[inline(never)]
     fn eval_kind(&self, kind: SegKind, c: &[T; 4], i: usize, u: f32) -> T {
         match kind {
             SegKind::Cubic => horner(c, u).finish(),
@@ -431,9 +416,9 @@ impl<T: TrackValue> Curve for Track<T> {
     }
     #[inline]
     fn sample(&self, t: f32) -> T {
-        match self.locate(t) {
-            Ok(i) => self.eval_segment(i, t),
-            Err(v) => v,
+        match self.find(t) {
+            Some((i, s)) => self.eval(i, s, t),
+            None => self.held(t),
         }
     }
 }
@@ -450,18 +435,17 @@ const DERIV_STEP: f32 = 1e-3;
 /// and quaternion segments. Zero outside the keys, where the track holds.
 impl<T: TrackValue> CurveDeriv for Track<T> {
     fn deriv(&self, t: f32) -> T {
-        let Ok(i) = self.locate(t) else {
+        let Some((i, s)) = self.find(t) else {
             return T::ZERO;
         };
-        let s = self.spans[i];
-        let u = (t - s.t0) * s.inv_dt;
-        let c = &self.coeffs[i];
-        if T::LINEAR_IS_LERP && self.kind(i) == SegKind::Cubic {
+        let u = s.u(t);
+        let c = &s.c;
+        if T::LINEAR_IS_LERP && s.kind == SegKind::Cubic {
             let two = 2.0;
             return (c[1] + (c[2] * two + c[3] * (3.0 * u)) * u) * s.inv_dt;
         }
         let (lo, hi) = ((u - DERIV_STEP).max(0.0), (u + DERIV_STEP).min(1.0));
-        let at = |u: f32| self.eval_kind(self.kind(i), c, i, u);
+        let at = |u: f32| self.eval_kind(s.kind, c, i, u);
         (at(hi) - at(lo)) * (s.inv_dt / (hi - lo))
     }
 }
@@ -470,7 +454,7 @@ impl<T: TrackValue> CurveDeriv for Track<T> {
 /// [`UNIFORM_TOLERANCE`] steps of `t₀ + i·Δt`.
 fn uniform_step<T>(keys: &[Key<T>]) -> Option<f32> {
     let n = keys.len();
-    if n < 2 {
+    if !(2..=MAX_UNIFORM_KEYS).contains(&n) {
         return None;
     }
     let t0 = keys[0].time as f64;
@@ -509,108 +493,14 @@ fn fill_tangents<T: TrackValue>(keys: &mut [Key<T>]) {
     }
 }
 
-fn segment<T: TrackValue>(a: &Key<T>, b: &Key<T>) -> (SegKind, [T; 4]) {
-    let dt = b.time - a.time;
-    let zero = T::ZERO;
-    match a.interp {
-        Interp::Constant => (SegKind::Cubic, [a.value, zero, zero, zero]),
-        Interp::Linear if T::LINEAR_IS_LERP => {
-            (SegKind::Cubic, [a.value, b.value - a.value, zero, zero])
-        }
-        Interp::Linear => (SegKind::Interpolate, [a.value, b.value, zero, zero]),
-        Interp::Ease(_) => (SegKind::Ease, [a.value, b.value, zero, zero]),
-        Interp::Hermite | Interp::CatmullRom => {
-            let m0 = a.tangent.unwrap_or(zero) * dt;
-            let m1 = b.tangent.unwrap_or(zero) * dt;
-            (
-                SegKind::Cubic,
-                CubicHermite::new(a.value, b.value, m0, m1).coefficients(),
-            )
-        }
-    }
-}
-
-/// Samples a track at increasing times in O(1) each: it keeps the current
-/// segment (a copy, so the common case touches nothing else), steps to the
-/// next one, and jumps (O(1) on uniform keys, galloping search otherwise)
-/// when time skips ahead. Going back in time searches again.
-///
-/// ```
-/// use doodle_curves::{Curve, Track};
-/// let times: Vec<f32> = (0..10).map(|i| i as f32 * 0.1).collect();
-/// let values: Vec<f32> = times.iter().map(|t| t * t).collect();
-/// let track = Track::catmull_rom(&times, &values)?;
-/// let mut cursor = track.cursor();
-/// for k in 0..100 {
-///     let t = k as f32 * 0.01;
-///     assert_eq!(cursor.sample(t), track.sample(t));
-/// }
-/// # Ok::<(), doodle_curves::TrackError>(())
-/// ```
-#[derive(Debug, Clone)]
-pub struct TrackCursor<'a, T: TrackValue> {
-    track: &'a Track<T>,
-    index: usize,
-    /// The current segment, copied: `[t0, t1)`, its rate and coefficients.
-    t0: f32,
-    t1: f32,
-    inv_dt: f32,
-    c: [T; 4],
-    kind: SegKind,
-}
-
-impl<T: TrackValue> TrackCursor<'_, T> {
-    /// The value at time `t`.
-    #[inline]
-    pub fn sample(&mut self, t: f32) -> T {
-        if t >= self.t0 && t < self.t1 {
-            return self.eval_current(t);
-        }
-        self.seek(t)
-    }
-
-    /// The current segment at `t`: the same arithmetic as
-    /// [`Track`]'s own sampling, from the copy.
-    #[inline(always)]
-    fn eval_current(&self, t: f32) -> T {
-        let u = (t - self.t0) * self.inv_dt;
-        if self.kind == SegKind::Cubic {
-            return horner(&self.c, u).finish();
-        }
-        self.track.eval_kind(self.kind, &self.c, self.index, u)
-    }
-
-    fn seek(&mut self, t: f32) -> T {
-        let track = self.track;
-        let spans = &track.spans;
-        let n = track.coeffs.len();
-        let forward = t >= self.t1 && self.t1 >= track.first.0 && t < track.last.0;
-        let next = self.index + 1;
-        let i = if forward && t < spans[next + 1].t0 {
-            // Playback's usual case: the very next segment.
-            next
-        } else if forward && track.uniform.is_none() {
-            // Skipping ahead: gallop (1, 2, 4, … segments) and bisect the
-            // last gap, O(log gap).
-            let (mut lo, mut step) = (next, 1);
-            while lo + step < n && spans[lo + step].t0 <= t {
-                lo += step;
-                step *= 2;
-            }
-            let hi = (lo + step).min(n);
-            lo + spans[lo..hi].partition_point(|s| s.t0 <= t) - 1
-        } else {
-            match track.locate(t) {
-                Err(v) => return v,
-                Ok(i) => i,
-            }
-        };
-        self.index = i;
-        self.t0 = spans[i].t0;
-        self.t1 = spans[i + 1].t0;
-        self.inv_dt = spans[i].inv_dt;
-        self.c = track.coeffs[i];
-        self.kind = track.kind(i);
-        self.eval_current(t)
-    }
+/// `⌊x⌋` as an index, for `x` in `[0, 2³¹)` (the caller has checked it is
+/// not NaN, not negative and inside a track's keys).
+#[inline(always)]
+fn floor_index(x: f32) -> usize {
+    debug_assert!((0.0..MAX_UNIFORM_KEYS as f32 * 2.0).contains(&x));
+    // SAFETY: `x` is finite and in `[0, 2·MAX_UNIFORM_KEYS]`, which fits an
+    // i32, so the truncation is defined. `as i32` would be the same
+    // instruction plus six for NaN and saturation, a tenth of a sample's
+    // cost on the hot path.
+    unsafe { x.to_int_unchecked::<i32>() as usize }
 }

@@ -1,5 +1,5 @@
 //! The character as every output draws it, with no GPU: bones with rest
-//! frames and strokes bound to them ([`Rig`]), a pose per frame ([`Pose`]),
+//! frames and strokes bound to them ([`Rig`]), a pose per frame ([`RigPose`]),
 //! the strokes tessellated by lyon ([`Mesh`]), the skinning transforms
 //! ([`skin`]) and the [`Palette`].
 //!
@@ -8,7 +8,7 @@
 //!
 //! ```text
 //! Character ──rig_of──► Rig ──Mesh::from_rig──► Mesh
-//! Clip pose ──pose_of──► Pose (every bone's world frame)
+//! Clip pose ──pose_of──► RigPose (every bone's world frame)
 //! ```
 
 pub mod mesh;
@@ -21,5 +21,5 @@ pub mod skin;
 pub use mesh::{Mesh, MeshError, MeshOptions, Shade, Vertex};
 pub use of_character::{pose_of, rig_of};
 pub use palette::Palette;
-pub use rig::{MAX_BONES, Pose, Rig, RigBone, RigError, RigStroke, Rigid2, Side, StrokeKind};
+pub use rig::{Layer, MAX_BONES, Rig, RigBone, RigError, RigPose, RigStroke, Rigid2, StrokeKind};
 pub use skin::{DualQuat, Skinning};

@@ -21,7 +21,7 @@
 //! does not bend), and of two candidate joints the nearer one. A stroke
 //! that runs on past a joint follows the other bone there. Weights sum to 1.
 
-use super::rig::{Rig, RigError, Rigid2, Side, StrokeKind};
+use super::rig::{Layer, Rig, RigError, Rigid2, StrokeKind};
 use doodle_curves::smoothstep;
 use doodle_sketch::Stroke;
 use glam::Vec2;
@@ -138,7 +138,7 @@ impl Mesh {
         // Far strokes first, so they sit behind in index order.
         for far_pass in [true, false] {
             for (i, stroke) in rig.strokes.iter().enumerate() {
-                if (stroke.side == Side::Far) != far_pass {
+                if (stroke.layer == Layer::Far) != far_pass {
                     continue;
                 }
                 let Some(path) = polyline(stroke.points.iter().map(|p| (*p, 0.0)), false) else {
@@ -151,7 +151,7 @@ impl Mesh {
                 let ctor = Weigh {
                     joints: &joints,
                     bone: stroke.bone,
-                    shade: if stroke.side == Side::Far {
+                    shade: if stroke.layer == Layer::Far {
                         Shade::Far
                     } else {
                         Shade::Ink
@@ -489,13 +489,13 @@ mod tests {
                 RigStroke {
                     points: line(s, e + Vec2::X * 10.0),
                     bone: 0,
-                    side: Side::Near,
+                    layer: Layer::Near,
                     kind: StrokeKind::Link,
                 },
                 RigStroke {
                     points: line(e - Vec2::X * 10.0, w),
                     bone: 1,
-                    side: Side::Far,
+                    layer: Layer::Far,
                     kind: StrokeKind::Link,
                 },
             ],

@@ -1,7 +1,7 @@
 //! The figure of a character read by the `character` stage: its bones
-//! and bound strokes as a [`Rig`], and its poses as [`Pose`]s.
+//! and bound strokes as a [`Rig`], and its poses as [`RigPose`]s.
 
-use crate::rig::{Pose, Rig, RigBone, RigStroke, Rigid2, Side, StrokeKind};
+use crate::rig::{Layer, Rig, RigBone, RigPose, RigStroke, Rigid2, StrokeKind};
 use doodle_character::{self as character, Bone, Character, Skeleton};
 
 /// The rig of a character read from `strokes` (the sketch's
@@ -29,10 +29,10 @@ pub fn rig_of(character: &Character) -> Rig {
             RigStroke {
                 points: binding.points.iter().map(|&p| frame.to_world(p)).collect(),
                 bone: binding.bone as usize,
-                side: match binding.bone.side() {
-                    Some(character::Side::Near) => Side::Near,
-                    Some(character::Side::Far) => Side::Far,
-                    None => Side::Center,
+                layer: match binding.bone.side() {
+                    Some(character::Side::Near) => Layer::Near,
+                    Some(character::Side::Far) => Layer::Far,
+                    None => Layer::Center,
                 },
                 kind: if detail(binding.stroke) {
                     StrokeKind::Detail
@@ -53,9 +53,9 @@ fn rigid(frame: character::BoneFrame) -> Rigid2 {
 }
 
 /// The figure's pose of a character's pose: every bone's world frame.
-pub fn pose_of(skeleton: &Skeleton, pose: &character::Pose) -> Pose {
+pub fn pose_of(skeleton: &Skeleton, pose: &character::Pose) -> RigPose {
     let posed = skeleton.forward(pose);
-    Pose {
+    RigPose {
         bones: posed.frames.iter().map(|&f| rigid(f)).collect(),
     }
 }

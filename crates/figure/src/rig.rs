@@ -3,7 +3,7 @@
 //!
 //! These types are deliberately small and free of the `character` and
 //! `synth` stages: whoever holds a skeleton and a clip fills them in (see
-//! [`Rig`] and [`Pose::from_turns`]).
+//! [`Rig`] and [`RigPose::from_turns`]).
 //!
 //! # Coordinates and the sign of an angle
 //!
@@ -106,9 +106,10 @@ impl std::ops::Mul for Rigid2 {
     }
 }
 
-/// Which side of the body a stroke is on, seen from the side.
+/// The layer a stroke is drawn in, by the side of the body it is on (seen
+/// from the side; `character::Side` names the limb, this the drawing order).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Side {
+pub enum Layer {
     /// The limb nearer the viewer (the drawn one).
     Near,
     /// The limb behind the body: drawn first, in a lighter shade.
@@ -149,7 +150,7 @@ pub struct RigStroke {
     pub points: Vec<Vec2>,
     /// Index into [`Rig::bones`].
     pub bone: usize,
-    pub side: Side,
+    pub layer: Layer,
     pub kind: StrokeKind,
 }
 
@@ -160,9 +161,9 @@ pub struct RigStroke {
 ///
 /// ```text
 /// bones[i] = RigBone { name, parent, rest: Rigid2::bone_frame(from_joint, to_joint) }
-/// strokes: each link stroke bound to its bone (Side::Near for the drawn
-///   arm and leg, Side::Center for head and torso), and a copy of each arm
-///   and leg stroke bound to the far_* bone with Side::Far; details bound
+/// strokes: each link stroke bound to its bone (Layer::Near for the drawn
+///   arm and leg, Layer::Center for head and torso), and a copy of each arm
+///   and leg stroke bound to the far_* bone with Layer::Far; details bound
 ///   to their link's bone with StrokeKind::Detail.
 /// ```
 ///
@@ -266,14 +267,14 @@ impl Rig {
 /// Vertex skinning uses, for bone i, `pose[i] ∘ rest[i]⁻¹`: a point drawn at
 /// rest goes into the bone's frame, then out with the bone's current frame.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Pose {
+pub struct RigPose {
     pub bones: Vec<Rigid2>,
 }
 
-impl Pose {
+impl RigPose {
     /// Every bone at rest.
-    pub fn rest(rig: &Rig) -> Pose {
-        Pose {
+    pub fn rest(rig: &Rig) -> RigPose {
+        RigPose {
             bones: rig.bones.iter().map(|b| b.rest).collect(),
         }
     }
@@ -291,8 +292,8 @@ impl Pose {
     /// world[i]    = world[parent] ∘ rest_local[i] ∘ Rot(turns[i])
     /// ```
     ///
-    /// All zeros and [`Rigid2::IDENTITY`] give [`Pose::rest`].
-    pub fn from_turns(rig: &Rig, moved: Rigid2, turns: &[f32]) -> Result<Pose, RigError> {
+    /// All zeros and [`Rigid2::IDENTITY`] give [`RigPose::rest`].
+    pub fn from_turns(rig: &Rig, moved: Rigid2, turns: &[f32]) -> Result<RigPose, RigError> {
         rig.validate()?;
         if turns.len() != rig.bones.len() {
             return Err(RigError::TurnCount {
@@ -313,7 +314,7 @@ impl Pose {
             };
             world.push(frame);
         }
-        Ok(Pose { bones: world })
+        Ok(RigPose { bones: world })
     }
 
     /// The skinning transform of every bone, `pose[i] ∘ rest[i]⁻¹`, given
@@ -387,13 +388,13 @@ mod tests {
     #[test]
     fn turns_bend_at_the_joint() {
         let rig = arm();
-        let rest = Pose::from_turns(&rig, Rigid2::IDENTITY, &[0.0, 0.0]).unwrap();
+        let rest = RigPose::from_turns(&rig, Rigid2::IDENTITY, &[0.0, 0.0]).unwrap();
         assert_eq!(rest.bones.len(), 2);
-        for (a, b) in rest.bones.iter().zip(&Pose::rest(&rig).bones) {
+        for (a, b) in rest.bones.iter().zip(&RigPose::rest(&rig).bones) {
             assert!(close(a.translation, b.translation) && (a.angle - b.angle).abs() < 1e-6);
         }
         // Bend the elbow 90° clockwise: the wrist goes from (180,100) to (140,140).
-        let bent = Pose::from_turns(&rig, Rigid2::IDENTITY, &[0.0, FRAC_PI_2]).unwrap();
+        let bent = RigPose::from_turns(&rig, Rigid2::IDENTITY, &[0.0, FRAC_PI_2]).unwrap();
         let skin: Vec<Rigid2> = bent
             .skinning_transforms(&[rig.bones[0].rest.inverse(), rig.bones[1].rest.inverse()])
             .collect();
@@ -423,7 +424,7 @@ mod tests {
         ));
         assert_eq!(Rig::default().validate(), Err(RigError::NoBones));
         assert!(matches!(
-            Pose::from_turns(&arm(), Rigid2::IDENTITY, &[0.0]),
+            RigPose::from_turns(&arm(), Rigid2::IDENTITY, &[0.0]),
             Err(RigError::TurnCount { .. })
         ));
     }

@@ -2,7 +2,7 @@
 //! `docs/skeleton.md`: the rig the renderer's tests, benchmark and pictures
 //! use, independent of the `character` stage.
 
-use super::rig::{Pose, Rig, RigBone, RigStroke, Rigid2, Side, StrokeKind};
+use super::rig::{Layer, Rig, RigBone, RigPose, RigStroke, Rigid2, StrokeKind};
 use glam::Vec2;
 use std::f32::consts::TAU;
 
@@ -82,10 +82,10 @@ pub fn stick_figure(x: f32, ground: f32) -> Rig {
         let n = ((end - a).length() / 2.0).ceil().max(1.0) as usize;
         (0..=n).map(|i| a.lerp(end, i as f32 / n as f32)).collect()
     };
-    let stroke = |points, bone, side| RigStroke {
+    let stroke = |points, bone, layer| RigStroke {
         points,
         bone,
-        side,
+        layer,
         kind: StrokeKind::Link,
     };
     let head_centre = (j.neck + j.head) * 0.5;
@@ -94,17 +94,17 @@ pub fn stick_figure(x: f32, ground: f32) -> Rig {
         .map(|i| head_centre + Vec2::from_angle(TAU * i as f32 / 48.0) * radius)
         .collect();
     let mut strokes = vec![
-        stroke(line(j.pelvis, j.neck, 0.0), 0, Side::Center),
-        stroke(circle, 1, Side::Center),
+        stroke(line(j.pelvis, j.neck, 0.0), 0, Layer::Center),
+        stroke(circle, 1, Layer::Center),
     ];
-    for (side, base) in [(Side::Near, 2), (Side::Far, 4)] {
-        strokes.push(stroke(line(j.shoulder, j.elbow, 3.0), base, side));
-        strokes.push(stroke(line(j.elbow, j.wrist, 0.0), base + 1, side));
+    for (layer, base) in [(Layer::Near, 2), (Layer::Far, 4)] {
+        strokes.push(stroke(line(j.shoulder, j.elbow, 3.0), base, layer));
+        strokes.push(stroke(line(j.elbow, j.wrist, 0.0), base + 1, layer));
     }
-    for (side, base) in [(Side::Near, 6), (Side::Far, 9)] {
-        strokes.push(stroke(line(j.pelvis, j.knee, 3.0), base, side));
-        strokes.push(stroke(line(j.knee, j.ankle, 2.0), base + 1, side));
-        strokes.push(stroke(line(j.ankle, j.toe, 0.0), base + 2, side));
+    for (layer, base) in [(Layer::Near, 6), (Layer::Far, 9)] {
+        strokes.push(stroke(line(j.pelvis, j.knee, 3.0), base, layer));
+        strokes.push(stroke(line(j.knee, j.ankle, 2.0), base + 1, layer));
+        strokes.push(stroke(line(j.ankle, j.toe, 0.0), base + 2, layer));
     }
     // A detail: a nose on the head.
     strokes.push(RigStroke {
@@ -113,7 +113,7 @@ pub fn stick_figure(x: f32, ground: f32) -> Rig {
             head_centre + Vec2::new(radius + 4.0, 2.0),
         ],
         bone: 1,
-        side: Side::Center,
+        layer: Layer::Center,
         kind: StrokeKind::Detail,
     });
     Rig { bones, strokes }
@@ -122,7 +122,7 @@ pub fn stick_figure(x: f32, ground: f32) -> Rig {
 /// A walking pose of the stick figure at phase `phase` (radians; one step
 /// each half turn), moved `moved`: legs and arms swing opposite, near and
 /// far half a cycle apart, knees and elbows bend.
-pub fn walk_pose(rig: &Rig, phase: f32, moved: Rigid2) -> Pose {
+pub fn walk_pose(rig: &Rig, phase: f32, moved: Rigid2) -> RigPose {
     let s = phase.sin();
     let c = phase.cos();
     let mut turns = vec![0.0; rig.bones.len()];
@@ -139,14 +139,14 @@ pub fn walk_pose(rig: &Rig, phase: f32, moved: Rigid2) -> Pose {
     turns[9] = -0.5 * s;
     turns[10] = 0.7 * c.max(0.0);
     turns[11] = 0.1 * s;
-    Pose::from_turns(rig, moved, &turns).unwrap_or_else(|_| Pose::rest(rig))
+    RigPose::from_turns(rig, moved, &turns).unwrap_or_else(|_| RigPose::rest(rig))
 }
 
 /// A two-bone arm drawn as its outline, `width` px thick, each bone
 /// `length` px from the shoulder at `shoulder` along +x: the upper half's
 /// outline bound to the upper bone, the lower half's to the lower one,
 /// meeting at the elbow; ribs across it every 8 px show how the skin
-/// moves. Bend it with [`Pose::from_turns`] on bone 1.
+/// moves. Bend it with [`RigPose::from_turns`] on bone 1.
 pub fn outlined_arm(shoulder: Vec2, length: f32, width: f32) -> Rig {
     let elbow = shoulder + Vec2::X * length;
     let wrist = elbow + Vec2::X * length;
@@ -175,7 +175,7 @@ pub fn outlined_arm(shoulder: Vec2, length: f32, width: f32) -> Rig {
             strokes.push(RigStroke {
                 points: edge(from, to, y),
                 bone,
-                side: Side::Near,
+                layer: Layer::Near,
                 kind: StrokeKind::Link,
             });
         }
@@ -193,7 +193,7 @@ pub fn outlined_arm(shoulder: Vec2, length: f32, width: f32) -> Rig {
                     .map(|k| Vec2::new(x, from.y - h + width * k as f32 / 8.0))
                     .collect(),
                 bone,
-                side: Side::Near,
+                layer: Layer::Near,
                 kind: StrokeKind::Detail,
             });
         }

@@ -1,5 +1,5 @@
 //! A sketch's animation as pictures: the character's strokes become a
-//! [`Rig`], the clip's poses become [`Pose`]s, and each frame is the paper,
+//! [`Rig`], the clip's poses become [`RigPose`]s, and each frame is the paper,
 //! the ground, the doodle's trail and the character (with onion-skin ghosts
 //! on request). `doodle render` and the window draw through this.
 
@@ -9,7 +9,7 @@ use super::{
 };
 use doodle_character::{Bone, Character, Skeleton};
 use doodle_curves::Clip;
-use doodle_figure::{Mesh, MeshOptions, Pose, Skinning, pose_of, rig_of};
+use doodle_figure::{Mesh, MeshOptions, RigPose, Skinning, pose_of, rig_of};
 use doodle_sketch::{Sketch, Stroke};
 use doodle_synth::Sampler;
 use glam::Vec2;
@@ -104,7 +104,7 @@ impl Film {
     }
 
     /// The character's pose at clip time t.
-    pub fn pose(&self, sampler: &mut Sampler, t: f32) -> Pose {
+    pub fn pose(&self, sampler: &mut Sampler, t: f32) -> RigPose {
         pose_of(&self.skeleton, &sampler.pose(t))
     }
 
@@ -122,12 +122,12 @@ impl Film {
         let mut pose_at = |t: f32| self.pose(&mut sampler, t);
         // Ghosts before, in time order, then the pose, then ghosts after (the
         // sampler's cursor only moves forward, so ask in time order).
-        let before: Vec<Pose> = (1..=n)
+        let before: Vec<RigPose> = (1..=n)
             .rev()
             .map(|k| pose_at(t - k as f32 * look.onion_step))
             .collect();
         let current = pose_at(t);
-        let after: Vec<Pose> = (1..=n)
+        let after: Vec<RigPose> = (1..=n)
             .map(|k| pose_at(t + k as f32 * look.onion_step))
             .collect();
         let figures: Vec<Figure> =

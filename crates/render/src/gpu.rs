@@ -19,7 +19,7 @@
 use super::view::View;
 use doodle_figure::Palette;
 use doodle_figure::mesh::Mesh;
-use doodle_figure::rig::{MAX_BONES, Pose, Rigid2};
+use doodle_figure::rig::{MAX_BONES, RigPose, Rigid2};
 use doodle_figure::skin::Skinning;
 use std::ops::Range;
 use wgpu::util::DeviceExt;
@@ -57,7 +57,7 @@ pub struct TrailDraw {
 pub struct Figure<'a> {
     pub mesh: MeshHandle,
     /// At least as many bones as the mesh has.
-    pub pose: &'a Pose,
+    pub pose: &'a RigPose,
     /// 1 for the character, less for onion-skin ghosts; clamped to 0..=1.
     pub alpha: f32,
     pub skinning: Skinning,
@@ -70,9 +70,9 @@ pub struct Figure<'a> {
 /// `ghost_alpha · (n + 1 − k) / n`.
 pub fn onion_skin<'a>(
     mesh: MeshHandle,
-    before: &'a [Pose],
-    current: &'a Pose,
-    after: &'a [Pose],
+    before: &'a [RigPose],
+    current: &'a RigPose,
+    after: &'a [RigPose],
     skinning: Skinning,
     ghost_alpha: f32,
 ) -> Vec<Figure<'a>> {
@@ -732,7 +732,7 @@ mod tests {
 
     #[test]
     fn onion_fades_away_from_now() {
-        let poses: Vec<Pose> = (0..5).map(|_| Pose::default()).collect();
+        let poses: Vec<RigPose> = (0..5).map(|_| RigPose::default()).collect();
         let figs = onion_skin(
             MeshHandle(0),
             &poses[0..2],

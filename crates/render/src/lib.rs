@@ -9,7 +9,7 @@
 //!
 //! ```text
 //! Rig ──Mesh::from_rig──► Mesh ──Renderer::upload_mesh──► MeshHandle
-//! Pose (per frame) ──► Frame { view, ground, trail, figures } ──Renderer::draw──► pixels
+//! RigPose (per frame) ──► Frame { view, ground, trail, figures } ──Renderer::draw──► pixels
 //! ```
 
 pub mod film;

@@ -11,9 +11,10 @@
 //! - `sweep`: 4096 increasing times whatever the key count (on 10,000 keys
 //!   that skips 2.4 keys a sample: no cursor can reuse a segment there).
 //!
-//! Bevy's curves take uniform keys only, so it is measured on uniform keys. `splines` only samples
-//! Catmull–Rom between its second and second-to-last key, so every library
-//! samples that range. The three agree on the values (checked at setup).
+//! Bevy's curves take uniform keys only, so it is measured on uniform keys.
+//! `splines` only samples Catmull–Rom between its second and second-to-last
+//! key, so every library samples that range. The three agree on the values
+//! (checked at setup).
 //!
 //! **The limit.** A sample cannot cost less than one cubic: a Horner
 //! evaluation of a Vec2 segment, `a₀ + u(a₁ + u(a₂ + u·a₃))`, plus the
@@ -32,7 +33,8 @@
 //! sample for 10,000-key playback, and ≥ 1.5× `bevy_curve` in each
 //! uniform-key group.
 //!
-//! Run: `cargo bench --bench curves -- --warm-up-time 1 --measurement-time 2`.
+//! Run: `cargo bench -p doodle-curves --bench curves -- --warm-up-time 1
+//! --measurement-time 2`.
 
 use std::hint::black_box;
 
@@ -40,7 +42,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec2;
 
 use bevy_curve::{CubicCardinalSpline, CubicCurve, CubicGenerator};
-use motion_doodle::curves::{Curve, Track};
+use doodle_curves::{Curve, Track};
 use splines::{Interpolation, Key, Spline};
 
 const SWEEP: usize = 4096;
