@@ -268,6 +268,8 @@ impl Gpu {
 
     /// Draws the canvas at clip time `t`, the trail up to `trail_until`;
     /// without a film (a character that cannot be read), paper and ground.
+    /// Submitted, not waited for: the frame's panels are prepared while
+    /// the GPU draws it, and the surface's copy of it is queued after.
     pub fn draw_canvas(
         &mut self,
         film: Option<&Film>,
@@ -278,8 +280,8 @@ impl Gpu {
     ) -> Result<(), GpuError> {
         let canvas = &mut self.canvas;
         match film {
-            Some(film) => film.frame(t, trail_until, look, |frame| canvas.draw(frame))?,
-            None => canvas.draw(&empty.frame())?,
+            Some(film) => film.frame(t, trail_until, look, |frame| canvas.submit(frame))?,
+            None => canvas.submit(&empty.frame())?,
         }
         Ok(())
     }

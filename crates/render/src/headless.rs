@@ -173,6 +173,18 @@ impl Offscreen {
         self.take_error()
     }
 
+    /// Submits the drawing of `frame` and returns without waiting for the
+    /// GPU. Work submitted to the same queue later (the window's copy of
+    /// the picture onto its surface) runs after it, so the caller's own
+    /// work overlaps the rasterizing; on a software rasterizer that is most
+    /// of a frame. A GPU error in this frame is reported by the next call.
+    pub fn submit(&mut self, frame: &Frame) -> Result<(), RenderError> {
+        self.take_error()?;
+        let encoder = self.encode(frame)?;
+        self.queue.submit([encoder.finish()]);
+        Ok(())
+    }
+
     /// Draws `frame` and reads the picture back. With a transparent
     /// background the pixels come back straight (not premultiplied), as
     /// PNG wants them.
