@@ -26,3 +26,33 @@ fn the_cheat_sheet_file_is_what_the_test_kit_draws() {
         );
     }
 }
+
+/// The README's first picture is in the repository, an animated GIF, and
+/// small enough to load at once on a project page (under 1 MB).
+#[test]
+fn the_readme_opens_with_an_animated_gif_under_a_megabyte() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let start = readme.find("![").expect("the README has a picture");
+    let link = &readme[start..];
+    let open = link.find("](").expect("a markdown image link") + 2;
+    let close = open + link[open..].find(')').expect("the link closes");
+    let path = root.join(&link[open..close]);
+    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(
+        bytes.len() < 1_000_000,
+        "{} is {} bytes",
+        path.display(),
+        bytes.len()
+    );
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::Indexed);
+    let mut decoder = options
+        .read_info(bytes.as_slice())
+        .unwrap_or_else(|e| panic!("{} is not a GIF: {e}", path.display()));
+    let mut frames = 0;
+    while decoder.read_next_frame().unwrap().is_some() {
+        frames += 1;
+    }
+    assert!(frames > 1, "{} has {frames} frame(s)", path.display());
+}
