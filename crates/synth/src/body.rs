@@ -55,6 +55,14 @@ pub struct Body {
     /// Both arms swing together (a take-off's arm swing), not against the
     /// legs.
     pub together: bool,
+    /// A crouch or a landing's absorb: the pelvis sits back rather than
+    /// the heels rise ([`super::reach::Adaptation::sit`]).
+    pub sit: bool,
+    /// A swinging foot setting down (planted, toe first, before it
+    /// touches) and how much of the body's adaptation to it is done, 0 to
+    /// 1 at touchdown: the pelvis and trunk adapt to the landing leg over
+    /// the set-down, not in the key where it starts.
+    pub landing: Option<(Side, f32)>,
 }
 
 /// What the synthesizer needs to know of a skeleton, measured once: its
@@ -178,6 +186,19 @@ impl Anatomy {
         pose
     }
 
+    /// The heel lift a planted foot of `body` stands on once the body has
+    /// adapted ([`Anatomy::pose`]): what a swinging foot lands with, so the
+    /// touchdown does not turn the foot or bend the knee in one key.
+    pub(super) fn planted_lift(&self, body: &Body, side: Side) -> Option<f32> {
+        let i = super::measure::side_index(side);
+        let FootGoal::Planted { toe, heel } = body.feet[i] else {
+            return None;
+        };
+        let (pelvis, lean) = self.adapt(body, self.lean_within(body.upper.lean));
+        let hip = pelvis + turn(self.hip, body.turn - self.fwd * lean);
+        Some(self.plant(side, hip, toe, heel).1)
+    }
+
     /// A planted leg: the heel raised until the leg reaches the ankle (the
     /// toe never moves), and further while the ankle would dorsiflex past
     /// its limit (a deep crouch comes up on the toes, as people's heels do),
@@ -256,7 +277,7 @@ impl Anatomy {
 
     /// The ankle's reading for a shank along `shank` and a foot pitched by
     /// `lift` (see [`super::measure`]).
-    fn ankle_reading(&self, side: Side, shank: Vec2, lift: f32) -> f32 {
+    pub(super) fn ankle_reading(&self, side: Side, shank: Vec2, lift: f32) -> f32 {
         let b_shin = Bone::of(doodle_sketch::Link::LowerLeg, side);
         let shin_d = screen_angle(shank) - self.skeleton.rest_angle(b_shin);
         let a_foot = wrap(-self.fwd * lift - shin_d);

@@ -211,6 +211,8 @@ impl Synth {
                 }; 2],
                 split: None,
                 together: false,
+                sit: false,
+                landing: None,
             },
         };
         // Clip time 0: standing.

@@ -109,6 +109,11 @@ const TOE_CLEARANCE: f32 = 0.012;
 const PRE_SWING: f32 = 0.15;
 const PRE_SWING_HEEL: f32 = 35.0;
 
+/// The part of a swing by which the foot is over its landing spot: it
+/// then sets down without moving along (a foot still travelling as its toe
+/// touches skates; walking backward lands toe first).
+const SET_DOWN: f32 = 0.85;
+
 /// Where the pelvis stands between the feet when a step lands, as a share
 /// of the step from the trailing foot: a third, so the trailing hip
 /// extends about half as far as the leading one flexes (Winter 1991: about
@@ -120,6 +125,10 @@ const CONTACT_SHARE: f32 = 0.35;
 const FOLD: f32 = 0.15;
 const UNFOLD: f32 = 0.8;
 
+/// How far above the floor a flip's tucked feet stay, px: just over what
+/// counts as on the ground (0.5 px).
+const FLIP_CLEARANCE: f32 = 0.6;
+
 /// Seconds the arms and head of an airborne motion lag its pelvis: three
 /// frames at 60 fps.
 const LAG: f32 = 0.05;
@@ -129,6 +138,10 @@ const LAG: f32 = 0.05;
 /// one, shallower for a lower, within [`CROUCH_SCALE`].
 const CROUCH_FOR: f32 = 0.6;
 const CROUCH_SCALE: (f32, f32) = (0.6, 1.3);
+
+/// Seconds at a motion's end over which its progress comes to rest at
+/// the end (three frames at 60 fps).
+const SETTLE: f32 = 0.05;
 
 /// How long a new motion takes to blend from the last one's upper body.
 const BLEND: f32 = 0.12;
@@ -154,6 +167,10 @@ pub struct Plan<'a> {
     /// For a long step: when the stance foot can no longer reach the
     /// ground and pushes off (the step becomes a run), as u.
     release: f32,
+    /// A step's heel lift at touchdown, as the planted leg will stand on
+    /// it (more than asked where the leg cannot reach or the ankle would
+    /// dorsiflex past its limit): the swinging foot arrives so pitched.
+    land_lift: Option<f32>,
 }
 
 impl<'a> Plan<'a> {
@@ -199,8 +216,19 @@ impl<'a> Plan<'a> {
             swing,
             pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
             release: f32::INFINITY,
+            land_lift: None,
         };
         plan.release = plan.find_release();
+        if matches!(
+            motion.kind,
+            MotionKind::Walk | MotionKind::Tiptoe | MotionKind::Stomp | MotionKind::StompInPlace
+        ) {
+            // Twice: the toe is placed for the lift (see `step`), which
+            // moves it a little.
+            for _ in 0..2 {
+                plan.land_lift = rig.planted_lift(&plan.body(plan.t1), plan.swing);
+            }
+        }
         plan
     }
 
@@ -248,11 +276,15 @@ impl<'a> Plan<'a> {
             Some(tc) => tc.sample(u as f64) as f32,
             None => smooth(u),
         };
-        if s.is_finite() {
+        let s = if s.is_finite() {
             s.clamp(0.0, 1.0)
         } else {
             smooth(u)
-        }
+        };
+        // Settled in the last SETTLE seconds: a pen still moving fast as
+        // it ends would leave the body a frame short of where it lands.
+        let e = (SETTLE / (self.t1 - self.t0)).min(0.5);
+        s + (1.0 - s) * smooth((u - 1.0 + e) / e)
     }
 
     /// The upper body at u, blended in from where the last motion left it.
@@ -335,6 +367,8 @@ impl<'a> Plan<'a> {
             feet,
             split: None,
             together: self.motion.kind.is_airborne(),
+            sit: self.motion.kind.is_airborne(),
+            landing: None,
         }
     }
 
@@ -431,34 +465,69 @@ impl<'a> Plan<'a> {
             .min(rig.lift_for_knee(self.gait.knee_peak))
             .max(0.0);
         let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
-        let arc = if stomping {
-            (PI * s.clamp(0.0, 1.0).powf(0.6)).sin()
-        } else {
-            (PI * s).sin()
-        };
-        let x = from.x + (to_x - from.x) * smooth(s);
-        // Down to the ground at the end (on its toe, for a raised heel): its
-        // height blends from where it took off to where it lands.
-        let land_y = rig.ankle_for(rig.toe_for(to_x, heel), heel).y;
-        let base_y = from.y + (land_y - from.y) * smooth(s);
-        let swing_goal = if s >= 1.0 {
-            FootGoal::Planted {
-                toe: rig.toe_for(to_x, heel),
-                heel,
-            }
-        } else {
+        // Where it lands: the heel as the planted leg will stand on it, the
+        // toe where that puts the ankle at x1 (a toe-first landing's ankle
+        // stands behind its toe, not over the drawn spot).
+        let land_lift = self.land_lift.unwrap_or(heel).max(heel);
+        let land_toe = rig.toe_for(to_x, land_lift);
+        let land = rig.ankle_for(land_toe, land_lift);
+        // The foot in the air at swing progress s: its ankle and pitch.
+        let free_at = |s: f32| {
+            let arc = if stomping {
+                (PI * s.clamp(0.0, 1.0).powf(0.6)).sin()
+            } else {
+                (PI * s).sin()
+            };
+            let x = from.x + (land.x - from.x) * smooth((s / SET_DOWN).min(1.0));
+            // Down to the ground at the end (on its toe, for a raised
+            // heel): its height blends from where it took off to where it
+            // lands.
+            let base_y = from.y + (land.y - from.y) * smooth(s);
             // The toe clears the floor from the moment it leaves (a foot
             // pitched toe-down would drag its toe along otherwise).
-            let pitch = from_pitch + (heel - from_pitch) * smooth(s);
+            let pitch = from_pitch + (land_lift - from_pitch) * smooth(s);
             let mut ankle = Vec2::new(x, base_y - lift * arc);
             let toe_y = ankle.y + doodle_character::turn(rig.foot, -rig.fwd * pitch).y;
             let floor = rig.ground - TOE_CLEARANCE * rig.h * (PI * s).sin();
             ankle.y -= (toe_y - floor).max(0.0);
+            (ankle, pitch)
+        };
+        let swing_goal = if s >= 1.0 {
+            FootGoal::Planted {
+                toe: land_toe,
+                heel,
+            }
+        } else if s >= SET_DOWN {
+            // Setting down: led by the toe, solved as a planted leg is (its
+            // heel rising where the leg cannot reach or the ankle would
+            // dorsiflex past its limit), so it touches down in the very
+            // pose it then stands in, and the body adapts to the landing
+            // leg before it lands instead of in one key.
+            let (ankle, pitch) = free_at(SET_DOWN);
+            let toe = ankle + doodle_character::turn(rig.foot, -rig.fwd * pitch);
+            let k = (s - SET_DOWN) / (1.0 - SET_DOWN);
+            // (The toe over its spot by half way, then straight down.)
+            let (kx, ky) = (smooth(2.0 * k), smooth(k));
+            FootGoal::Planted {
+                toe: Vec2::new(
+                    toe.x + (land_toe.x - toe.x) * kx,
+                    toe.y + (land_toe.y - toe.y) * ky,
+                ),
+                heel: pitch + (land_lift - pitch) * ky,
+            }
+        } else {
+            let (ankle, pitch) = free_at(s);
             FootGoal::Free { ankle, pitch }
         };
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
         feet[idx(self.swing)] = swing_goal;
-        self.stance(u, t, pelvis, upper, feet)
+        let landing = (SET_DOWN..1.0)
+            .contains(&s)
+            .then(|| (self.swing, smooth((s - SET_DOWN) / (1.0 - SET_DOWN))));
+        Body {
+            landing,
+            ..self.stance(u, t, pelvis, upper, feet)
+        }
     }
 
     /// A step's stance foot: planted, its heel rising before a long step's
@@ -683,7 +752,10 @@ impl<'a> Plan<'a> {
             }
             Vec2::new(
                 td.x,
-                td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin(),
+                // sin², not sin: near straight a knee bends fastest for
+                // the first pixels of the dip, and a dip that starts (and
+                // ends) at speed snapped the knees in one key.
+                td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin().powi(2),
             )
         };
         // A leap's trailing leg (the one that does not land) may split
@@ -721,10 +793,10 @@ impl<'a> Plan<'a> {
         let w = (u - a) / (b - a);
         let body = self.flip_body(w);
         // Where the centre of mass is, then the pelvis that puts it there.
-        let placed = Body {
+        let placed = self.above_floor(Body {
             pelvis: self.com_path(w) - self.com_of(&body),
             ..body
-        };
+        });
         if (FOLD..=UNFOLD).contains(&w) {
             return placed;
         }
@@ -745,10 +817,10 @@ impl<'a> Plan<'a> {
             }
         };
         let tucked = self.flip_body(at);
-        let tucked = Body {
+        let tucked = self.above_floor(Body {
             pelvis: self.com_path(at) - self.com_of(&tucked),
             ..tucked
-        };
+        });
         let posed = self.rig.skeleton.forward(&self.rig.pose(&tucked));
         let mut feet = placed.feet;
         for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
@@ -776,6 +848,27 @@ impl<'a> Plan<'a> {
         Body { feet, ..placed }
     }
 
+    /// `body` raised until its feet clear the floor by
+    /// [`FLIP_CLEARANCE`]: a low loop's tuck turns its feet through the
+    /// bottom of the turn.
+    fn above_floor(&self, body: Body) -> Body {
+        let posed = self.rig.skeleton.forward(&self.rig.pose(&body));
+        let lowest = [
+            Joint::NearAnkle,
+            Joint::NearToe,
+            Joint::FarAnkle,
+            Joint::FarToe,
+        ]
+        .map(|j| posed.joint(j).y)
+        .into_iter()
+        .fold(f32::MIN, f32::max);
+        let below = lowest - (self.rig.ground - FLIP_CLEARANCE);
+        Body {
+            pelvis: body.pelvis - Vec2::new(0.0, below.max(0.0)),
+            ..body
+        }
+    }
+
     /// The flip's body at flight time w, the pelvis at the origin.
     fn flip_body(&self, w: f32) -> Body {
         let g = self.gait;
@@ -796,6 +889,8 @@ impl<'a> Plan<'a> {
             feet: [folded, folded],
             split: None,
             together: self.motion.kind.is_airborne(),
+            sit: self.motion.kind.is_airborne(),
+            landing: None,
         }
     }
 

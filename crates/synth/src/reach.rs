@@ -30,12 +30,18 @@ pub struct Adaptation {
     /// Halvings of the search for the least drop that suffices: 2⁻¹² of
     /// the range, far below a pixel.
     pub steps: u32,
+    /// The most a crouching body sits back, in legs: in a squat the hips
+    /// go back so the shins stay within the ankle's dorsiflexion, instead
+    /// of the heels rising (which bends the knees further, a runaway that
+    /// snapped the knees at touchdowns).
+    pub sit: f32,
 }
 
 pub const ADAPT: Adaptation = Adaptation {
     lean: 0.26, // 15°
     drop: 0.35,
     steps: 12,
+    sit: 0.3,
 };
 
 impl Anatomy {
@@ -170,6 +176,64 @@ impl Anatomy {
     /// reading falls as the pelvis lowers: the knee bends forward of the
     /// hip–ankle line faster than that line tilts back).
     pub(super) fn adapt(&self, body: &Body, lean: f32) -> (Vec2, f32) {
+        let Some((side, w)) = body.landing.filter(|l| l.1 < 1.0) else {
+            return self.adapt_planted(body, lean);
+        };
+        // As if the landing foot were still in the air, and as if it were
+        // down, blended.
+        let mut up = *body;
+        up.feet[side_index(side)] = FootGoal::Free {
+            ankle: Vec2::ZERO,
+            pitch: 0.0,
+        };
+        let (p0, l0) = self.adapt_planted(&up, lean);
+        let (p1, l1) = self.adapt_planted(body, lean);
+        (p0.lerp(p1, w), l0 + (l1 - l0) * w)
+    }
+
+    /// [`Anatomy::adapt`] to every planted foot.
+    fn adapt_planted(&self, body: &Body, lean: f32) -> (Vec2, f32) {
+        let (pelvis, lean) = self.adapt_hips(body, lean);
+        if !body.sit || self.dorsiflexion(body, pelvis, lean) <= 0.0 {
+            return (pelvis, lean);
+        }
+        // Sitting back, as little as suffices.
+        let back = |d: f32| pelvis - Vec2::new(self.fwd * d, 0.0);
+        let (mut lo, mut hi) = (0.0f32, ADAPT.sit * (self.thigh + self.shin));
+        if self.dorsiflexion(body, back(hi), lean) > 0.0 {
+            return (back(hi), lean);
+        }
+        for _ in 0..ADAPT.steps {
+            let mid = 0.5 * (lo + hi);
+            if self.dorsiflexion(body, back(mid), lean) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        (back(hi), lean)
+    }
+
+    /// How far the planted ankles would dorsiflex past their range with
+    /// their heels as asked, radians (0: neither).
+    fn dorsiflexion(&self, body: &Body, pelvis: Vec2, lean: f32) -> f32 {
+        let torso = body.turn - self.fwd * lean;
+        let hip = pelvis + turn(self.hip, torso);
+        let min = self.limits.kept(Measure::Ankle).min;
+        let mut worst = 0.0f32;
+        for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
+            let FootGoal::Planted { toe, heel } = body.feet[i] else {
+                continue;
+            };
+            let ankle = self.ankle_for(toe, heel);
+            let leg = super::ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
+            worst = worst.max(min - self.ankle_reading(side, leg.ankle - leg.knee, heel));
+        }
+        worst
+    }
+
+    /// [`Anatomy::adapt`] for the hips alone: leaning, then lowering.
+    fn adapt_hips(&self, body: &Body, lean: f32) -> (Vec2, f32) {
         let pelvis = body.pelvis;
         let over = self.overreach(body, pelvis, lean);
         if over <= 0.0 {
