@@ -294,7 +294,10 @@ impl<'a> Plan<'a> {
             // Follow-through and overlapping action (Thomas & Johnston,
             // The Illusion of Life): the arms and head arrive a few frames
             // after the pelvis.
-            let lagged = self.gait.at(u - LAG / (self.t1 - self.t0));
+            // (Caught up by the end: the next motion may swing the arms
+            // against each other, which flips one arm's sign.)
+            let lag = LAG / (self.t1 - self.t0);
+            let lagged = self.gait.at(u - lag * smooth((1.0 - u) / lag));
             own.swing = lagged.swing;
             own.elbow = lagged.elbow;
             own.neck = lagged.neck;
