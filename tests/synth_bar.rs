@@ -14,12 +14,6 @@ use motion_doodle::synth::{Settings, Span, synthesize};
 
 const FPS: f64 = 60.0;
 
-/// Where the joint limits left the bar's figures (see the asserts): to be
-/// brought back to 0.5 px, 1 px and 0.05 H.
-const ISSUE_14_SKATE: f32 = 11.0;
-const ISSUE_14_BELOW: f32 = 3.7;
-const ISSUE_14_LANDING: f32 = 0.058;
-
 struct Case {
     name: String,
     sketch: Sketch,
@@ -219,15 +213,9 @@ fn the_synthesizer_meets_its_bar() {
         "  duration off the pen's max {:.4} s  [{}]",
         w.duration.0, w.duration.1
     );
-    // REGRESSED on branch `motion` (issue 14, joint limits): the bar is
-    // skate 0.5 px, below ground 1 px, landing 0.05 H. The limits move
-    // some feet (walking backward lands toe first and slides; a stance
-    // ankle at its limit; a stomp's landing), measured 10.9 px, 3.6 px and
-    // 0.057 H. These guard against worse until fixed; see docs/motion.md,
-    // "What is left".
-    assert!(w.skate.0 <= ISSUE_14_SKATE, "skate");
-    assert!(w.below.0 <= ISSUE_14_BELOW, "below ground");
-    assert!(w.landing.0 <= ISSUE_14_LANDING, "landing");
+    assert!(w.skate.0 <= 0.5, "skate");
+    assert!(w.below.0 <= 1.0, "below ground");
+    assert!(w.landing.0 <= 0.05, "landing");
     assert!(w.apex.0 <= 0.10, "apex");
     assert!(w.flip.0 <= 0.10, "flip");
     assert!(w.duration.0 <= 1.0 / 60.0, "duration");

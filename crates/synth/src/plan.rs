@@ -471,7 +471,9 @@ impl<'a> Plan<'a> {
         // Where it lands: the heel as the planted leg will stand on it, the
         // toe where that puts the ankle at x1 (a toe-first landing's ankle
         // stands behind its toe, not over the drawn spot).
-        let land_lift = self.land_lift.unwrap_or(heel).max(heel);
+        // (The kind's own heel, not the one blending in from the last
+        // motion, so the spot does not move as it blends.)
+        let land_lift = self.land_lift.unwrap_or(self.gait.heel).max(self.gait.heel);
         let land_toe = rig.toe_for(to_x, land_lift);
         let land = rig.ankle_for(land_toe, land_lift);
         // The foot in the air at swing progress s: its ankle and pitch.
@@ -488,7 +490,9 @@ impl<'a> Plan<'a> {
             let base_y = from.y + (land.y - from.y) * smooth(s);
             // The toe clears the floor from the moment it leaves (a foot
             // pitched toe-down would drag its toe along otherwise).
-            let pitch = from_pitch + (land_lift - from_pitch) * smooth(s);
+            // (Pitched for landing by the set-down, so its toe is then
+            // over its spot too.)
+            let pitch = from_pitch + (land_lift - from_pitch) * smooth((s / SET_DOWN).min(1.0));
             let mut ankle = Vec2::new(x, base_y - lift * arc);
             let toe_y = ankle.y + doodle_character::turn(rig.foot, -rig.fwd * pitch).y;
             let floor = rig.ground - TOE_CLEARANCE * rig.h * (PI * s).sin();
