@@ -109,6 +109,15 @@ const TOE_CLEARANCE: f32 = 0.012;
 const PRE_SWING: f32 = 0.15;
 const PRE_SWING_HEEL: f32 = 35.0;
 
+/// The least time the pre-swing's heel rise takes, seconds: rising in one
+/// key bent the knee 60° at once.
+const PRE_SWING_TIME: f32 = 0.06;
+
+/// The fastest a swinging knee bends and straightens, degrees a second:
+/// about a sprint's (Mann & Hagy 1980 measure some 1,000–1,400°/s; `doodle
+/// check` allows twice it between two keys).
+const KNEE_RATE: f32 = 1350.0;
+
 /// The part of a swing by which the foot is over its landing spot: it
 /// then sets down without moving along (a foot still travelling as its toe
 /// touches skates; walking backward lands toe first).
@@ -430,7 +439,12 @@ impl<'a> Plan<'a> {
             Foot::Air { .. } => None,
         };
         let (s_off, toe_off_pitch) = match preswing {
-            Some((_, h0)) => (PRE_SWING, h0.max(PRE_SWING_HEEL.to_radians())),
+            Some((_, h0)) => {
+                // (Less in a quick step: the heel rises no faster than
+                // PRE_SWING_HEEL in PRE_SWING_TIME.)
+                let quick = (PRE_SWING * (self.t1 - self.t0) / PRE_SWING_TIME).min(1.0);
+                (PRE_SWING, h0.max(PRE_SWING_HEEL.to_radians() * quick))
+            }
             None => (0.0, self.start_pitch(self.swing)),
         };
         if let Some((toe, h0)) = preswing
@@ -464,8 +478,15 @@ impl<'a> Plan<'a> {
         // At most what bends the knee to the kind's `knee_peak` with the
         // foot under the hip: a higher arc marches (hip and knee up in front),
         // never past that.
+        // A quick step bends its knee less: no further than it can bend and
+        // straighten again in the swing's time at KNEE_RATE.
+        let swing_time = (self.t1 - self.t0) * (1.0 - s_off);
+        let knee_peak = self
+            .gait
+            .knee_peak
+            .min(KNEE_RATE.to_radians() * swing_time / PI);
         let lift = (self.gait.lift * drawn * self.within(1.0))
-            .min(rig.lift_for_knee(self.gait.knee_peak))
+            .min(rig.lift_for_knee(knee_peak))
             .max(0.0);
         let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
         // Where it lands: the heel as the planted leg will stand on it, the

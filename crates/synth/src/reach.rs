@@ -35,6 +35,8 @@ pub struct Adaptation {
     /// of the heels rising (which bends the knees further, a runaway that
     /// snapped the knees at touchdowns).
     pub sit: f32,
+    /// How much more the trunk leans than the hip's excess.
+    pub lean_over: f32,
 }
 
 pub const ADAPT: Adaptation = Adaptation {
@@ -42,6 +44,7 @@ pub const ADAPT: Adaptation = Adaptation {
     drop: 0.35,
     steps: 12,
     sit: 0.3,
+    lean_over: 1.25,
 };
 
 impl Anatomy {
@@ -240,7 +243,10 @@ impl Anatomy {
             return (pelvis, lean);
         }
         let room = (self.limits.kept(Measure::Lean).max - self.rest_lean - lean).max(0.0);
-        let lean = lean + over.min(ADAPT.lean).min(room);
+        // (A little more than the excess: leaning also moves the hip, and a
+        // lean just short of enough sent the body to lower itself, which
+        // may bend a trailing knee onto its toe in one key.)
+        let lean = lean + (over * ADAPT.lean_over).min(ADAPT.lean).min(room);
         if self.overreach(body, pelvis, lean) <= 0.0 {
             return (pelvis, lean);
         }
