@@ -14,6 +14,12 @@ use std::f32::consts::FRAC_PI_2;
 /// The soft part of a free leg's reach ([`ik::solve_soft`]).
 const SOFT_REACH: f32 = 0.08;
 
+/// Halvings of the search for the heel lift at which a planted leg
+/// reaches (2⁻¹² of the ankle's range), and rounds of correcting the lift
+/// by the ankle's excess.
+const PLANT_BISECTIONS: usize = 12;
+const PLANT_ROUNDS: usize = 4;
+
 /// How far above the floor a free foot's toe stays, px: just over what
 /// counts as on the ground (0.5 px), so a foot in the air never drags.
 const FREE_TOE_CLEARANCE: f32 = 0.6;
@@ -202,27 +208,59 @@ impl Anatomy {
     /// A planted leg: the heel raised until the leg reaches the ankle (the
     /// toe never moves), and further while the ankle would dorsiflex past
     /// its limit (a deep crouch comes up on the toes, as people's heels do),
-    /// up to the ankle's plantarflexion limit; the leg solved and the heel
-    /// lift it stands on.
+    /// up to the ankle's plantarflexion limit, and lowered where the foot
+    /// would plantarflex past it; the leg solved and the heel lift it
+    /// stands on.
+    ///
+    /// Every step is continuous in the hip and the toe, so the pose is: the
+    /// least lift that reaches, by bisection (the ankle nears the hip as
+    /// the heel rises), then [`PLANT_ROUNDS`] corrections of the lift by
+    /// what the ankle reads past its range. (Taking the first lift, in 1°
+    /// steps, at which the ankle read within its range jumped between two
+    /// far apart lifts as the hip moved a pixel: raising the heel bends
+    /// the knee, which tilts the shank and dorsiflexes the ankle again.)
     pub(super) fn plant(&self, side: Side, hip: Vec2, toe: Vec2, heel: f32) -> (ik::Leg, f32) {
         let reach = (self.thigh + self.shin) * 0.999;
-        let ankle_range = self.limits.kept(super::limits::Measure::Ankle);
-        let step = 1f32.to_radians();
-        let mut lift = heel;
+        let range = self.limits.kept(super::limits::Measure::Ankle);
         let solve = |lift: f32| {
             let ankle = self.ankle_for(toe, lift);
-            (
-                ankle,
-                ik::solve(hip, ankle, self.thigh, self.shin, self.fwd),
-            )
+            ik::solve(hip, ankle, self.thigh, self.shin, self.fwd)
         };
-        let (mut ankle, mut leg) = solve(lift);
-        while lift < ankle_range.max
-            && (hip.distance(ankle) > reach
-                || self.ankle_reading(side, leg.ankle - leg.knee, lift) < ankle_range.min)
-        {
-            lift = (lift + step).min(ankle_range.max);
-            (ankle, leg) = solve(lift);
+        let short = |lift: f32| hip.distance(self.ankle_for(toe, lift)) > reach;
+        let mut floor = heel;
+        if short(heel) {
+            let (mut lo, mut hi) = (heel, range.max.max(heel));
+            if short(hi) {
+                return (solve(hi), hi);
+            }
+            for _ in 0..PLANT_BISECTIONS {
+                let mid = 0.5 * (lo + hi);
+                if short(mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            floor = hi;
+        }
+        let mut lift = floor;
+        let mut leg = solve(lift);
+        for _ in 0..PLANT_ROUNDS {
+            let read = self.ankle_reading(side, leg.ankle - leg.knee, lift);
+            let want = lift + range.clamp(read) - read;
+            // Within the ankle's range of lifts, and never below what
+            // reaches (nor, for dorsiflexion, below what was asked: a foot
+            // plantarflexed past its range lowers its heel).
+            let lowest = if read > range.max { 0.0 } else { floor };
+            let mut next = want.clamp(lowest.min(range.max), range.max.max(floor));
+            if next < floor && short(next) {
+                next = floor;
+            }
+            if (next - lift).abs() < 1e-5 {
+                break;
+            }
+            lift = next;
+            leg = solve(lift);
         }
         (leg, lift)
     }
