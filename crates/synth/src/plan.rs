@@ -255,6 +255,7 @@ impl<'a> Plan<'a> {
         // A little short of full reach, so the foot it releases can still
         // follow its lift (a target out of reach would drag the toe).
         let reach = (self.rig.thigh + self.rig.shin) * 0.98;
+        let ankle_max = self.rig.limits.kept(super::limits::Measure::Ankle).max;
         (0..=100)
             .map(|i| i as f32 / 100.0)
             .find(|&u| {
@@ -263,7 +264,14 @@ impl<'a> Plan<'a> {
                 // as far as the rig's adaptation goes.
                 let lunge = Vec2::new(0.0, LUNGE * ADAPT.drop * (self.rig.thigh + self.rig.shin));
                 let hip = self.pelvis_at(u, t) + self.rig.hip + lunge;
-                hip.distance(ankle) > reach
+                // Or reached only on a toe pointed past the ankle's range
+                // (walking backward, raising the heel moves the ankle away
+                // from the hip).
+                let (leg, lift) = self.rig.plant(self.start.lead, hip, toe, self.gait.heel);
+                let read = self
+                    .rig
+                    .ankle_reading(self.start.lead, leg.ankle - leg.knee, lift);
+                hip.distance(ankle) > reach || read > ankle_max
             })
             .unwrap_or(f32::INFINITY)
     }
