@@ -14,6 +14,10 @@ use motion_doodle::synth::{Settings, Span, synthesize};
 
 const FPS: f64 = 60.0;
 
+/// The most key-to-key spikes allowed over the corpus (see
+/// `no_angle_track_jumps_between_consecutive_keys`): what is measured now.
+const SPIKE_RATCHET: usize = 267;
+
 struct Case {
     name: String,
     sketch: Sketch,
@@ -355,13 +359,13 @@ fn no_angle_track_jumps_between_consecutive_keys() {
     );
     // A ratchet on the snaps that remain (1204 before the fixes of the
     // export issue; see its note): fewer is better, more is a regression.
-    // REGRESSED on branch `motion` (issue 14): 155 allowed before, 604 now,
-    // mostly knees at a jump's or flip's touchdown where the clamped free
-    // foot becomes a planted one (docs/motion.md, "What is left"); issue
-    // 14 asks at most 20.
+    // Issue 14 asks at most 20 (144 on main before it; 604 after its
+    // first joint limits, mostly knees at touchdowns, where a clamped free
+    // foot became a planted one). This ratchet holds what the synthesizer
+    // reaches now (docs/motion.md, "What is left").
     assert!(
-        spikes.len() <= 610,
-        "{} spikes, more than the 610 allowed",
+        spikes.len() <= SPIKE_RATCHET,
+        "{} spikes, more than the {SPIKE_RATCHET} allowed",
         spikes.len()
     );
     assert!(

@@ -42,6 +42,16 @@ pub enum FootGoal {
     /// from the leg hanging straight down in the root's frame (not the
     /// leaning torso's), so that no flexion is the standing leg.
     Tucked { hip: f32, knee: f32 },
+    /// Swinging, by angles ([`super::swing`]): hip and knee flexion as for
+    /// `Tucked`, the foot pitched toe-down by `pitch` from its rest angle,
+    /// flexed further where the toe would come within `clear` px of the
+    /// floor.
+    Swung {
+        hip: f32,
+        knee: f32,
+        pitch: f32,
+        clear: f32,
+    },
 }
 
 /// The body at one moment.
@@ -355,6 +365,17 @@ impl Anatomy {
                     thigh_d - self.fwd * knee,
                     thigh_d - self.fwd * knee,
                 )
+            }
+            FootGoal::Swung {
+                hip: flex,
+                knee,
+                pitch,
+                clear,
+            } => {
+                let (flex, knee, pitch) =
+                    self.swung(side, hip, (root, torso), (flex, knee, pitch), clear);
+                let thigh_d = root + self.fwd * flex;
+                (thigh_d, thigh_d - self.fwd * knee, -self.fwd * pitch)
             }
             FootGoal::Free { ankle, pitch } => {
                 let (leg, pitch) = self.free(side, hip, ankle, pitch, torso, split);

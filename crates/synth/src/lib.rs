@@ -31,6 +31,7 @@ mod pipeline;
 mod plan;
 mod reach;
 mod sampler;
+mod swing;
 
 /// An angle wrapped into (−π, π] (the curves library's).
 pub use doodle_curves::planar::wrap_angle as wrap;
@@ -116,7 +117,7 @@ const CARRY: f32 = 0.1;
 /// where the two already agree. (Carrying a free foot's ankle as well was
 /// tried: it pushed feet near the ground below it, up to 10 px.)
 #[derive(Clone, Copy, Debug, Default)]
-struct Carry {
+pub(crate) struct Carry {
     pelvis: Vec2,
     turn: f32,
 }
@@ -238,7 +239,11 @@ impl Synth {
             // A gap: hold the pose until the motion starts.
             self.hold_last();
         }
-        let plan = Plan::new(&self.rig, motion, self.state, start, end);
+        let mut plan = Plan::new(&self.rig, motion, self.state, start, end);
+        // The body carried over from where the last motion left it (see
+        // `Carry`), so no joint jumps where one motion meets the next.
+        plan.carry = Carry::between(&self.last_body, &plan.body_raw(start));
+        plan.prepare();
         // Keys on the clip's own grid of 1 / rate (so frames at the rate, or
         // at any divisor of it, fall on keys), plus the motion's ends.
         let rate = s.rate.max(1.0);
@@ -257,10 +262,7 @@ impl Synth {
         let interp = Interp::Hermite;
         // A pose that is not finite (a degenerate skeleton) keeps the last
         // good one: the clip must always be valid.
-        // The body carried over from where the last motion left it (see
-        // `Carry`), so no joint jumps where one motion meets the next.
-        let carry = Carry::between(&self.last_body, &plan.body(start));
-        let body_at = |t: f32| carry.apply(plan.body(t), t - start);
+        let body_at = |t: f32| plan.body(t);
         let mut last = self.rig.pose(&body_at(start));
         self.last_body = body_at(end);
         let samples: Vec<(f32, doodle_character::Pose)> = times

@@ -2,9 +2,11 @@
 //! fitted to what the doodle carries (landing x, apex height, the pen's
 //! timing), starting from where the last motion left the body.
 
+use super::Carry;
 use super::body::{Anatomy, Body, FootGoal};
 use super::library::{Gait, Library, Upper};
 use super::reach::ADAPT;
+use super::swing::{LegAngles, Swing};
 use doodle_character::{Joint, Side};
 use doodle_curves::smoothstep as smooth;
 use doodle_curves::{Curve, TimingCurve};
@@ -118,6 +120,10 @@ const PRE_SWING_TIME: f32 = 0.06;
 /// check` allows twice it between two keys).
 const KNEE_RATE: f32 = 1350.0;
 
+/// How far above the floor a swinging toe stays at the least, px: just
+/// over what counts as on the ground (0.5 px).
+const SWING_CLEARANCE: f32 = 0.6;
+
 /// The part of a swing by which the foot is over its landing spot: it
 /// then sets down without moving along (a foot still travelling as its toe
 /// touches skates; walking backward lands toe first).
@@ -180,6 +186,10 @@ pub struct Plan<'a> {
     /// it (more than asked where the leg cannot reach or the ankle would
     /// dorsiflex past its limit): the swinging foot arrives so pitched.
     land_lift: Option<f32>,
+    /// The step's swing in joint space, once prepared ([`Plan::prepare`]).
+    swing_path: Option<Swing>,
+    /// Where the last motion left the body, faded out at the start.
+    pub carry: Carry,
 }
 
 impl<'a> Plan<'a> {
@@ -226,19 +236,94 @@ impl<'a> Plan<'a> {
             pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
             release: f32::INFINITY,
             land_lift: None,
+            swing_path: None,
+            carry: Carry::default(),
         };
         plan.release = plan.find_release();
-        if matches!(
-            motion.kind,
-            MotionKind::Walk | MotionKind::Tiptoe | MotionKind::Stomp | MotionKind::StompInPlace
-        ) {
-            // Twice: the toe is placed for the lift (see `step`), which
-            // moves it a little.
-            for _ in 0..2 {
-                plan.land_lift = rig.planted_lift(&plan.body(plan.t1), plan.swing);
+        plan
+    }
+
+    /// What a step works out from its own poses, once its carry is set:
+    /// the heel lift it lands on, then its swing from the leg it leaves
+    /// the ground with to the leg it sets down with.
+    pub fn prepare(&mut self) {
+        use MotionKind::*;
+        if !matches!(self.motion.kind, Walk | Tiptoe | Stomp | StompInPlace) {
+            return;
+        }
+        // Twice: the toe is placed for the lift (see `step`), which moves
+        // it a little.
+        for _ in 0..2 {
+            self.land_lift = self.rig.planted_lift(&self.body(self.t1), self.swing);
+        }
+        // Walking backward keeps the foot path (`step`'s `free_at`): the
+        // normative swing is a forward one, and a backward leg's straight
+        // knee lerped behind the body scrapes its toe, which only a knee
+        // snapped up by tens of degrees in a key would clear.
+        if self.dir * self.rig.fwd < 0.0 {
+            return;
+        }
+        let preswing = matches!(self.start.feet[idx(self.swing)], Foot::Planted { .. });
+        let s_off = if preswing { PRE_SWING } else { 0.0 };
+        let leg_at = |u: f32| {
+            let body = self.body(self.t0 + u.clamp(0.0, 1.0) * (self.t1 - self.t0));
+            LegAngles::of(self.rig, &self.rig.pose(&body), body.turn, self.swing)
+        };
+        // Just inside the pre-swing and the set-down, whose legs are solved
+        // by IK.
+        let eps = 1e-4;
+        let from = if preswing {
+            leg_at(self.u_at(s_off) - eps)
+        } else {
+            leg_at(0.0)
+        };
+        let to = leg_at(self.u_at(s_off + SET_DOWN * (1.0 - s_off)) + eps);
+        let knee_peak = self.rig.knee_for_lift(self.swing_lift(s_off));
+        self.swing_path = Some(Swing {
+            from,
+            to,
+            knee_peak,
+        });
+    }
+
+    /// The u at which the motion's progress reaches `s`.
+    fn u_at(&self, s: f32) -> f32 {
+        let (mut lo, mut hi) = (0.0f32, 1.0f32);
+        for _ in 0..20 {
+            let mid = 0.5 * (lo + hi);
+            if self.progress(mid) < s {
+                lo = mid;
+            } else {
+                hi = mid;
             }
         }
-        plan
+        hi
+    }
+
+    /// How high a step's swinging ankle rises under the hip, px.
+    fn swing_lift(&self, s_off: f32) -> f32 {
+        let rig = self.rig;
+        // The toe rises with the drawn height, at most to the knee's peak.
+        let drawn = if self.motion.height > 0.0 {
+            self.motion.height
+        } else {
+            0.15 * rig.h
+        };
+        // (A step drawn in less than DIP_TIME lifts its foot less: a knee
+        // cannot rise and stamp in a few hundredths of a second.)
+        // At most what bends the knee to the kind's `knee_peak` with the
+        // foot under the hip: a higher arc marches (hip and knee up in
+        // front), never past that. A quick step bends its knee less: no
+        // further than it can bend and straighten again in the swing's
+        // time at KNEE_RATE.
+        let swing_time = (self.t1 - self.t0) * (1.0 - s_off);
+        let knee_peak = self
+            .gait
+            .knee_peak
+            .min(KNEE_RATE.to_radians() * swing_time / PI);
+        (self.gait.lift * drawn * self.within(1.0))
+            .min(rig.lift_for_knee(knee_peak))
+            .max(0.0)
     }
 
     /// The first moment of a step at which the stance foot, heel raised as
@@ -327,8 +412,13 @@ impl<'a> Plan<'a> {
         self.rig.ground - self.rig.stand
     }
 
-    /// The body at clip time t.
+    /// The body at clip time t, carried from where the last motion left it.
     pub fn body(&self, t: f32) -> Body {
+        self.carry.apply(self.body_raw(t), t - self.t0)
+    }
+
+    /// The body at clip time t as this motion plans it.
+    pub fn body_raw(&self, t: f32) -> Body {
         let u = ((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0);
         use MotionKind::*;
         match self.motion.kind {
@@ -347,7 +437,7 @@ impl<'a> Plan<'a> {
         let feet = b.feet.map(|f| match f {
             FootGoal::Planted { toe, heel } => Foot::Planted { toe, heel },
             FootGoal::Free { ankle, pitch } => Foot::Air { ankle, pitch },
-            FootGoal::Tucked { .. } => Foot::Planted {
+            FootGoal::Tucked { .. } | FootGoal::Swung { .. } => Foot::Planted {
                 toe: self.rig.toe_for(self.x1, heel),
                 heel,
             },
@@ -476,26 +566,7 @@ impl<'a> Plan<'a> {
         let to_x = if in_place { from.x } else { self.x1 };
         // The toe rises with the drawn height, at most to the knee; a stomp
         // lifts high early and strikes down late.
-        let drawn = if self.motion.height > 0.0 {
-            self.motion.height
-        } else {
-            0.15 * rig.h
-        };
-        // (A step drawn in less than DIP_TIME lifts its foot less: a knee
-        // cannot rise and stamp in a few hundredths of a second.)
-        // At most what bends the knee to the kind's `knee_peak` with the
-        // foot under the hip: a higher arc marches (hip and knee up in front),
-        // never past that.
-        // A quick step bends its knee less: no further than it can bend and
-        // straighten again in the swing's time at KNEE_RATE.
-        let swing_time = (self.t1 - self.t0) * (1.0 - s_off);
-        let knee_peak = self
-            .gait
-            .knee_peak
-            .min(KNEE_RATE.to_radians() * swing_time / PI);
-        let lift = (self.gait.lift * drawn * self.within(1.0))
-            .min(rig.lift_for_knee(knee_peak))
-            .max(0.0);
+        let lift = self.swing_lift(s_off);
         let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
         // Where it lands: the heel as the planted leg will stand on it, the
         // toe where that puts the ankle at x1 (a toe-first landing's ankle
@@ -551,6 +622,9 @@ impl<'a> Plan<'a> {
                 ),
                 heel: pitch + (land_lift - pitch) * ky,
             }
+        } else if let Some(swing) = &self.swing_path {
+            let clear = SWING_CLEARANCE + TOE_CLEARANCE * rig.h * (PI * s).sin();
+            swing.at(s / SET_DOWN, clear)
         } else {
             let (ankle, pitch) = free_at(s);
             FootGoal::Free { ankle, pitch }
