@@ -61,9 +61,9 @@ const HIP_FLEXION: f32 = 125.0;
 const KNEE_FLEXION: f32 = 150.0;
 const KNEE_HYPEREXTENSION: f32 = 5.0;
 
-/// The share of short walk steps inside the envelope that must not fall
-/// (issue 14 asks 0.95).
-const WALK_ENVELOPE_RATCHET: f64 = 0.6;
+/// The share of short walk steps (at most 0.6 H) that must keep the hip
+/// within −20..70° and the knee at most 100°: issue 14's bar.
+const WALK_ENVELOPE: f64 = 0.95;
 
 #[derive(Default)]
 struct Tally {
@@ -224,10 +224,8 @@ fn assert_bar(t: &Tally) {
         let (_, out) = t.kinds.get(&kind).copied().unwrap_or_default();
         assert_eq!(out, 0, "{kind}: {out} frames outside");
     }
-    // The bar asks 95%; this is a ratchet on what the walk reaches now
-    // (docs/motion.md, "What is left"): more is better, less a regression.
     assert!(
-        t.envelope.0 as f64 >= WALK_ENVELOPE_RATCHET * t.envelope.1 as f64,
+        t.envelope.0 as f64 >= WALK_ENVELOPE * t.envelope.1 as f64,
         "walk envelope {} of {}",
         t.envelope.0,
         t.envelope.1

@@ -79,6 +79,20 @@ const LUNGE: f32 = 0.0;
 /// The fewest seconds a released stance foot takes to lift off.
 const RELEASE_LIFT: f32 = 0.1;
 
+/// How high a released stance foot rises, in H: stepping forward it is
+/// behind the body, where rising folds the heel toward the buttock (a
+/// run's swing); stepping backward it is in front, where rising lifts the
+/// thigh instead, so it rises about as high as a walk's swing foot (half
+/// an arc of 0.12 H) and follows the pelvis back, keeping the hip inside
+/// the walk's −20..70° (issue 14's envelope).
+const RELEASE_RISE: f32 = 0.25;
+const RELEASE_RISE_BACKWARD: f32 = 0.06;
+
+/// How much of its distance in front of the pelvis a released foot of a
+/// backward step takes back by the end of its lift (the leg swings back
+/// under the body, toward the next step behind).
+const RELEASE_GATHER: f32 = 0.5;
+
 fn idx(side: Side) -> usize {
     match side {
         Side::Near => 0,
@@ -671,11 +685,36 @@ impl<'a> Plan<'a> {
             let since = (u - self.release) * duration / lift_time;
             // (Eased out: the toe leaves at once, then slows.)
             let v = since.min(1.0);
-            let up = 0.25 * rig.h * v * (2.0 - v);
-            let along = self.dir * 0.1 * rig.h * since * since;
+            let backward = self.dir * rig.fwd < 0.0;
+            let rise = if backward {
+                RELEASE_RISE_BACKWARD
+            } else {
+                RELEASE_RISE
+            };
+            let up = rise * rig.h * v * (2.0 - v);
+            let along = if backward {
+                // With the pelvis from where it was at the release, and
+                // drawn back toward under it.
+                let t = self.t0 + self.release * duration;
+                let at_release = self.pelvis_at(self.release, t).x;
+                let gather = at_release - rig.pelvis_over_ankle.x - ankle.x;
+                (pelvis.x - at_release + gather * RELEASE_GATHER) * smooth(v)
+            } else {
+                self.dir * 0.1 * rig.h * since * since
+            };
+            // Stepping backward the foot levels as it leaves, its heel
+            // coming down about the toe, rather than the leg folding up
+            // under a foot left on its toe in front of the body.
+            let (ankle, pitch) = match self.start.feet[idx(stance)] {
+                Foot::Planted { toe, .. } if backward => {
+                    let pitch = heel * (1.0 - smooth(v));
+                    (rig.ankle_for(toe, pitch), pitch)
+                }
+                _ => (ankle, heel),
+            };
             feet[idx(stance)] = FootGoal::Free {
                 ankle: ankle + Vec2::new(along, -up),
-                pitch: heel,
+                pitch,
             };
         }
         self.upright(pelvis, upper, feet)
