@@ -149,6 +149,12 @@ const SET_DOWN: f32 = 0.85;
 /// 10–15° of extension against 25–30° of flexion at double support).
 const CONTACT_SHARE: f32 = 0.35;
 
+/// How much of its tuck a hop's free foot keeps when the hop lands.
+const HOP_HOLD: f32 = 0.5;
+
+/// Seconds over which a pause sets down a foot left in the air.
+const PAUSE_SET_DOWN: f32 = 0.15;
+
 /// The parts of a flip's flight in which the legs fold into the tuck and
 /// after which they unfold for landing.
 const FOLD: f32 = 0.15;
@@ -438,7 +444,7 @@ impl<'a> Plan<'a> {
         match self.motion.kind {
             Walk | Tiptoe | Stomp | StompInPlace => self.step(u, t),
             Shuffle => self.shuffle(u, t),
-            Pause => self.hold(),
+            Pause => self.hold(t),
             Hop | Jump | Leap | JumpInPlace => self.flight(u, t),
             FrontFlip | BackFlip => self.flip(u, t),
         }
@@ -524,12 +530,25 @@ impl<'a> Plan<'a> {
         self.start.feet[idx(side)].ankle(self.rig)
     }
 
-    fn hold(&self) -> Body {
-        self.upright(
-            self.start.pelvis,
-            self.start.upper,
-            self.start.feet.map(|f| f.goal()),
-        )
+    /// Standing as the last motion left the body; a foot left in the air
+    /// comes down over [`PAUSE_SET_DOWN`] seconds.
+    fn hold(&self, t: f32) -> Body {
+        let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
+        let feet = self.start.feet.map(|f| match f {
+            Foot::Air { ankle, pitch } if k < 1.0 => {
+                let ground = Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h);
+                FootGoal::Free {
+                    ankle: ankle.lerp(ground, k),
+                    pitch: pitch * (1.0 - k),
+                }
+            }
+            Foot::Air { ankle, .. } => FootGoal::Planted {
+                toe: self.rig.toe_for(ankle.x, 0.0),
+                heel: 0.0,
+            },
+            planted => planted.goal(),
+        });
+        self.upright(self.start.pelvis, self.start.upper, feet)
     }
 
     /// A step on the ground: the stance foot stays planted, the swing foot
@@ -788,6 +807,18 @@ impl<'a> Plan<'a> {
         Vec2::new(x, self.rig.ground - self.rig.ankle_h)
     }
 
+    /// Where a foot that does not push off is tucked to: drawn up by
+    /// `tuck` from where it stood, or, left in the air, from the ground
+    /// under it.
+    fn tucked(&self, side: Side, tuck: Vec2) -> Vec2 {
+        match self.start.feet[idx(side)] {
+            Foot::Planted { .. } => self.start_ankle(side) - tuck,
+            Foot::Air { ankle, .. } => {
+                Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h) - tuck
+            }
+        }
+    }
+
     /// How much of a crouch or an absorb fits a phase taking `part` of the
     /// motion: all of it in [`DIP_TIME`] seconds or more, less in a shorter
     /// one (a quickly drawn hop dips less), so the knees never fold and
@@ -838,7 +869,7 @@ impl<'a> Plan<'a> {
                 if !off.contains(&side) {
                     // A foot left in the air levels out as it tucks.
                     feet[idx(side)] = FootGoal::Free {
-                        ankle: from - tuck * smooth(v),
+                        ankle: from.lerp(self.tucked(side, tuck), smooth(v)),
                         pitch: self.start_pitch(side) * (1.0 - smooth(v)),
                     };
                 } else if from.distance(to) > 0.5 {
@@ -869,10 +900,11 @@ impl<'a> Plan<'a> {
             let w = (u - a) / (b - a);
             let rise = 4.0 * self.motion.height * w * (1.0 - w);
             for side in [Side::Near, Side::Far] {
-                let mut from = self.pushoff(side);
-                if !off.contains(&side) {
-                    from -= tuck;
-                }
+                let from = if off.contains(&side) {
+                    self.pushoff(side)
+                } else {
+                    self.tucked(side, tuck)
+                };
                 let mut to = self.touchdown(side);
                 if !on.contains(&side) {
                     to -= tuck;
@@ -893,8 +925,15 @@ impl<'a> Plan<'a> {
             let v = (u - b) / (1.0 - b);
             for side in [Side::Near, Side::Far] {
                 let at = self.touchdown(side);
-                feet[idx(side)] = if on.contains(&side) || v >= 1.0 {
+                let hop = self.motion.kind == MotionKind::Hop;
+                feet[idx(side)] = if on.contains(&side) || (v >= 1.0 && !hop) {
                     down(at)
+                } else if hop {
+                    // A hop's free foot stays up, held at part of its
+                    // tuck: the next hop lifts it from there (set down
+                    // and lifted again, it snapped the knee at the hops'
+                    // meeting), a step swings it, a pause sets it down.
+                    free(at - tuck * (1.0 - (1.0 - HOP_HOLD) * smooth(v)))
                 } else {
                     free(at - tuck * (1.0 - smooth(v)))
                 };
