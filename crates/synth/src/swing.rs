@@ -19,10 +19,12 @@ use doodle_sketch::Link;
 use glam::Vec2;
 use std::f32::consts::PI;
 
-/// Where in the swing the knee peaks: `s^KNEE_SHAPE` = ½, so s ≈ 0.35 (the
+/// The knee's bump over the swing falls as `sin(π s^KNEE_SHAPE)`, which
+/// peaks where `s^KNEE_SHAPE` = ½, at s ≈ 0.35 ([`KNEE_PEAK_AT`]): the
 /// normative knee peaks at about 73% of the cycle, a third of the way
-/// through a swing from 60% to 100%).
+/// through a swing from 60% to 100% (Winter 1991).
 const KNEE_SHAPE: f32 = 0.66;
+const KNEE_PEAK_AT: f32 = 0.35;
 
 /// The knee peak of a plain walk, degrees (Winter 1991): a swing that
 /// bends the knee further marches, the thigh lifting in front too.
@@ -80,10 +82,9 @@ impl Swing {
         let (a, b) = (self.from, self.to);
         let k = smooth(s);
         let lerp = |x: f32, y: f32| x + (y - x) * k;
-        let peak_at = 0.5f32.powf(1.0 / KNEE_SHAPE);
-        let base_at_peak = a.knee + (b.knee - a.knee) * smooth(peak_at);
+        let base_at_peak = a.knee + (b.knee - a.knee) * smooth(KNEE_PEAK_AT);
         let bump = (self.knee_peak - base_at_peak).max(0.0);
-        let shape = (PI * s.clamp(0.0, 1.0).powf(KNEE_SHAPE)).sin();
+        let shape = knee_bump(s);
         let march = MARCH_HIP * (self.knee_peak - WALK_KNEE_PEAK.to_radians()).max(0.0);
         FootGoal::Swung {
             hip: lerp(a.hip, b.hip) + march * (PI * s).sin().powi(2),
@@ -91,6 +92,19 @@ impl Swing {
             pitch: lerp(a.pitch, b.pitch),
             clear,
         }
+    }
+}
+
+/// The knee's bump over the swing, 0 at lift-off and set-down, 1 at
+/// [`KNEE_PEAK_AT`]: it rises eased from the toe-off (`sin(π s^0.66)`
+/// rises at an unbounded rate there, and bent a straight trailing knee
+/// some 60° in the swing's first key) and falls as [`KNEE_SHAPE`] has it.
+fn knee_bump(s: f32) -> f32 {
+    let s = s.clamp(0.0, 1.0);
+    if s < KNEE_PEAK_AT {
+        smooth(s / KNEE_PEAK_AT)
+    } else {
+        (PI * s.powf(KNEE_SHAPE)).sin()
     }
 }
 
