@@ -65,6 +65,11 @@ const KNEE_HYPEREXTENSION: f32 = 5.0;
 /// within −20..70° and the knee at most 100°: issue 14's bar.
 const WALK_ENVELOPE: f64 = 0.95;
 
+/// How many files of `sketches/` may still fail `doodle check` (issue 14
+/// asks none): a ratchet at what is measured now, the largest key-to-key
+/// step at a jump's take-off and a front flip's.
+const CHECK_FAILING_RATCHET: usize = 2;
+
 #[derive(Default)]
 struct Tally {
     frames: usize,
@@ -255,32 +260,44 @@ fn tuning_doodles_move_within_the_human_range() {
     assert_bar(&t);
 }
 
-/// Every sample sketch keeps every joint within its limits by `doodle
-/// check`'s own report (the library call the command makes). The other
-/// figures are printed: not all sketches pass them yet (see
-/// docs/motion.md, "What is left").
+/// `doodle check` (the library call the command makes) on every file in
+/// `sketches/`: no joint leaves its limits in any. Issue 14 asks every file
+/// to pass every figure; the sketches that do not yet are held by a ratchet
+/// (docs/motion.md, "What is left").
 #[test]
-fn every_sample_sketch_keeps_its_joints_within_limits() {
+fn doodle_check_passes_on_the_sketches() {
     let limits = synth::limits::Limits::builtin();
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sketches");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .expect("sketches/ reads")
+        .map(|e| e.expect("an entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 19, "{} sketches", files.len());
     let mut bad = Vec::new();
     let mut failing = Vec::new();
-    for s in samples::doodle_samples() {
-        let anim = synth::animate(&s.sketch).unwrap();
+    for path in &files {
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        let sketch = Sketch::load(path).expect("the sketch loads");
+        let anim = synth::animate(&sketch).unwrap();
         let r = synth::check::check(&anim, limits);
-        print!("{}", r.text(s.name));
+        print!("{}", r.text(&name));
         if r.outside > 0 {
-            bad.push(s.name);
+            bad.push(name.clone());
         }
         if !r.ok {
-            failing.push(s.name);
+            failing.push(name);
         }
     }
     println!(
-        "doodle check fails on {} sketches: {failing:?}",
-        failing.len()
+        "doodle check passes {} of {}; fails on {failing:?}",
+        files.len() - failing.len(),
+        files.len()
     );
-    // A planted foot's ankle is left past its limit rather than turned
-    // (turning it would move the planted toe): two walks do so now, a
-    // stance ankle at 75–77° of plantarflexion for two frames each.
-    assert!(bad.len() <= 2, "{bad:?}");
+    assert!(bad.is_empty(), "joints outside their limits in {bad:?}");
+    assert!(
+        failing.len() <= CHECK_FAILING_RATCHET,
+        "doodle check fails on {failing:?}"
+    );
 }

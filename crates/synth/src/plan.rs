@@ -112,6 +112,12 @@ fn other(side: Side) -> Side {
 /// plantarflexion (`assets/limits.ron`), as a push-off is.
 const RELEASE_HEEL: f32 = 45.0;
 
+/// The same for a step backward, degrees: there the stance foot is in
+/// front of the body, its shank tilted forward over the toe by some 20°
+/// more, which the ankle reads as plantarflexion too (45° of lift read
+/// 68°, past the ankle's 50°).
+const RELEASE_HEEL_BACKWARD: f32 = 20.0;
+
 /// The least height a swinging toe keeps above the floor mid-swing, in H
 /// (rising from 0 at lift-off and falling to 0 at contact): about 2 cm for
 /// a body of 1.7 m, a little above walking's minimum toe clearance
@@ -356,7 +362,7 @@ impl<'a> Plan<'a> {
         let Foot::Planted { toe, .. } = self.start.feet[idx(self.start.lead)] else {
             return 0.0;
         };
-        let ankle = self.rig.ankle_for(toe, RELEASE_HEEL.to_radians());
+        let ankle = self.rig.ankle_for(toe, self.release_heel());
         // A little short of full reach, so the foot it releases can still
         // follow its lift (a target out of reach would drag the toe).
         let reach = (self.rig.thigh + self.rig.shin) * 0.98;
@@ -673,6 +679,15 @@ impl<'a> Plan<'a> {
         }
     }
 
+    /// The heel lift a step's stance foot pushes off with, radians.
+    fn release_heel(&self) -> f32 {
+        if self.dir * self.rig.fwd < 0.0 {
+            RELEASE_HEEL_BACKWARD.to_radians()
+        } else {
+            RELEASE_HEEL.to_radians()
+        }
+    }
+
     /// A step's stance foot: planted, its heel rising before a long step's
     /// push-off, then released (the step becomes a run).
     fn stance(&self, u: f32, _t: f32, pelvis: Vec2, upper: Upper, mut feet: [FootGoal; 2]) -> Body {
@@ -684,13 +699,13 @@ impl<'a> Plan<'a> {
             let ramp = (HEEL_OFF / (self.t1 - self.t0)).min(self.release).max(1e-3);
             let k = smooth(((u - (self.release - ramp)) / ramp).clamp(0.0, 1.0));
             if let FootGoal::Planted { heel, .. } = &mut feet[idx(self.start.lead)] {
-                *heel = heel.max(RELEASE_HEEL.to_radians() * k);
+                *heel = heel.max(self.release_heel() * k);
             }
         }
         if u >= self.release {
             // A long step: the stance foot pushes off and lifts.
             let stance = self.start.lead;
-            let heel = RELEASE_HEEL.to_radians();
+            let heel = self.release_heel();
             let ankle = match self.start.feet[idx(stance)] {
                 Foot::Planted { toe, .. } => rig.ankle_for(toe, heel),
                 Foot::Air { ankle, .. } => ankle,
