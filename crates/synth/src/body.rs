@@ -14,6 +14,12 @@ use std::f32::consts::FRAC_PI_2;
 /// The soft part of a free leg's reach ([`ik::solve_soft`]).
 const SOFT_REACH: f32 = 0.08;
 
+/// Halvings of the search for the heel lift at which a planted leg
+/// reaches (2⁻¹² of the ankle's range), and rounds of correcting the lift
+/// by the ankle's excess.
+const PLANT_BISECTIONS: usize = 12;
+const PLANT_ROUNDS: usize = 4;
+
 /// How far above the floor a free foot's toe stays, px: just over what
 /// counts as on the ground (0.5 px), so a foot in the air never drags.
 const FREE_TOE_CLEARANCE: f32 = 0.6;
@@ -36,6 +42,16 @@ pub enum FootGoal {
     /// from the leg hanging straight down in the root's frame (not the
     /// leaning torso's), so that no flexion is the standing leg.
     Tucked { hip: f32, knee: f32 },
+    /// Swinging, by angles ([`super::swing`]): hip and knee flexion as for
+    /// `Tucked`, the foot pitched toe-down by `pitch` from its rest angle,
+    /// flexed further where the toe would come within `clear` px of the
+    /// floor.
+    Swung {
+        hip: f32,
+        knee: f32,
+        pitch: f32,
+        clear: f32,
+    },
 }
 
 /// The body at one moment.
@@ -55,6 +71,14 @@ pub struct Body {
     /// Both arms swing together (a take-off's arm swing), not against the
     /// legs.
     pub together: bool,
+    /// A crouch or a landing's absorb: the pelvis sits back rather than
+    /// the heels rise ([`super::reach::Adaptation::sit`]).
+    pub sit: bool,
+    /// A swinging foot setting down (planted, toe first, before it
+    /// touches) and how much of the body's adaptation to it is done, 0 to
+    /// 1 at touchdown: the pelvis and trunk adapt to the landing leg over
+    /// the set-down, not in the key where it starts.
+    pub landing: Option<(Side, f32)>,
 }
 
 /// What the synthesizer needs to know of a skeleton, measured once: its
@@ -178,30 +202,75 @@ impl Anatomy {
         pose
     }
 
+    /// The heel lift a planted foot of `body` stands on once the body has
+    /// adapted ([`Anatomy::pose`]): what a swinging foot lands with, so the
+    /// touchdown does not turn the foot or bend the knee in one key.
+    pub(super) fn planted_lift(&self, body: &Body, side: Side) -> Option<f32> {
+        let i = super::measure::side_index(side);
+        let FootGoal::Planted { toe, heel } = body.feet[i] else {
+            return None;
+        };
+        let (pelvis, lean) = self.adapt(body, self.lean_within(body.upper.lean));
+        let hip = pelvis + turn(self.hip, body.turn - self.fwd * lean);
+        Some(self.plant(side, hip, toe, heel).1)
+    }
+
     /// A planted leg: the heel raised until the leg reaches the ankle (the
     /// toe never moves), and further while the ankle would dorsiflex past
     /// its limit (a deep crouch comes up on the toes, as people's heels do),
-    /// up to the ankle's plantarflexion limit; the leg solved and the heel
-    /// lift it stands on.
+    /// up to the ankle's plantarflexion limit, and lowered where the foot
+    /// would plantarflex past it; the leg solved and the heel lift it
+    /// stands on.
+    ///
+    /// Every step is continuous in the hip and the toe, so the pose is: the
+    /// least lift that reaches, by bisection (the ankle nears the hip as
+    /// the heel rises), then [`PLANT_ROUNDS`] corrections of the lift by
+    /// what the ankle reads past its range. (Taking the first lift, in 1°
+    /// steps, at which the ankle read within its range jumped between two
+    /// far apart lifts as the hip moved a pixel: raising the heel bends
+    /// the knee, which tilts the shank and dorsiflexes the ankle again.)
     pub(super) fn plant(&self, side: Side, hip: Vec2, toe: Vec2, heel: f32) -> (ik::Leg, f32) {
         let reach = (self.thigh + self.shin) * 0.999;
-        let ankle_range = self.limits.kept(super::limits::Measure::Ankle);
-        let step = 1f32.to_radians();
-        let mut lift = heel;
+        let range = self.limits.kept(super::limits::Measure::Ankle);
         let solve = |lift: f32| {
             let ankle = self.ankle_for(toe, lift);
-            (
-                ankle,
-                ik::solve(hip, ankle, self.thigh, self.shin, self.fwd),
-            )
+            ik::solve(hip, ankle, self.thigh, self.shin, self.fwd)
         };
-        let (mut ankle, mut leg) = solve(lift);
-        while lift < ankle_range.max
-            && (hip.distance(ankle) > reach
-                || self.ankle_reading(side, leg.ankle - leg.knee, lift) < ankle_range.min)
-        {
-            lift = (lift + step).min(ankle_range.max);
-            (ankle, leg) = solve(lift);
+        let short = |lift: f32| hip.distance(self.ankle_for(toe, lift)) > reach;
+        let mut floor = heel;
+        if short(heel) {
+            let (mut lo, mut hi) = (heel, range.max.max(heel));
+            if short(hi) {
+                return (solve(hi), hi);
+            }
+            for _ in 0..PLANT_BISECTIONS {
+                let mid = 0.5 * (lo + hi);
+                if short(mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            floor = hi;
+        }
+        let mut lift = floor;
+        let mut leg = solve(lift);
+        for _ in 0..PLANT_ROUNDS {
+            let read = self.ankle_reading(side, leg.ankle - leg.knee, lift);
+            let want = lift + range.clamp(read) - read;
+            // Within the ankle's range of lifts, and never below what
+            // reaches (nor, for dorsiflexion, below what was asked: a foot
+            // plantarflexed past its range lowers its heel).
+            let lowest = if read > range.max { 0.0 } else { floor };
+            let mut next = want.clamp(lowest.min(range.max), range.max.max(floor));
+            if next < floor && short(next) {
+                next = floor;
+            }
+            if (next - lift).abs() < 1e-5 {
+                break;
+            }
+            lift = next;
+            leg = solve(lift);
         }
         (leg, lift)
     }
@@ -256,7 +325,7 @@ impl Anatomy {
 
     /// The ankle's reading for a shank along `shank` and a foot pitched by
     /// `lift` (see [`super::measure`]).
-    fn ankle_reading(&self, side: Side, shank: Vec2, lift: f32) -> f32 {
+    pub(super) fn ankle_reading(&self, side: Side, shank: Vec2, lift: f32) -> f32 {
         let b_shin = Bone::of(doodle_sketch::Link::LowerLeg, side);
         let shin_d = screen_angle(shank) - self.skeleton.rest_angle(b_shin);
         let a_foot = wrap(-self.fwd * lift - shin_d);
@@ -296,6 +365,17 @@ impl Anatomy {
                     thigh_d - self.fwd * knee,
                     thigh_d - self.fwd * knee,
                 )
+            }
+            FootGoal::Swung {
+                hip: flex,
+                knee,
+                pitch,
+                clear,
+            } => {
+                let (flex, knee, pitch) =
+                    self.swung(side, hip, (root, torso), (flex, knee, pitch), clear);
+                let thigh_d = root + self.fwd * flex;
+                (thigh_d, thigh_d - self.fwd * knee, -self.fwd * pitch)
             }
             FootGoal::Free { ankle, pitch } => {
                 let (leg, pitch) = self.free(side, hip, ankle, pitch, torso, split);
