@@ -70,13 +70,14 @@ pub fn turning(pts: &[Point], a: usize, b: usize, scale: f32) -> Vec<f32> {
 pub struct Loops {
     pub count: u32,
     pub clockwise: bool,
-    /// The shortest window that turns one full turn: the first loop, as
-    /// indices into the stretch's turning (add the stretch start).
+    /// The shortest window that turns one full turn, as indices into the
+    /// stretch's turning (add the stretch start); the parse replaces it by
+    /// the roundest such window (`loop_window`).
     pub window: (usize, usize),
 }
 
 /// How far short of a full turn a drawn loop may fall and still count.
-const SHORT_OF_A_TURN: f32 = 0.15;
+pub const SHORT_OF_A_TURN: f32 = 0.15;
 
 pub fn loops(turn: &[f32]) -> Option<Loops> {
     // Largest rise and largest fall of the cumulative turning.
@@ -150,7 +151,10 @@ pub fn centroid(pts: &[Point], a: usize, b: usize) -> Vec2 {
 /// formula, px², unsigned), and how round that is: the isoperimetric
 /// quotient 4πA / P², 1 for a circle, about 0.8 for an ellipse twice as
 /// long as wide, near 0 for a spike whose strokes run back along each other
-/// (or cross, their lobes cancelling).
+/// (or cross, their lobes cancelling). The direct measure, against which
+/// `loop_window`'s prefix sums, which give it for every window at once,
+/// are checked.
+#[cfg(test)]
 pub fn enclosed(pts: &[Point], a: usize, b: usize) -> (f32, f32) {
     if b <= a + 1 {
         return (0.0, 0.0);

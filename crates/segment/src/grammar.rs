@@ -22,7 +22,7 @@
 use super::Params;
 use super::features::{self, Loops};
 use super::prep::{Hold, Point, index_at};
-use super::shape;
+use super::{loop_window, shape};
 use doodle_sketch::{Direction, Facing, MotionKind};
 use glam::Vec2;
 
@@ -413,7 +413,7 @@ impl Context<'_> {
         let l = (pts[b].pos.x - pts[a].pos.x).abs();
         let (h, apex) = features::apex(pts, a, b);
         let turn = features::turning(pts, a, b, self.sz(p.turn_scale));
-        let loops = features::loops(&turn).filter(|l| self.encloses(a, l));
+        let loops = features::loops(&turn).and_then(|l| self.enclosing(a, &turn, l));
         let in_place = l < self.sz(p.in_place);
         let kind = if let Some(Loops { clockwise, .. }) = loops {
             // The loop's sense is the way the body turns (gestures.md).
@@ -452,12 +452,16 @@ impl Context<'_> {
             .is_some_and(|(pointed, rounded)| pointed < self.p.pointed * rounded)
     }
 
-    /// Whether a loop found by its turning is one: its window must enclose
-    /// area, roundly. Tremor adds turning to a spike's tip (and a flicked
-    /// spike's strokes cross), but a spike encloses next to nothing.
-    fn encloses(&self, a: usize, l: &Loops) -> bool {
-        let (area, round) = features::enclosed(self.pts, a + l.window.0, a + l.window.1);
-        area >= self.p.loop_area * self.h * self.h && round >= self.p.loop_round
+    /// A loop found by its turning is one where some stretch that turns a
+    /// full turn encloses area, roundly: that stretch is the loop's window
+    /// (`loop_window`). Tremor adds turning to a spike's tip (and a
+    /// flicked spike's strokes cross), but a spike encloses next to
+    /// nothing.
+    fn enclosing(&self, a: usize, turn: &[f32], l: Loops) -> Option<Loops> {
+        let bars = (self.p.loop_area * self.h * self.h, self.p.loop_round);
+        let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
+        let window = loop_window::roundest(self.pts, a, turn, l.clockwise, amount, bars)?;
+        Some(Loops { window, ..l })
     }
 
     fn gesture(

@@ -25,6 +25,7 @@ pub mod corners;
 mod edits;
 mod features;
 mod grammar;
+mod loop_window;
 pub mod prep;
 mod reader;
 mod shape;
