@@ -22,7 +22,7 @@
 use super::Params;
 use super::features::{self, Loops};
 use super::prep::{Hold, Point, index_at};
-use super::{loop_window, shape};
+use super::{crown, loop_window, shape};
 use doodle_sketch::{Direction, Facing, MotionKind};
 use glam::Vec2;
 
@@ -446,10 +446,19 @@ impl Context<'_> {
     }
 
     /// A pointed arc (a tiptoe) is two near-straight strokes meeting at the
-    /// apex: it is explained better by two lines than by a rounded arc.
+    /// apex: it is explained better by two lines than by a rounded arc,
+    /// the whole arc from take-off to landing (`shape`) and its crown alone
+    /// (`crown`), weighed together (the geometric mean of the two ratios
+    /// of costs): the one judges the arc whole, the other holds where the
+    /// arc's feet were found a little off.
     fn pointed(&self, a: usize, b: usize) -> bool {
-        shape::costs(self.pts, a, b)
-            .is_some_and(|(pointed, rounded)| pointed < self.p.pointed * rounded)
+        let Some((pointed, rounded)) = shape::costs(self.pts, a, b) else {
+            return false;
+        };
+        let whole = pointed / rounded.max(1e-6);
+        let top = crown::costs(self.pts, a, b, self.p.crown)
+            .map_or(whole, |(wedge, cap)| wedge / cap.max(1e-6));
+        (whole * top).sqrt() < self.p.pointed
     }
 
     /// A loop found by its turning is one where some stretch that turns a

@@ -22,6 +22,7 @@
 //! is feeding it sample by sample, so the two always agree.
 
 pub mod corners;
+mod crown;
 mod edits;
 mod features;
 mod grammar;
@@ -87,8 +88,13 @@ pub struct Params {
     pub tiptoe: f32,
     /// An arc is pointed (a tiptoe) when two lines explain its points with
     /// less than this fraction of the squared residual a rounded arc leaves
-    /// (`shape`); 1: whichever explains them better.
+    /// (`shape`), its crown (the points above `crown` of its height)
+    /// taken alone too (`crown`); 1: whichever explains them better. The
+    /// crown starts low enough to hold most of the arc's points, high
+    /// enough to leave out its feet (fitted on the tuning seeds: 0.15
+    /// against 0 to 0.45).
     pub pointed: f32,
+    pub crown: f32,
     /// Tall arcs (hop, jump) rise at least this fraction of their length.
     pub tall: f32,
     /// A pen whose position, averaged over `hold_smooth` seconds, stays in
@@ -134,6 +140,7 @@ impl Default for Params {
             jump: 0.6,
             tiptoe: 0.7,
             pointed: 1.0,
+            crown: 0.15,
             tall: 0.6,
             hold_radius: 0.02,
             hold_time: 0.25,

@@ -1,0 +1,167 @@
+//! Pointed or rounded, judged on an arc's crown alone: its points above
+//! `frac` of its height, against a wedge (two straight flanks meeting at
+//! the apex) and a cap (two parabolic flanks), each with its own apex
+//! position, height and flank steepness, by least squares.
+//!
+//! The whole-arc fit of [`shape`](super::shape) pins both models to the
+//! take-off and the landing; where either is found a little off (a landing
+//! that wanders, a take-off that turns back along the ground), the pinned
+//! models misfit the arc's feet and the feet decide. The crown's fit does
+//! not look at the feet at all: the two fits together judge the arc on its
+//! whole shape and on its top.
+
+use super::prep::Point;
+use glam::Vec2;
+
+/// Bins across the crown, as the whole-arc fit bins its points: every part
+/// of the crown weighs the same, however much a tremor curled there.
+const BINS: usize = 14;
+
+/// The fewest filled bins the crown is fitted on: the models' three
+/// parameters and two to spare.
+const MIN_BINS: usize = 5;
+
+/// Sums of squared residuals of the wedge and the cap over the crown of
+/// pts[a..=b] (None when the crown is too small to fit).
+pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32) -> Option<(f32, f32)> {
+    let (pa, pb) = (pts[a].pos, pts[b].pos);
+    let chord = pb - pa;
+    let len = chord.length();
+    if len < 1e-3 {
+        return None;
+    }
+    let along = chord / len;
+    // The normal pointing up the screen (canvas y grows down).
+    let mut up = along.perp();
+    if up.y > 0.0 {
+        up = -up;
+    }
+    let uv = |p: &Point| {
+        let d = p.pos - pa;
+        Vec2::new(d.dot(along) / len, d.dot(up))
+    };
+    let top = pts[a..=b].iter().map(|p| uv(p).y).fold(0.0f32, f32::max);
+    let crown = || pts[a..=b].iter().map(uv).filter(|q| q.y >= frac * top);
+    let (lo, hi) = crown().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), q| {
+        (lo.min(q.x), hi.max(q.x))
+    });
+    let span = hi - lo;
+    if !(span > 1e-4) {
+        return None;
+    }
+    let mut bins = [(Vec2::ZERO, 0u32); BINS];
+    for q in crown() {
+        let k = (((q.x - lo) / span * BINS as f32) as usize).min(BINS - 1);
+        bins[k] = (bins[k].0 + q, bins[k].1 + 1);
+    }
+    let uv: Vec<Vec2> = bins
+        .iter()
+        .filter(|b| b.1 > 0)
+        .map(|&(q, n)| q / n as f32)
+        .collect();
+    if uv.len() < MIN_BINS {
+        return None;
+    }
+    // The apex anywhere across the crown but its two outer bins each side
+    // (a flank needs points).
+    let (mut wedge, mut cap) = (f32::INFINITY, f32::INFINITY);
+    for i in 2..=BINS - 2 {
+        let c = lo + span * i as f32 / BINS as f32;
+        wedge = wedge.min(fit(&uv, c, |d| d));
+        cap = cap.min(fit(&uv, c, |d| d * d));
+    }
+    Some((wedge, cap))
+}
+
+/// The residual of v = h − kₗ·f((c − u)⁺) − kᵣ·f((u − c)⁺) at its least
+/// squares (h, kₗ, kᵣ).
+fn fit(uv: &[Vec2], c: f32, f: fn(f32) -> f32) -> f32 {
+    let mut m = [[0.0f64; 3]; 3];
+    let mut r = [0.0f64; 3];
+    let mut vv = 0.0f64;
+    for q in uv {
+        let x = [
+            1.0,
+            -f((c - q.x).max(0.0)) as f64,
+            -f((q.x - c).max(0.0)) as f64,
+        ];
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] += x[i] * x[j];
+            }
+            r[i] += x[i] * q.y as f64;
+        }
+        vv += q.y as f64 * q.y as f64;
+    }
+    match solve3(m, r) {
+        // Σv² − βᵀXᵀv at the normal equations' solution.
+        Some(beta) => (vv - (0..3).map(|k| beta[k] * r[k]).sum::<f64>()).max(0.0) as f32,
+        None => f32::INFINITY,
+    }
+}
+
+/// m β = r by Cramer's rule (None when m is singular: a flank with no
+/// points).
+fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: &[[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(&m);
+    if d.abs() < 1e-12 * (1.0 + m[0][0].powi(3)) {
+        return None;
+    }
+    let mut beta = [0.0; 3];
+    for (k, b) in beta.iter_mut().enumerate() {
+        let mut mk = m;
+        for i in 0..3 {
+            mk[i][k] = r[i];
+        }
+        *b = det(&mk) / d;
+    }
+    Some(beta)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn arc(f: impl Fn(f32) -> f32, l: f32, h: f32, feet: f32, noise: &[f32]) -> Vec<Point> {
+        let n = noise.len().max(2) - 1;
+        (0..=n)
+            .map(|i| {
+                let s = i as f32 / n as f32;
+                let v = h * f(s) + noise.get(i).copied().unwrap_or(0.0);
+                // The feet found a little off: the arc starts `feet` px
+                // along the ground before it rises.
+                let x = 100.0 - feet + (l + feet) * s;
+                Point {
+                    pos: Vec2::new(x, 500.0 - v.max(0.0)),
+                    t: i as f64,
+                    s: i as f32,
+                }
+            })
+            .collect()
+    }
+
+    proptest! {
+        /// A tent's crown is a wedge and a half sine's a cap, at any size,
+        /// under noise of a twentieth of the height, whatever the feet.
+        #[test]
+        fn tents_crown_in_wedges_and_sines_in_caps(
+            l in 30.0f32..200.0, ratio in 0.15f32..0.5, feet in 0.0f32..0.15,
+            noise in prop::collection::vec(-1.0f32..1.0, 40..80),
+        ) {
+            let h = ratio * l;
+            let noise: Vec<f32> = noise.iter().map(|e| e * 0.05 * h).collect();
+            let tent = arc(|s| 1.0 - (2.0 * s - 1.0).abs(), l, h, feet * l, &noise);
+            let (w, c) = costs(&tent, 0, tent.len() - 1, 0.15).unwrap();
+            prop_assert!(w < c, "tent {w} {c}");
+            let sine = arc(|s| (std::f32::consts::PI * s).sin(), l, h, feet * l, &noise);
+            let (w, c) = costs(&sine, 0, sine.len() - 1, 0.15).unwrap();
+            prop_assert!(c < w, "sine {w} {c}");
+        }
+    }
+}
