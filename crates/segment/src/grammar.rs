@@ -21,6 +21,7 @@
 
 use super::Params;
 use super::features::{self, Loops};
+use super::ground::{GroundLine, Seen};
 use super::prep::{Hold, Point, index_at};
 use super::{crown, loop_window, shape};
 use doodle_sketch::{Direction, Facing, MotionKind};
@@ -153,13 +154,33 @@ impl Context<'_> {
     }
 
     /// Heights over the running baseline, and the regions they form.
-    fn regions(&self, from: usize, mut base: f32) -> (Vec<f32>, Vec<Region>) {
+    fn regions(&self, from: usize, base: f32) -> (Vec<f32>, Vec<Region>) {
         let p = self.p;
         let touch = self.sz(p.touch);
-        let mut heights = Vec::with_capacity(self.pts.len() - from);
+        let mut heights: Vec<f32> = Vec::with_capacity(self.pts.len() - from);
         let mut regions: Vec<Region> = Vec::new();
-        for i in from..self.pts.len() {
-            let (h, label) = step_label(self.pts, i, &mut base, self.h, p);
+        let mut line = GroundLine::new(base);
+        let mut i = from;
+        while i < self.pts.len() {
+            let (h, label) = match line.step(self.pts, i, self.h, p) {
+                Seen::At(h, label) => (h, label),
+                Seen::LandedAt(k) => {
+                    // Touched down at k, off the line: label from k again.
+                    heights.truncate(k - from);
+                    regions.retain(|r| r.start < k);
+                    if let Some(r) = regions.last_mut() {
+                        r.end = r.end.min(k - 1);
+                        let hs: &[f32] = &heights[r.start - from..=r.end - from];
+                        r.touch = hs.iter().any(|h| h.abs() < touch);
+                        r.peak = match r.label {
+                            Label::Down => hs.iter().copied().fold(f32::INFINITY, f32::min),
+                            _ => hs.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+                        };
+                    }
+                    i = k;
+                    continue;
+                }
+            };
             heights.push(h);
             match regions.last_mut() {
                 Some(r) if r.label == label => {
@@ -180,6 +201,7 @@ impl Context<'_> {
                     peak: h,
                 }),
             }
+            i += 1;
         }
         if let Some(last) = regions.last_mut() {
             last.closed = self.ended;
@@ -518,9 +540,10 @@ impl Context<'_> {
     }
 
     /// The touch-down where an excursion comes back to ground region `r`:
-    /// the first point at or below the baseline, or else the lowest point
-    /// of the descent once the pen has gone `settle` H past it without
-    /// coming lower (a tremor's pause in the descent is no touch-down).
+    /// the lowest point of the descent once the pen has gone `settle` H
+    /// past it without coming lower. A tremor's pause in the descent is no
+    /// touch-down, nor is the first point below the baseline: a trembling
+    /// pen crosses it a few px before it bottoms out.
     fn landing(&self, h_of: &dyn Fn(usize) -> f32, r: Region) -> Option<usize> {
         if r.label != Label::Ground {
             return None;
@@ -545,8 +568,9 @@ impl Context<'_> {
         let (touch, settle) = (self.sz(self.p.touch), self.sz(self.p.settle));
         let h = |i: usize| sign * h_of(i);
         let mut low = r.start;
+        let cross = sign < 0.0;
         for i in r.start..=r.end {
-            if h(i) <= 0.0 {
+            if cross && h(i) <= 0.0 {
                 let better = i > r.start && h(i - 1).abs() < h(i).abs();
                 return Some(if better { i - 1 } else { i });
             }
@@ -590,35 +614,6 @@ impl Context<'_> {
         }
         low
     }
-}
-
-/// The height of point i over the running ground line `base`, and its
-/// label; moves `base` with the ground where the pen runs along it, slowly,
-/// so a take-off never drags it up.
-pub(crate) fn step_label(
-    pts: &[Point],
-    i: usize,
-    base: &mut f32,
-    h: f32,
-    p: &Params,
-) -> (f32, Label) {
-    let pt = pts[i];
-    let height = *base - pt.pos.y;
-    let along = i > 0 && {
-        let d = pt.pos - pts[i - 1].pos;
-        d.y.abs() < 0.3 * d.x.abs()
-    };
-    if height.abs() < p.touch * h && along {
-        *base += 0.2 * (pt.pos.y - *base);
-    }
-    let label = if height >= p.air * h {
-        Label::Up
-    } else if height <= -p.air * h * 2.0 / 3.0 {
-        Label::Down
-    } else {
-        Label::Ground
-    };
-    (height, label)
 }
 
 enum Parsed {

@@ -26,6 +26,7 @@ mod crown;
 mod edits;
 mod features;
 mod grammar;
+mod ground;
 mod loop_window;
 pub mod prep;
 mod reader;
@@ -58,6 +59,20 @@ pub struct Params {
     /// lowest point without coming lower: longer than a tremor's wiggle
     /// (2–3 px at 7–13 Hz is a few px of path), well short of `final_after`.
     pub settle: f32,
+    /// A valley at most `reland` above the ground line, after a descent of
+    /// at least `min_arc`, is a touch-down off the line once the pen has
+    /// risen `reland_rise` out of it (or run `final_after` along from it):
+    /// a hasty hand's landings wander up to 0.05 H from one gesture to the
+    /// next, 3 px of tremor on top (`ground`); a flip's loop bottoms out
+    /// higher. The rise is more than a tremor's 6 px peak to peak at
+    /// H = 100 px, less than the lowest arc (0.1 H).
+    pub reland: f32,
+    pub reland_rise: f32,
+    /// The ground line follows the pen where it runs along the ground
+    /// within `follow` of the line, its direction measured over `along` of
+    /// path (`ground`).
+    pub follow: f32,
+    pub along: f32,
     /// A dip at least this deep below the baseline is a stomp's V.
     pub dip: f32,
     /// An arc at least this high is a gesture, lower it is the ground's
@@ -127,6 +142,10 @@ impl Default for Params {
             air: 0.06,
             touch: 0.03,
             settle: 0.04,
+            reland: 0.12,
+            reland_rise: 0.08,
+            follow: 0.03,
+            along: 0.02,
             dip: 0.08,
             min_arc: 0.07,
             final_after: 0.1,

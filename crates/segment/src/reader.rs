@@ -1,6 +1,7 @@
 //! [`Reader`]: the doodle read while it is drawn.
 
 use super::grammar::{self, Context, Gesture, Label, Step};
+use super::ground::{GroundLine, Seen};
 use super::prep::{Point, Prep};
 use super::tokens::{self, Token};
 use super::{Motion, Params};
@@ -60,7 +61,7 @@ struct Current {
     /// meets or leaves the ground, while it is on the ground, when a hold
     /// begins or ends, and when it passes a landing's finality point.
     tracked: usize,
-    track_base: f32,
+    track_line: GroundLine,
     track_label: Option<Label>,
     check_at: f32,
     holds_seen: (usize, bool),
@@ -73,10 +74,19 @@ impl Current {
         let pts = &self.prep.points;
         let mut changed = false;
         while self.tracked < pts.len() {
-            let (_, label) = grammar::step_label(pts, self.tracked, &mut self.track_base, h, p);
-            changed |= self.track_label != Some(label);
-            self.track_label = Some(label);
-            self.tracked += 1;
+            match self.track_line.step(pts, self.tracked, h, p) {
+                Seen::At(_, label) => {
+                    changed |= self.track_label != Some(label);
+                    self.track_label = Some(label);
+                    self.tracked += 1;
+                }
+                // A touch-down off the line: the parse changes there.
+                Seen::LandedAt(k) => {
+                    changed = true;
+                    self.track_label = None;
+                    self.tracked = k;
+                }
+            }
         }
         let holds = (self.prep.holds.len(), self.prep.ongoing_hold().is_some());
         changed |= holds != self.holds_seen;
@@ -89,7 +99,7 @@ impl Current {
         self.from = from;
         self.base = Some(base);
         self.tracked = from;
-        self.track_base = base;
+        self.track_line = GroundLine::new(base);
         self.track_label = None;
     }
 }
@@ -195,7 +205,7 @@ impl Reader {
             base: None,
             holds_read: 0,
             tracked: 0,
-            track_base: s.y,
+            track_line: GroundLine::new(s.y),
             track_label: None,
             check_at: f32::INFINITY,
             holds_seen: (0, false),
