@@ -326,7 +326,6 @@ impl Context<'_> {
         let Some(arc) = self.sized_arc(a, b) else {
             return Parsed::Ground(k);
         };
-        let walk_like = arc.kind == MotionKind::Walk;
         // A V straight out of a walk-like landing makes it a stomp.
         let dip = match r2.label {
             Label::Down => Some(k + 1),
@@ -336,10 +335,34 @@ impl Context<'_> {
                 .filter(|r| self.pts[r.start].s - self.pts[b].s < self.sz(self.p.final_after))
                 .map(|_| k + 2),
         };
-        if let (true, Some(d)) = (walk_like, dip) {
-            return Parsed::Step(self.stomp(arc, d, regions, h_of));
+        if let Some(d) = dip {
+            match self.walk_like_into(&arc, regions[d]) {
+                Some(true) => return Parsed::Step(self.stomp(arc, d, regions, h_of)),
+                Some(false) => {}
+                None => {
+                    self.more();
+                    return Parsed::Step(self.pending(|| Some(self.pointed_or_not(arc))));
+                }
+            }
         }
         Parsed::Step(self.finish(self.pointed_or_not(arc)))
+    }
+
+    /// Whether an arc landing straight in the V `v` is walk-like, its
+    /// length measured as a stomp's, from take-off to the V's far side: the
+    /// V takes part of a stomp's length, and its arc alone may rise as
+    /// steeply as a hop's. None while the pen is still in the V and the
+    /// answer may yet change.
+    fn walk_like_into(&self, arc: &Gesture, v: Region) -> Option<bool> {
+        use MotionKind::*;
+        match arc.kind {
+            Walk => return Some(true),
+            Hop | Jump => {}
+            _ => return Some(false),
+        }
+        let l = (self.pts[v.end].pos.x - arc.x0).abs();
+        let walk_like = arc.height < self.p.tall * l && l <= self.sz(self.p.leap);
+        (walk_like || v.closed).then_some(walk_like)
     }
 
     /// A walk-like arc landing in the V of regions[d].

@@ -120,8 +120,10 @@ impl GroundLine {
             (risen && came_down).then_some(k)
         } else {
             // Below the line, only a run along the ground tells a landing
-            // from a stomp's V, which goes down and back up.
-            let ran = pt.s - pts[run].s >= p.final_after * h;
+            // from a stomp's V, which goes down and back up. The run is
+            // measured along x: a pen trembling at the V's bottom draws
+            // path there, but goes nowhere.
+            let ran = (pt.pos.x - pts[run].pos.x).abs() >= p.final_after * h;
             ran.then_some(run)
         };
         if let Some(k) = at {
