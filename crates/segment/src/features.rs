@@ -141,6 +141,45 @@ fn shortest_turn(turn: &[f32], clockwise: bool, amount: f32) -> (usize, usize) {
     best
 }
 
+/// The window of the largest change of the cumulative turning, either
+/// way: its size (rad), its sense (clockwise: rising) and (i, j).
+pub fn widest_turn(turn: &[f32]) -> (f32, bool, (usize, usize)) {
+    let (mut lo, mut hi) = (0, 0);
+    let mut best = (0.0f32, true, (0, 0));
+    for (j, &t) in turn.iter().enumerate() {
+        if t < turn[lo] {
+            lo = j;
+        }
+        if t > turn[hi] {
+            hi = j;
+        }
+        if t - turn[lo] > best.0 {
+            best = (t - turn[lo], true, (lo, j));
+        }
+        if turn[hi] - t > best.0 {
+            best = (turn[hi] - t, false, (hi, j));
+        }
+    }
+    best
+}
+
+/// The cumulative winding of pts[a..=b] about `centre`, one value per
+/// point, signed as [`turning`]: the angle the pen sweeps as seen from the
+/// centre. A loop around the centre sweeps a full turn, the strokes into
+/// and out of it next to none, and a tremor's curls away from the centre
+/// none at all.
+pub fn winding(pts: &[Point], a: usize, b: usize, centre: Vec2) -> Vec<f32> {
+    let mut out = Vec::with_capacity(b + 1 - a);
+    let mut total = 0.0;
+    out.push(total);
+    for w in pts[a..=b].windows(2) {
+        let (q, d) = (w[0].pos - centre, w[1].pos - centre);
+        total += q.perp_dot(d).atan2(q.dot(d));
+        out.push(total);
+    }
+    out
+}
+
 /// The mean position of pts[a..=b].
 pub fn centroid(pts: &[Point], a: usize, b: usize) -> Vec2 {
     let sum: Vec2 = pts[a..=b].iter().map(|p| p.pos).sum();
@@ -203,6 +242,31 @@ mod tests {
             }
         }
         best
+    }
+
+    /// A circle winds a full turn about its centre, clockwise on screen
+    /// as drawn here, and none about a point outside it; a spike winds
+    /// nearly a full turn about a point between its strokes (why a loop
+    /// found by winding must enclose area roundly), next to none about a
+    /// point above its tip.
+    #[test]
+    fn winding_counts_turns_about_a_centre() {
+        let c = Vec2::new(50.0, 80.0);
+        let circle = pts(
+            |u| c + 30.0 * Vec2::from_angle(std::f32::consts::TAU * u),
+            100,
+        );
+        let about = |p: &[Point], q: Vec2| *winding(p, 0, p.len() - 1, q).last().unwrap();
+        assert!((about(&circle, c) - std::f32::consts::TAU).abs() < 1e-3);
+        assert!(about(&circle, c + Vec2::new(100.0, 0.0)).abs() < 1e-3);
+        let spike = pts(
+            |u| Vec2::new(10.0 * u, -100.0 * (1.0 - (2.0 * u - 1.0).abs())),
+            100,
+        );
+        let between = about(&spike, Vec2::new(5.0, -50.0)).abs() / std::f32::consts::TAU;
+        assert!(between > 0.9, "{between}");
+        let above = about(&spike, Vec2::new(5.0, -150.0)).abs() / std::f32::consts::TAU;
+        assert!(above < 0.1, "{above}");
     }
 
     proptest! {

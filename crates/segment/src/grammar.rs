@@ -27,6 +27,20 @@ use super::{crown, loop_window, shape};
 use doodle_sketch::{Direction, Facing, MotionKind};
 use glam::Vec2;
 
+/// The least turning of a stretch, in turns, that is looked at for a loop
+/// by its winding (`Context::wound`): a tilted loop entered and left at an
+/// angle turns its pen 0.75 of a turn and more, a spike's tip half a turn.
+const LOOP_CANDIDATE: f32 = 0.6;
+
+/// What a loop found by its winding must enclose, in H², and how round it
+/// must be: stricter than `Params::loop_area` and `loop_round`, as the
+/// winding about a point between a spike's strokes nears a full turn too.
+/// A flip's loop (radius 0.15 H and more, axes at most 1.6 to 1) encloses
+/// 0.07 H², round 0.9; a crossed spike's lobe is a thin sliver (fitted on
+/// the tuning seeds).
+const WOUND_AREA: f32 = 0.035;
+const WOUND_ROUND: f32 = 0.6;
+
 /// What the parse sees.
 pub(crate) struct Context<'a> {
     pub pts: &'a [Point],
@@ -458,8 +472,10 @@ impl Context<'_> {
         let l = (pts[b].pos.x - pts[a].pos.x).abs();
         let (h, apex) = features::apex(pts, a, b);
         let turn = features::turning(pts, a, b, self.sz(p.turn_scale));
-        let loops = features::loops(&turn).and_then(|l| self.enclosing(a, &turn, l));
         let in_place = l < self.sz(p.in_place);
+        let loops = features::loops(&turn)
+            .and_then(|l| self.enclosing(a, &turn, l))
+            .or_else(|| in_place.then(|| self.wound(a, b, &turn)).flatten());
         let kind = if let Some(Loops { clockwise, .. }) = loops {
             // The loop's sense is the way the body turns (gestures.md).
             if clockwise == (self.facing == Facing::Right) {
@@ -515,6 +531,27 @@ impl Context<'_> {
         let bars = (self.p.loop_area * self.h * self.h, self.p.loop_round);
         let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
         let window = loop_window::roundest(self.pts, a, turn, l.clockwise, amount, bars)?;
+        Some(Loops { window, ..l })
+    }
+
+    /// A flip in place whose loop turns the pen short of a full turn (a
+    /// tilted loop entered and left at an angle from the strokes up and
+    /// down) is found by the turning about its centre instead: the centre
+    /// of the stretch that turns most, the path winding about it a full
+    /// turn over a window that encloses area roundly (`loop_window`, on
+    /// the winding). The strokes up and down wind next to nothing about a
+    /// centre above them.
+    fn wound(&self, a: usize, b: usize, turn: &[f32]) -> Option<Loops> {
+        let (span, _, (i, j)) = features::widest_turn(turn);
+        if span < LOOP_CANDIDATE * std::f32::consts::TAU {
+            return None;
+        }
+        let centre = features::centroid(self.pts, a + i, a + j);
+        let wind = features::winding(self.pts, a, b, centre);
+        let l = features::loops(&wind)?;
+        let bars = (WOUND_AREA * self.h * self.h, WOUND_ROUND);
+        let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
+        let window = loop_window::roundest(self.pts, a, &wind, l.clockwise, amount, bars)?;
         Some(Loops { window, ..l })
     }
 
