@@ -223,12 +223,25 @@ impl Context<'_> {
         // Bumps too low to be arcs and dips too shallow to be a V are
         // ground; so is a brush past the ground inside an excursion.
         let (min_arc, dip) = (self.sz(p.min_arc), self.sz(p.dip));
+        let small = |r: &Region| {
+            (r.label == Label::Up && r.peak < min_arc) || (r.label == Label::Down && -r.peak < dip)
+        };
         for r in regions.iter_mut().filter(|r| r.closed) {
-            if (r.label == Label::Up && r.peak < min_arc)
-                || (r.label == Label::Down && -r.peak < dip)
-            {
+            if small(r) {
                 r.label = Label::Ground;
             }
+        }
+        // Off a run along the ground, an excursion under way that is still
+        // too small to be one is ground for now: a hasty shuffle wavers
+        // past the air line and back, and the run is no shuffle ended by a
+        // take-off until the pen has risen to an arc or dug a V.
+        if let [first, last] = regions.as_mut_slice()
+            && first.label == Label::Ground
+            && !last.closed
+            && small(last)
+        {
+            last.label = Label::Ground;
+            self.more();
         }
         let regions = merge(regions);
         (heights, regions)
