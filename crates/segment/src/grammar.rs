@@ -41,6 +41,11 @@ const LOOP_CANDIDATE: f32 = 0.6;
 const WOUND_AREA: f32 = 0.035;
 const WOUND_ROUND: f32 = 0.6;
 
+/// How far from an excursion's stretch above the air line its feet are
+/// looked for, in H of path (`Context::relief`): a low arc crosses the air
+/// line a little off its feet, and a walk is at least 0.3 H long.
+const FOOT_REACH: f32 = 0.25;
+
 /// What the parse sees.
 pub(crate) struct Context<'a> {
     pub pts: &'a [Point],
@@ -226,9 +231,13 @@ impl Context<'_> {
         let small = |r: &Region| {
             (r.label == Label::Up && r.peak < min_arc) || (r.label == Label::Down && -r.peak < dip)
         };
-        for r in regions.iter_mut().filter(|r| r.closed) {
-            if small(r) {
-                r.label = Label::Ground;
+        for m in 0..regions.len() {
+            let r = regions[m];
+            if r.closed
+                && small(&r)
+                && !(r.label == Label::Up && self.relief(from, &heights, r) >= min_arc)
+            {
+                regions[m].label = Label::Ground;
             }
         }
         // Off a run along the ground, an excursion under way that is still
@@ -245,6 +254,35 @@ impl Context<'_> {
         }
         let regions = merge(regions);
         (heights, regions)
+    }
+
+    /// The height of an excursion's peak above the line through its feet,
+    /// the lowest points within `final_after` H of path before and after
+    /// it: `gestures.md` measures an arc's h over the line through its
+    /// take-off and landing, and a hasty hand lands off the ground line, a
+    /// low arc's landing below its take-off.
+    fn relief(&self, from: usize, heights: &[f32], r: Region) -> f32 {
+        let pts = self.pts;
+        let reach = self.sz(FOOT_REACH);
+        let h_of = |i: usize| heights[i - from];
+        let lowest =
+            |it: &mut dyn Iterator<Item = usize>| it.min_by(|&i, &j| h_of(i).total_cmp(&h_of(j)));
+        let end = from + heights.len();
+        let before = lowest(
+            &mut (from..r.start)
+                .rev()
+                .take_while(|&i| pts[r.start].s - pts[i].s <= reach),
+        );
+        let after = lowest(&mut (r.end + 1..end).take_while(|&i| pts[i].s - pts[r.end].s <= reach));
+        let (Some(b), Some(a)) = (before, after) else {
+            return r.peak;
+        };
+        let top = (r.start..=r.end)
+            .max_by(|&i, &j| h_of(i).total_cmp(&h_of(j)))
+            .unwrap_or(r.start);
+        let along = (pts[top].s - pts[b].s) / (pts[a].s - pts[b].s).max(1e-3);
+        let out = r.peak - (h_of(b) + (h_of(a) - h_of(b)) * along);
+        out
     }
 
     fn parse(&self, from: usize, heights: &[f32], regions: &[Region]) -> Parsed {
