@@ -46,6 +46,11 @@ const WOUND_ROUND: f32 = 0.6;
 /// line a little off its feet, and a walk is at least 0.3 H long.
 const FOOT_REACH: f32 = 0.25;
 
+/// A descent comes lower only by more than this, in H (`settled`): the
+/// wiggles of a pen running on along the ground do not keep its landing
+/// open point after point.
+const SETTLE_SLACK: f32 = 0.01;
+
 /// What the parse sees.
 pub(crate) struct Context<'a> {
     pub pts: &'a [Point],
@@ -677,6 +682,7 @@ impl Context<'_> {
     /// define it; None until the pen has gone far enough to tell.
     fn settled(&self, h_of: &dyn Fn(usize) -> f32, r: Region, sign: f32) -> Option<usize> {
         let (touch, settle) = (self.sz(self.p.touch), self.sz(self.p.settle));
+        let slack = self.sz(SETTLE_SLACK);
         let h = |i: usize| sign * h_of(i);
         let mut low = r.start;
         let cross = sign < 0.0;
@@ -685,7 +691,7 @@ impl Context<'_> {
                 let better = i > r.start && h(i - 1).abs() < h(i).abs();
                 return Some(if better { i - 1 } else { i });
             }
-            if h(i) < h(low) {
+            if h(i) < h(low) - slack {
                 low = i;
             }
             if h(low) < touch && self.pts[i].s - self.pts[low].s >= settle {
