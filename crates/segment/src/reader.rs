@@ -73,6 +73,9 @@ impl Current {
     fn track(&mut self, h: f32, p: &Params) -> bool {
         let pts = &self.prep.points;
         let mut changed = false;
+        // A parse asked for at the next point (check_at −∞) waits for one:
+        // the samples between two points change nothing.
+        let new_point = self.tracked < pts.len();
         while self.tracked < pts.len() {
             match self.track_line.step(pts, self.tracked, h, p) {
                 Seen::At(_, label) => {
@@ -91,7 +94,12 @@ impl Current {
         let holds = (self.prep.holds.len(), self.prep.ongoing_hold().is_some());
         changed |= holds != self.holds_seen;
         self.holds_seen = holds;
-        changed | (self.prep.pen_s() >= self.check_at) | self.ended
+        let due = if self.check_at == f32::NEG_INFINITY {
+            new_point
+        } else {
+            self.prep.pen_s() >= self.check_at
+        };
+        changed | due | self.ended
     }
 
     /// Starts following afresh from the last landing.
