@@ -46,12 +46,13 @@ fn bar(style: Style) -> Option<(f64, f32)> {
 /// What the reader reaches now on the held-back seeds, a little under the
 /// figures printed (so that a change for the worse fails, not noise): the
 /// floor below which no change may take it.
+/// Clean and mouse hands floor at the bar itself, which they reach.
 fn floor(style: Style) -> (f64, f32) {
     match style {
-        Style::Clean => (0.985, 0.03),
-        Style::Mouse | Style::Tablet => (0.975, 0.03),
-        Style::Hasty => (0.83, 0.04),
-        Style::Trackpad => (0.79, 0.05),
+        Style::Clean | Style::Mouse => (0.99, 0.025),
+        Style::Tablet => (0.985, 0.025),
+        Style::Hasty => (0.92, 0.03),
+        Style::Trackpad => (0.93, 0.035),
     }
 }
 
@@ -113,10 +114,11 @@ fn mixed_doodles_hold_their_floor_on_every_hand() {
 }
 
 /// Issue 15's bar, asserted: `cargo test --test segment_corpus --
-/// --ignored meet_the_bar`. Ignored only while it is not reached (the
-/// hasty hand above all): see docs/gestures.md.
+/// --ignored meet_the_bar`. Ignored only while it is not reached: the
+/// hasty hand reads 92.6 % of 95 %, the tablet 98.8 % of 99 % (clean and
+/// mouse reach theirs, asserted by their floors); see docs/gestures.md.
 #[test]
-#[ignore = "issue 15's bar is not reached yet on the hasty hand"]
+#[ignore = "issue 15's bar is not reached yet on the hasty hand and the tablet"]
 fn mixed_doodles_meet_the_bar() {
     let mut failures = Vec::new();
     for style in Style::ALL {
