@@ -46,7 +46,8 @@ pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32) -> Option<(f32, f32)>
         (lo.min(q.x), hi.max(q.x))
     });
     let span = hi - lo;
-    if !(span > 1e-4) {
+    // No crown, or a crown of no width (an empty crown spans −∞).
+    if span.is_nan() || span <= 1e-4 {
         return None;
     }
     let mut bins = [(Vec2::ZERO, 0u32); BINS];

@@ -236,13 +236,12 @@ impl Context<'_> {
         let small = |r: &Region| {
             (r.label == Label::Up && r.peak < min_arc) || (r.label == Label::Down && -r.peak < dip)
         };
-        for m in 0..regions.len() {
-            let r = regions[m];
+        for r in regions.iter_mut() {
             if r.closed
-                && small(&r)
-                && !(r.label == Label::Up && self.relief(from, &heights, r) >= min_arc)
+                && small(r)
+                && !(r.label == Label::Up && self.relief(from, &heights, *r) >= min_arc)
             {
-                regions[m].label = Label::Ground;
+                r.label = Label::Ground;
             }
         }
         // Off a run along the ground, an excursion under way that is still
@@ -286,8 +285,7 @@ impl Context<'_> {
             .max_by(|&i, &j| h_of(i).total_cmp(&h_of(j)))
             .unwrap_or(r.start);
         let along = (pts[top].s - pts[b].s) / (pts[a].s - pts[b].s).max(1e-3);
-        let out = r.peak - (h_of(b) + (h_of(a) - h_of(b)) * along);
-        out
+        r.peak - (h_of(b) + (h_of(a) - h_of(b)) * along)
     }
 
     fn parse(&self, from: usize, heights: &[f32], regions: &[Region]) -> Parsed {
