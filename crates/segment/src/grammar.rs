@@ -21,10 +21,35 @@
 
 use super::Params;
 use super::features::{self, Loops};
+use super::ground::{GroundLine, Seen};
 use super::prep::{Hold, Point, index_at};
-use super::shape;
+use super::{crown, loop_window, shape};
 use doodle_sketch::{Direction, Facing, MotionKind};
 use glam::Vec2;
+
+/// The least turning of a stretch, in turns, that is looked at for a loop
+/// by its winding (`Context::wound`): a tilted loop entered and left at an
+/// angle turns its pen 0.75 of a turn and more, a spike's tip half a turn.
+const LOOP_CANDIDATE: f32 = 0.6;
+
+/// What a loop found by its winding must enclose, in H², and how round it
+/// must be: stricter than `Params::loop_area` and `loop_round`, as the
+/// winding about a point between a spike's strokes nears a full turn too.
+/// A flip's loop (radius 0.15 H and more, axes at most 1.6 to 1) encloses
+/// 0.07 H², round 0.9; a crossed spike's lobe is a thin sliver (fitted on
+/// the tuning seeds).
+const WOUND_AREA: f32 = 0.035;
+const WOUND_ROUND: f32 = 0.6;
+
+/// How far from an excursion's stretch above the air line its feet are
+/// looked for, in H of path (`Context::relief`): a low arc crosses the air
+/// line a little off its feet, and a walk is at least 0.3 H long.
+const FOOT_REACH: f32 = 0.25;
+
+/// A descent comes lower only by more than this, in H (`settled`): the
+/// wiggles of a pen running on along the ground do not keep its landing
+/// open point after point.
+const SETTLE_SLACK: f32 = 0.01;
 
 /// What the parse sees.
 pub(crate) struct Context<'a> {
@@ -153,13 +178,33 @@ impl Context<'_> {
     }
 
     /// Heights over the running baseline, and the regions they form.
-    fn regions(&self, from: usize, mut base: f32) -> (Vec<f32>, Vec<Region>) {
+    fn regions(&self, from: usize, base: f32) -> (Vec<f32>, Vec<Region>) {
         let p = self.p;
         let touch = self.sz(p.touch);
-        let mut heights = Vec::with_capacity(self.pts.len() - from);
+        let mut heights: Vec<f32> = Vec::with_capacity(self.pts.len() - from);
         let mut regions: Vec<Region> = Vec::new();
-        for i in from..self.pts.len() {
-            let (h, label) = step_label(self.pts, i, &mut base, self.h, p);
+        let mut line = GroundLine::new(base);
+        let mut i = from;
+        while i < self.pts.len() {
+            let (h, label) = match line.step(self.pts, i, self.h, p) {
+                Seen::At(h, label) => (h, label),
+                Seen::LandedAt(k) => {
+                    // Touched down at k, off the line: label from k again.
+                    heights.truncate(k - from);
+                    regions.retain(|r| r.start < k);
+                    if let Some(r) = regions.last_mut() {
+                        r.end = r.end.min(k - 1);
+                        let hs: &[f32] = &heights[r.start - from..=r.end - from];
+                        r.touch = hs.iter().any(|h| h.abs() < touch);
+                        r.peak = match r.label {
+                            Label::Down => hs.iter().copied().fold(f32::INFINITY, f32::min),
+                            _ => hs.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+                        };
+                    }
+                    i = k;
+                    continue;
+                }
+            };
             heights.push(h);
             match regions.last_mut() {
                 Some(r) if r.label == label => {
@@ -180,6 +225,7 @@ impl Context<'_> {
                     peak: h,
                 }),
             }
+            i += 1;
         }
         if let Some(last) = regions.last_mut() {
             last.closed = self.ended;
@@ -187,15 +233,59 @@ impl Context<'_> {
         // Bumps too low to be arcs and dips too shallow to be a V are
         // ground; so is a brush past the ground inside an excursion.
         let (min_arc, dip) = (self.sz(p.min_arc), self.sz(p.dip));
-        for r in regions.iter_mut().filter(|r| r.closed) {
-            if (r.label == Label::Up && r.peak < min_arc)
-                || (r.label == Label::Down && -r.peak < dip)
+        let small = |r: &Region| {
+            (r.label == Label::Up && r.peak < min_arc) || (r.label == Label::Down && -r.peak < dip)
+        };
+        for r in regions.iter_mut() {
+            if r.closed
+                && small(r)
+                && !(r.label == Label::Up && self.relief(from, &heights, *r) >= min_arc)
             {
                 r.label = Label::Ground;
             }
         }
+        // Off a run along the ground, an excursion under way that is still
+        // too small to be one is ground for now: a hasty shuffle wavers
+        // past the air line and back, and the run is no shuffle ended by a
+        // take-off until the pen has risen to an arc or dug a V.
+        if let [first, last] = regions.as_mut_slice()
+            && first.label == Label::Ground
+            && !last.closed
+            && small(last)
+        {
+            last.label = Label::Ground;
+            self.more();
+        }
         let regions = merge(regions);
         (heights, regions)
+    }
+
+    /// The height of an excursion's peak above the line through its feet,
+    /// the lowest points within `final_after` H of path before and after
+    /// it: `gestures.md` measures an arc's h over the line through its
+    /// take-off and landing, and a hasty hand lands off the ground line, a
+    /// low arc's landing below its take-off.
+    fn relief(&self, from: usize, heights: &[f32], r: Region) -> f32 {
+        let pts = self.pts;
+        let reach = self.sz(FOOT_REACH);
+        let h_of = |i: usize| heights[i - from];
+        let lowest =
+            |it: &mut dyn Iterator<Item = usize>| it.min_by(|&i, &j| h_of(i).total_cmp(&h_of(j)));
+        let end = from + heights.len();
+        let before = lowest(
+            &mut (from..r.start)
+                .rev()
+                .take_while(|&i| pts[r.start].s - pts[i].s <= reach),
+        );
+        let after = lowest(&mut (r.end + 1..end).take_while(|&i| pts[i].s - pts[r.end].s <= reach));
+        let (Some(b), Some(a)) = (before, after) else {
+            return r.peak;
+        };
+        let top = (r.start..=r.end)
+            .max_by(|&i, &j| h_of(i).total_cmp(&h_of(j)))
+            .unwrap_or(r.start);
+        let along = (pts[top].s - pts[b].s) / (pts[a].s - pts[b].s).max(1e-3);
+        r.peak - (h_of(b) + (h_of(a) - h_of(b)) * along)
     }
 
     fn parse(&self, from: usize, heights: &[f32], regions: &[Region]) -> Parsed {
@@ -304,7 +394,6 @@ impl Context<'_> {
         let Some(arc) = self.sized_arc(a, b) else {
             return Parsed::Ground(k);
         };
-        let walk_like = arc.kind == MotionKind::Walk;
         // A V straight out of a walk-like landing makes it a stomp.
         let dip = match r2.label {
             Label::Down => Some(k + 1),
@@ -314,10 +403,34 @@ impl Context<'_> {
                 .filter(|r| self.pts[r.start].s - self.pts[b].s < self.sz(self.p.final_after))
                 .map(|_| k + 2),
         };
-        if let (true, Some(d)) = (walk_like, dip) {
-            return Parsed::Step(self.stomp(arc, d, regions, h_of));
+        if let Some(d) = dip {
+            match self.walk_like_into(&arc, regions[d]) {
+                Some(true) => return Parsed::Step(self.stomp(arc, d, regions, h_of)),
+                Some(false) => {}
+                None => {
+                    self.more();
+                    return Parsed::Step(self.pending(|| Some(self.pointed_or_not(arc))));
+                }
+            }
         }
         Parsed::Step(self.finish(self.pointed_or_not(arc)))
+    }
+
+    /// Whether an arc landing straight in the V `v` is walk-like, its
+    /// length measured as a stomp's, from take-off to the V's far side: the
+    /// V takes part of a stomp's length, and its arc alone may rise as
+    /// steeply as a hop's. None while the pen is still in the V and the
+    /// answer may yet change.
+    fn walk_like_into(&self, arc: &Gesture, v: Region) -> Option<bool> {
+        use MotionKind::*;
+        match arc.kind {
+            Walk => return Some(true),
+            Hop | Jump => {}
+            _ => return Some(false),
+        }
+        let l = (self.pts[v.end].pos.x - arc.x0).abs();
+        let walk_like = arc.height < self.p.tall * l && l <= self.sz(self.p.leap);
+        (walk_like || v.closed).then_some(walk_like)
     }
 
     /// A walk-like arc landing in the V of regions[d].
@@ -413,8 +526,10 @@ impl Context<'_> {
         let l = (pts[b].pos.x - pts[a].pos.x).abs();
         let (h, apex) = features::apex(pts, a, b);
         let turn = features::turning(pts, a, b, self.sz(p.turn_scale));
-        let loops = features::loops(&turn).filter(|l| self.encloses(a, l));
         let in_place = l < self.sz(p.in_place);
+        let loops = features::loops(&turn)
+            .and_then(|l| self.enclosing(a, &turn, l))
+            .or_else(|| in_place.then(|| self.wound(a, b, &turn)).flatten());
         let kind = if let Some(Loops { clockwise, .. }) = loops {
             // The loop's sense is the way the body turns (gestures.md).
             if clockwise == (self.facing == Facing::Right) {
@@ -446,18 +561,52 @@ impl Context<'_> {
     }
 
     /// A pointed arc (a tiptoe) is two near-straight strokes meeting at the
-    /// apex: it is explained better by two lines than by a rounded arc.
+    /// apex: it is explained better by two lines than by a rounded arc,
+    /// the whole arc from take-off to landing (`shape`) and its crown alone
+    /// (`crown`), weighed together (the geometric mean of the two ratios
+    /// of costs): the one judges the arc whole, the other holds where the
+    /// arc's feet were found a little off.
     fn pointed(&self, a: usize, b: usize) -> bool {
-        shape::costs(self.pts, a, b)
-            .is_some_and(|(pointed, rounded)| pointed < self.p.pointed * rounded)
+        let Some((pointed, rounded)) = shape::costs(self.pts, a, b) else {
+            return false;
+        };
+        let whole = pointed / rounded.max(1e-6);
+        let top = crown::costs(self.pts, a, b, self.p.crown)
+            .map_or(whole, |(wedge, cap)| wedge / cap.max(1e-6));
+        (whole * top).sqrt() < self.p.pointed
     }
 
-    /// Whether a loop found by its turning is one: its window must enclose
-    /// area, roundly. Tremor adds turning to a spike's tip (and a flicked
-    /// spike's strokes cross), but a spike encloses next to nothing.
-    fn encloses(&self, a: usize, l: &Loops) -> bool {
-        let (area, round) = features::enclosed(self.pts, a + l.window.0, a + l.window.1);
-        area >= self.p.loop_area * self.h * self.h && round >= self.p.loop_round
+    /// A loop found by its turning is one where some stretch that turns a
+    /// full turn encloses area, roundly: that stretch is the loop's window
+    /// (`loop_window`). Tremor adds turning to a spike's tip (and a
+    /// flicked spike's strokes cross), but a spike encloses next to
+    /// nothing.
+    fn enclosing(&self, a: usize, turn: &[f32], l: Loops) -> Option<Loops> {
+        let bars = (self.p.loop_area * self.h * self.h, self.p.loop_round);
+        let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
+        let window = loop_window::roundest(self.pts, a, turn, l.clockwise, amount, bars)?;
+        Some(Loops { window, ..l })
+    }
+
+    /// A flip in place whose loop turns the pen short of a full turn (a
+    /// tilted loop entered and left at an angle from the strokes up and
+    /// down) is found by the turning about its centre instead: the centre
+    /// of the stretch that turns most, the path winding about it a full
+    /// turn over a window that encloses area roundly (`loop_window`, on
+    /// the winding). The strokes up and down wind next to nothing about a
+    /// centre above them.
+    fn wound(&self, a: usize, b: usize, turn: &[f32]) -> Option<Loops> {
+        let (span, _, (i, j)) = features::widest_turn(turn);
+        if span < LOOP_CANDIDATE * std::f32::consts::TAU {
+            return None;
+        }
+        let centre = features::centroid(self.pts, a + i, a + j);
+        let wind = features::winding(self.pts, a, b, centre);
+        let l = features::loops(&wind)?;
+        let bars = (WOUND_AREA * self.h * self.h, WOUND_ROUND);
+        let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
+        let window = loop_window::roundest(self.pts, a, &wind, l.clockwise, amount, bars)?;
+        Some(Loops { window, ..l })
     }
 
     fn gesture(
@@ -505,9 +654,10 @@ impl Context<'_> {
     }
 
     /// The touch-down where an excursion comes back to ground region `r`:
-    /// the first point at or below the baseline, or else the lowest point
-    /// of the descent once the pen has gone `settle` H past it without
-    /// coming lower (a tremor's pause in the descent is no touch-down).
+    /// the lowest point of the descent once the pen has gone `settle` H
+    /// past it without coming lower. A tremor's pause in the descent is no
+    /// touch-down, nor is the first point below the baseline: a trembling
+    /// pen crosses it a few px before it bottoms out.
     fn landing(&self, h_of: &dyn Fn(usize) -> f32, r: Region) -> Option<usize> {
         if r.label != Label::Ground {
             return None;
@@ -530,14 +680,16 @@ impl Context<'_> {
     /// define it; None until the pen has gone far enough to tell.
     fn settled(&self, h_of: &dyn Fn(usize) -> f32, r: Region, sign: f32) -> Option<usize> {
         let (touch, settle) = (self.sz(self.p.touch), self.sz(self.p.settle));
+        let slack = self.sz(SETTLE_SLACK);
         let h = |i: usize| sign * h_of(i);
         let mut low = r.start;
+        let cross = sign < 0.0;
         for i in r.start..=r.end {
-            if h(i) <= 0.0 {
+            if cross && h(i) <= 0.0 {
                 let better = i > r.start && h(i - 1).abs() < h(i).abs();
                 return Some(if better { i - 1 } else { i });
             }
-            if h(i) < h(low) {
+            if h(i) < h(low) - slack {
                 low = i;
             }
             if h(low) < touch && self.pts[i].s - self.pts[low].s >= settle {
@@ -577,35 +729,6 @@ impl Context<'_> {
         }
         low
     }
-}
-
-/// The height of point i over the running ground line `base`, and its
-/// label; moves `base` with the ground where the pen runs along it, slowly,
-/// so a take-off never drags it up.
-pub(crate) fn step_label(
-    pts: &[Point],
-    i: usize,
-    base: &mut f32,
-    h: f32,
-    p: &Params,
-) -> (f32, Label) {
-    let pt = pts[i];
-    let height = *base - pt.pos.y;
-    let along = i > 0 && {
-        let d = pt.pos - pts[i - 1].pos;
-        d.y.abs() < 0.3 * d.x.abs()
-    };
-    if height.abs() < p.touch * h && along {
-        *base += 0.2 * (pt.pos.y - *base);
-    }
-    let label = if height >= p.air * h {
-        Label::Up
-    } else if height <= -p.air * h * 2.0 / 3.0 {
-        Label::Down
-    } else {
-        Label::Ground
-    };
-    (height, label)
 }
 
 enum Parsed {
