@@ -43,8 +43,10 @@ fn the_json_report_holds_every_figure() {
 
 #[test]
 fn something_out_is_exit_1_naming_it_and_a_missing_file_exit_2() {
-    // The sample jump's crouch still turns a knee more than 45° in one key.
-    let (code, out, err) = common::doodle(&["check", &sketch("jump.ron")]);
+    // The sample `mixed` still turns both knees more than 45° in one key as
+    // its front flip's feet leave the ground (docs/motion.md, "What is
+    // left"); the sample jump, used here before, now passes.
+    let (code, out, err) = common::doodle(&["check", &sketch("mixed.ron")]);
     assert_eq!(code, 1, "{out}");
     assert!(out.contains("OUT"), "{out}");
     assert!(err.contains("not within its limits"), "{err}");
