@@ -21,7 +21,7 @@
 
 use super::Params;
 use super::features::{self, Loops};
-use super::ground::{GroundLine, Seen};
+use super::ground::{GroundLine, Label, Seen};
 use super::prep::{Hold, Point, index_at};
 use super::{crown, loop_window, shape};
 use doodle_sketch::{Direction, Facing, MotionKind};
@@ -99,13 +99,6 @@ pub(crate) enum Step {
     Final(Gesture),
     /// Nothing final yet; what is under the pen, if anything.
     Pending(Option<Gesture>),
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Label {
-    Ground,
-    Up,
-    Down,
 }
 
 #[derive(Clone, Copy, Debug)]

@@ -12,8 +12,16 @@
 //! again.
 
 use super::Params;
-use super::grammar::Label;
 use super::prep::Point;
+
+/// Where a point is against the ground line: on it, above it (an arc's
+/// region) or below it (a V's).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Label {
+    Ground,
+    Up,
+    Down,
+}
 
 /// The pen runs along the ground where it climbs less than this many px
 /// per px of travel (17°): a take-off climbs steeper, a drift far less.

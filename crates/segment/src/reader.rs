@@ -1,6 +1,7 @@
 //! [`Reader`]: the doodle read while it is drawn.
 
-use super::grammar::{self, Context, Gesture, Label, Step};
+use super::grammar::{self, Context, Gesture, Step};
+use super::ground::Label;
 use super::ground::{GroundLine, Seen};
 use super::prep::{Point, Prep};
 use super::tokens::{self, Token};

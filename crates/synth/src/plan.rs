@@ -187,6 +187,57 @@ const SETTLE: f32 = 0.05;
 /// How long a new motion takes to blend from the last one's upper body.
 const BLEND: f32 = 0.12;
 
+/// A step ends no farther from the landing foot than this share of the
+/// leg's reach at the lowered pelvis: the trailing knee keeps a little bend
+/// (a leg at full reach locks the knee, and IK would jitter there).
+const STEP_REACH: f32 = 0.9;
+
+/// The square of how low the pelvis may sit in a long step, as a share of
+/// its standing height over the ankle: √0.85 ≈ 92%, about the dip of a
+/// walk's "down" position (Williams, *The Animator's Survival Kit*).
+const STEP_DROP_SQ: f32 = 0.85;
+
+/// How high a step drawn without height (a flat line) lifts its swinging
+/// ankle, in H: a plain walk's lift, the least a drawn arc asks for.
+const FLAT_STEP_LIFT: f32 = 0.15;
+
+/// The share of the leg's full reach a released stance foot is held to, so
+/// the foot it releases can still follow its lift (a target out of reach
+/// would drag the toe).
+const RELEASE_REACH: f32 = 0.98;
+
+/// A stomp's foot arc `sin(π s^k)` with this `k < 1`: it peaks early and
+/// comes down steeply, the stamp (a walk's arc is `k = 1`, symmetric).
+const STOMP_ARC_SKEW: f32 = 0.6;
+
+/// How far a released foot slides on toward the step over its lift, in H
+/// per lift time squared (it starts at rest and gathers speed).
+const RELEASE_SLIDE: f32 = 0.1;
+
+/// A backward shuffle's (moonwalk's) heel lift at its peak, degrees: each
+/// heel in turn, as the dance has it, well inside the ankle's 50° of
+/// plantarflexion.
+const MOONWALK_HEEL: f32 = 30.0;
+
+/// A leap's trailing foot or a hop's free foot comes down this far behind
+/// the landing one, in H: about half a foot's length.
+const TRAILING_FOOT: f32 = 0.08;
+
+/// A flip's tuck `smooth(sin(π w) · gain)`: above 1 the tuck is whole for
+/// the middle of the flight (gain 1.6: from w ≈ 0.22 to 0.78), not only at
+/// its top, so the body turns folded.
+const TUCK_GAIN: f32 = 1.6;
+
+/// Without a drawn loop centre, a flip turns about this share of its drawn
+/// height (the middle of a loop sits a little above half its height, where
+/// the pen's loop closes).
+const LOOP_CENTRE_SHARE: f32 = 0.7;
+
+/// The flight's share where the flip's path is bent through the loop's
+/// centre is kept in this span, away from take-off and landing, so both
+/// stay gentle.
+const FLIP_CENTRE_SPAN: (f32, f32) = (0.3, 0.7);
+
 /// One motion, planned.
 pub struct Plan<'a> {
     rig: &'a Anatomy,
@@ -243,8 +294,8 @@ impl<'a> Plan<'a> {
         // from the landing foot than the leg reaches.
         let stance_ankle = start.feet[idx(start.lead)].ankle(rig).x;
         let mid = stance_ankle + CONTACT_SHARE * (x1 - stance_ankle);
-        let reach = 0.9
-            * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * 0.85)
+        let reach = STEP_REACH
+            * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * STEP_DROP_SQ)
                 .max(0.0)
                 .sqrt();
         let off = (mid - x1).clamp(-reach, reach);
@@ -333,7 +384,7 @@ impl<'a> Plan<'a> {
         let drawn = if self.motion.height > 0.0 {
             self.motion.height
         } else {
-            0.15 * rig.h
+            FLAT_STEP_LIFT * rig.h
         };
         // (A step drawn in less than DIP_TIME lifts its foot less: a knee
         // cannot rise and stamp in a few hundredths of a second.)
@@ -365,7 +416,7 @@ impl<'a> Plan<'a> {
         let ankle = self.rig.ankle_for(toe, self.release_heel());
         // A little short of full reach, so the foot it releases can still
         // follow its lift (a target out of reach would drag the toe).
-        let reach = (self.rig.thigh + self.rig.shin) * 0.98;
+        let reach = (self.rig.thigh + self.rig.shin) * RELEASE_REACH;
         let ankle_max = self.rig.limits.kept(super::limits::Measure::Ankle).max;
         (0..=100)
             .map(|i| i as f32 / 100.0)
@@ -618,7 +669,7 @@ impl<'a> Plan<'a> {
         // The foot in the air at swing progress s: its ankle and pitch.
         let free_at = |s: f32| {
             let arc = if stomping {
-                (PI * s.clamp(0.0, 1.0).powf(0.6)).sin()
+                (PI * s.clamp(0.0, 1.0).powf(STOMP_ARC_SKEW)).sin()
             } else {
                 (PI * s).sin()
             };
@@ -734,7 +785,7 @@ impl<'a> Plan<'a> {
                 let gather = at_release - rig.pelvis_over_ankle.x - ankle.x;
                 (pelvis.x - at_release + gather * RELEASE_GATHER) * smooth(v)
             } else {
-                self.dir * 0.1 * rig.h * since * since
+                self.dir * RELEASE_SLIDE * rig.h * since * since
             };
             // Stepping backward the foot levels as it leaves, its heel
             // coming down about the toe, rather than the leg folding up
@@ -777,7 +828,9 @@ impl<'a> Plan<'a> {
                 toe.x += shift;
                 if backward {
                     let phase = if i == 0 { 0.0 } else { PI };
-                    *heel += 30f32.to_radians() * (TAU * s + phase).sin().max(0.0) * (PI * s).sin();
+                    *heel += MOONWALK_HEEL.to_radians()
+                        * (TAU * s + phase).sin().max(0.0)
+                        * (PI * s).sin();
                 }
             }
         }
@@ -817,7 +870,7 @@ impl<'a> Plan<'a> {
         let x = if on.contains(&side) {
             self.x1
         } else {
-            self.x1 - self.dir * 0.08 * self.rig.h
+            self.x1 - self.dir * TRAILING_FOOT * self.rig.h
         };
         Vec2::new(x, self.rig.ground - self.rig.ankle_h)
     }
@@ -1079,7 +1132,7 @@ impl<'a> Plan<'a> {
         let u = a + (b - a) * w;
         let t = self.t0 + u * (self.t1 - self.t0);
         let turn = self.flip_turn(w);
-        let tuck = smooth((PI * w).sin().max(0.0) * 1.6);
+        let tuck = smooth((PI * w).sin().max(0.0) * TUCK_GAIN);
         let folded = FootGoal::Tucked {
             hip: g.tuck_hip * tuck,
             knee: g.tuck_knee * tuck,
@@ -1134,7 +1187,7 @@ impl<'a> Plan<'a> {
         let c1 = td + self.com_of(&self.flip_body(1.0));
         let (xc, hc) = match self.motion.loop_centre {
             Some(c) => (c.x, c.y),
-            None => (0.5 * (c0.x + c1.x), self.motion.height * 0.7),
+            None => (0.5 * (c0.x + c1.x), self.motion.height * LOOP_CENTRE_SHARE),
         };
         // Through the loop's centre at the moment of flight whose chord
         // point is nearest it (so the bump is mostly upward), kept away
@@ -1143,7 +1196,8 @@ impl<'a> Plan<'a> {
         let chord = |w: f32| c0.lerp(c1, w);
         let d = c1 - c0;
         let wc = if d.length_squared() > 1.0 {
-            ((centre - c0).dot(d) / d.length_squared()).clamp(0.3, 0.7)
+            ((centre - c0).dot(d) / d.length_squared())
+                .clamp(FLIP_CENTRE_SPAN.0, FLIP_CENTRE_SPAN.1)
         } else {
             0.5
         };
