@@ -79,6 +79,15 @@ pub struct Body {
     /// 1 at touchdown: the pelvis and trunk adapt to the landing leg over
     /// the set-down, not in the key where it starts.
     pub landing: Option<(Side, f32)>,
+    /// A swinging foot just lifted off: how much further than asked the
+    /// trunk leaned at the toe-off to keep that trailing hip in range
+    /// ([`Anatomy::adapt`]), radians, and how much of it is left, 1 at
+    /// toe-off to 0. The lean unwinds over the early swing, not in the key
+    /// after the toe-off, where the thigh, following the trunk as it
+    /// straightened, was clamped forward and the knee snapped up to clear
+    /// the toe. (Holding the pelvis's lowering as well lowered the swinging
+    /// leg into its clearance: more knee snaps, on `sketches/tiptoe.ron`.)
+    pub leaving: Option<(f32, f32)>,
 }
 
 /// What the synthesizer needs to know of a skeleton, measured once: its
@@ -387,6 +396,21 @@ impl Anatomy {
             }
             FootGoal::Planted { toe, heel } => {
                 let (leg, lift) = self.plant(side, hip, toe, heel);
+                // A hip still past its range once the body has adapted
+                // ([`Anatomy::adapt`]) would be clamped with the leg below
+                // it turning rigidly about the hip, which swung a trailing
+                // toe through the floor (3.6 px on a stomp's pre-swing
+                // after a backward shuffle). The foot can stay on its spot
+                // no longer: it leaves as a free foot reaching for where it
+                // stood, the thigh at its limit and the toe clear of the
+                // floor ([`Anatomy::free`]), a toe-off rather than a toe
+                // dragged along or through the ground.
+                let clamped = self.free_within(side, hip, leg.ankle, torso, split, leg);
+                let (leg, lift) = if clamped.knee.distance(leg.knee) > 1e-4 {
+                    self.free(side, hip, leg.ankle, lift, torso, split)
+                } else {
+                    (leg, lift)
+                };
                 let (tw, sw) = (
                     screen_angle(leg.knee - hip),
                     screen_angle(leg.ankle - leg.knee),

@@ -214,6 +214,7 @@ impl Synth {
                 together: false,
                 sit: false,
                 landing: None,
+                leaving: None,
             },
         };
         // Clip time 0: standing.

@@ -65,6 +65,15 @@ impl Foot {
 /// The time a full crouch or landing absorb takes (less time, less dip).
 const DIP_TIME: f32 = 0.12;
 
+/// The part of a swing (after its pre-swing) over which the trunk's lean
+/// that held the trailing hip in range while its foot was down unwinds:
+/// about the swing's initial phase (a third of the swing in Perry
+/// & Burnfield's phases), as a body comes up out of its stride while the
+/// thigh comes forward. (At once, the trunk straightened 15° in one key on
+/// `sketches/pause.ron`'s second step and the thigh, clamped forward with
+/// it, snapped the knee 57°.)
+const TOE_OFF_UNWIND: f32 = 0.3;
+
 /// Seconds over which a long step's stance heel rises before push-off.
 const HEEL_OFF: f32 = 0.15;
 
@@ -267,6 +276,9 @@ pub struct Plan<'a> {
     swing_path: Option<Swing>,
     /// Where the last motion left the body, faded out at the start.
     pub carry: Carry,
+    /// How much further than asked the trunk leaned for a step's swinging
+    /// foot as it left the ground (see `Body::leaving`), once prepared.
+    toe_off: Option<f32>,
 }
 
 impl<'a> Plan<'a> {
@@ -315,6 +327,7 @@ impl<'a> Plan<'a> {
             land_lift: None,
             swing_path: None,
             carry: Carry::default(),
+            toe_off: None,
         };
         plan.release = plan.find_release();
         plan
@@ -342,6 +355,14 @@ impl<'a> Plan<'a> {
         }
         let preswing = matches!(self.start.feet[idx(self.swing)], Foot::Planted { .. });
         let s_off = if preswing { PRE_SWING } else { 0.0 };
+        if preswing {
+            // Just before the toe leaves: how much further than asked the
+            // trunk leaned to keep that leg within its range.
+            let t = self.t0 + (self.u_at(s_off) - 1e-4).clamp(0.0, 1.0) * (self.t1 - self.t0);
+            let body = self.body(t);
+            let asked = self.rig.lean_within(body.upper.lean);
+            self.toe_off = Some(self.rig.adapt(&body, asked).1 - asked);
+        }
         let leg_at = |u: f32| {
             let body = self.body(self.t0 + u.clamp(0.0, 1.0) * (self.t1 - self.t0));
             LegAngles::of(self.rig, &self.rig.pose(&body), body.turn, self.swing)
@@ -556,6 +577,7 @@ impl<'a> Plan<'a> {
             together: self.motion.kind.is_airborne(),
             sit: self.motion.kind.is_airborne(),
             landing: None,
+            leaving: None,
         }
     }
 
@@ -724,8 +746,15 @@ impl<'a> Plan<'a> {
         let landing = (SET_DOWN..1.0)
             .contains(&s)
             .then(|| (self.swing, smooth((s - SET_DOWN) / (1.0 - SET_DOWN))));
+        // A foot that rolled off its toe leaves the body's adaptation to it
+        // behind gradually (see `Body::leaving`).
+        let leaving = self
+            .toe_off
+            .filter(|_| s < TOE_OFF_UNWIND)
+            .map(|lean| (lean, 1.0 - smooth(s / TOE_OFF_UNWIND)));
         Body {
             landing,
+            leaving,
             ..self.stance(u, t, pelvis, upper, feet)
         }
     }
@@ -1147,6 +1176,7 @@ impl<'a> Plan<'a> {
             together: self.motion.kind.is_airborne(),
             sit: self.motion.kind.is_airborne(),
             landing: None,
+            leaving: None,
         }
     }
 

@@ -179,6 +179,15 @@ impl Anatomy {
     /// reading falls as the pelvis lowers: the knee bends forward of the
     /// hip–ankle line faster than that line tilts back).
     pub(super) fn adapt(&self, body: &Body, lean: f32) -> (Vec2, f32) {
+        if let Some((more, w)) = body.leaving.filter(|l| l.1 > 0.0) {
+            // At least what is left of the toe-off's lean.
+            let up = Body {
+                leaving: None,
+                ..*body
+            };
+            let (pelvis, l) = self.adapt(&up, lean);
+            return (pelvis, l.max(lean + more * w));
+        }
         let Some((side, w)) = body.landing.filter(|l| l.1 < 1.0) else {
             return self.adapt_planted(body, lean);
         };
