@@ -346,13 +346,6 @@ impl<'a> Plan<'a> {
         for _ in 0..2 {
             self.land_lift = self.rig.planted_lift(&self.body(self.t1), self.swing);
         }
-        // Walking backward keeps the foot path (`step`'s `free_at`): the
-        // normative swing is a forward one, and a backward leg's straight
-        // knee lerped behind the body scrapes its toe, which only a knee
-        // snapped up by tens of degrees in a key would clear.
-        if self.dir * self.rig.fwd < 0.0 {
-            return;
-        }
         let preswing = matches!(self.start.feet[idx(self.swing)], Foot::Planted { .. });
         let s_off = if preswing { PRE_SWING } else { 0.0 };
         if preswing {
@@ -362,6 +355,13 @@ impl<'a> Plan<'a> {
             let body = self.body(t);
             let asked = self.rig.lean_within(body.upper.lean);
             self.toe_off = Some(self.rig.adapt(&body, asked).1 - asked);
+        }
+        // Walking backward keeps the foot path (`step`'s `free_at`): the
+        // normative swing is a forward one, and a backward leg's straight
+        // knee lerped behind the body scrapes its toe, which only a knee
+        // snapped up by tens of degrees in a key would clear.
+        if self.dir * self.rig.fwd < 0.0 {
+            return;
         }
         let leg_at = |u: f32| {
             let body = self.body(self.t0 + u.clamp(0.0, 1.0) * (self.t1 - self.t0));
