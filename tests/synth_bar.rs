@@ -14,11 +14,13 @@ use motion_doodle::synth::{Settings, Span, synthesize};
 
 const FPS: f64 = 60.0;
 
-/// Where the joint limits left the bar's figures (see the asserts): to be
-/// brought back to 0.5 px, 1 px and 0.05 H.
-const ISSUE_14_SKATE: f32 = 11.0;
-const ISSUE_14_BELOW: f32 = 3.7;
-const ISSUE_14_LANDING: f32 = 0.058;
+/// The most key-to-key spikes allowed over the corpus (see
+/// `no_angle_track_jumps_between_consecutive_keys`): what is measured now.
+/// (190 on motion-2; 202 once merged with reading-2, whose reading gives
+/// some generated doodles other motions, 200 after the toe-off fixes of
+/// the merge: the rest are mostly knees at flights' take-offs and
+/// landings, not brought back to 190.)
+const SPIKE_RATCHET: usize = 200;
 
 struct Case {
     name: String,
@@ -219,15 +221,9 @@ fn the_synthesizer_meets_its_bar() {
         "  duration off the pen's max {:.4} s  [{}]",
         w.duration.0, w.duration.1
     );
-    // REGRESSED on branch `motion` (issue 14, joint limits): the bar is
-    // skate 0.5 px, below ground 1 px, landing 0.05 H. The limits move
-    // some feet (walking backward lands toe first and slides; a stance
-    // ankle at its limit; a stomp's landing), measured 10.9 px, 3.6 px and
-    // 0.057 H. These guard against worse until fixed; see docs/motion.md,
-    // "What is left".
-    assert!(w.skate.0 <= ISSUE_14_SKATE, "skate");
-    assert!(w.below.0 <= ISSUE_14_BELOW, "below ground");
-    assert!(w.landing.0 <= ISSUE_14_LANDING, "landing");
+    assert!(w.skate.0 <= 0.5, "skate");
+    assert!(w.below.0 <= 1.0, "below ground");
+    assert!(w.landing.0 <= 0.05, "landing");
     assert!(w.apex.0 <= 0.10, "apex");
     assert!(w.flip.0 <= 0.10, "flip");
     assert!(w.duration.0 <= 1.0 / 60.0, "duration");
@@ -367,13 +363,13 @@ fn no_angle_track_jumps_between_consecutive_keys() {
     );
     // A ratchet on the snaps that remain (1204 before the fixes of the
     // export issue; see its note): fewer is better, more is a regression.
-    // REGRESSED on branch `motion` (issue 14): 155 allowed before, 604 now,
-    // mostly knees at a jump's or flip's touchdown where the clamped free
-    // foot becomes a planted one (docs/motion.md, "What is left"); issue
-    // 14 asks at most 20.
+    // Issue 14 asks at most 20 (144 on main before it; 604 after its
+    // first joint limits, mostly knees at touchdowns, where a clamped free
+    // foot became a planted one). This ratchet holds what the synthesizer
+    // reaches now (docs/motion.md, "What is left").
     assert!(
-        spikes.len() <= 610,
-        "{} spikes, more than the 610 allowed",
+        spikes.len() <= SPIKE_RATCHET,
+        "{} spikes, more than the {SPIKE_RATCHET} allowed",
         spikes.len()
     );
     assert!(

@@ -2,9 +2,11 @@
 //! fitted to what the doodle carries (landing x, apex height, the pen's
 //! timing), starting from where the last motion left the body.
 
+use super::Carry;
 use super::body::{Anatomy, Body, FootGoal};
 use super::library::{Gait, Library, Upper};
 use super::reach::ADAPT;
+use super::swing::{LegAngles, Swing};
 use doodle_character::{Joint, Side};
 use doodle_curves::smoothstep as smooth;
 use doodle_curves::{Curve, TimingCurve};
@@ -63,6 +65,15 @@ impl Foot {
 /// The time a full crouch or landing absorb takes (less time, less dip).
 const DIP_TIME: f32 = 0.12;
 
+/// The part of a swing (after its pre-swing) over which the trunk's lean
+/// that held the trailing hip in range while its foot was down unwinds:
+/// about the swing's initial phase (a third of the swing in Perry
+/// & Burnfield's phases), as a body comes up out of its stride while the
+/// thigh comes forward. (At once, the trunk straightened 15° in one key on
+/// `sketches/pause.ron`'s second step and the thigh, clamped forward with
+/// it, snapped the knee 57°.)
+const TOE_OFF_UNWIND: f32 = 0.3;
+
 /// Seconds over which a long step's stance heel rises before push-off.
 const HEEL_OFF: f32 = 0.15;
 
@@ -76,6 +87,20 @@ const LUNGE: f32 = 0.0;
 
 /// The fewest seconds a released stance foot takes to lift off.
 const RELEASE_LIFT: f32 = 0.1;
+
+/// How high a released stance foot rises, in H: stepping forward it is
+/// behind the body, where rising folds the heel toward the buttock (a
+/// run's swing); stepping backward it is in front, where rising lifts the
+/// thigh instead, so it rises about as high as a walk's swing foot (half
+/// an arc of 0.12 H) and follows the pelvis back, keeping the hip inside
+/// the walk's −20..70° (issue 14's envelope).
+const RELEASE_RISE: f32 = 0.25;
+const RELEASE_RISE_BACKWARD: f32 = 0.06;
+
+/// How much of its distance in front of the pelvis a released foot of a
+/// backward step takes back by the end of its lift (the leg swings back
+/// under the body, toward the next step behind).
+const RELEASE_GATHER: f32 = 0.5;
 
 fn idx(side: Side) -> usize {
     match side {
@@ -96,6 +121,12 @@ fn other(side: Side) -> Side {
 /// plantarflexion (`assets/limits.ron`), as a push-off is.
 const RELEASE_HEEL: f32 = 45.0;
 
+/// The same for a step backward, degrees: there the stance foot is in
+/// front of the body, its shank tilted forward over the toe by some 20°
+/// more, which the ankle reads as plantarflexion too (45° of lift read
+/// 68°, past the ankle's 50°).
+const RELEASE_HEEL_BACKWARD: f32 = 20.0;
+
 /// The least height a swinging toe keeps above the floor mid-swing, in H
 /// (rising from 0 at lift-off and falling to 0 at contact): about 2 cm for
 /// a body of 1.7 m, a little above walking's minimum toe clearance
@@ -109,16 +140,44 @@ const TOE_CLEARANCE: f32 = 0.012;
 const PRE_SWING: f32 = 0.15;
 const PRE_SWING_HEEL: f32 = 35.0;
 
+/// The least time the pre-swing's heel rise takes, seconds: rising in one
+/// key bent the knee 60° at once.
+const PRE_SWING_TIME: f32 = 0.06;
+
+/// The fastest a swinging knee bends and straightens, degrees a second:
+/// about a sprint's (Mann & Hagy 1980 measure some 1,000–1,400°/s; `doodle
+/// check` allows twice it between two keys).
+const KNEE_RATE: f32 = 1350.0;
+
+/// How far above the floor a swinging toe stays at the least, px: just
+/// over what counts as on the ground (0.5 px).
+const SWING_CLEARANCE: f32 = 0.6;
+
+/// The part of a swing by which the foot is over its landing spot: it
+/// then sets down without moving along (a foot still travelling as its toe
+/// touches skates; walking backward lands toe first).
+const SET_DOWN: f32 = 0.85;
+
 /// Where the pelvis stands between the feet when a step lands, as a share
 /// of the step from the trailing foot: a third, so the trailing hip
 /// extends about half as far as the leading one flexes (Winter 1991: about
 /// 10–15° of extension against 25–30° of flexion at double support).
 const CONTACT_SHARE: f32 = 0.35;
 
+/// How much of its tuck a hop's free foot keeps when the hop lands.
+const HOP_HOLD: f32 = 0.5;
+
+/// Seconds over which a pause sets down a foot left in the air.
+const PAUSE_SET_DOWN: f32 = 0.15;
+
 /// The parts of a flip's flight in which the legs fold into the tuck and
 /// after which they unfold for landing.
 const FOLD: f32 = 0.15;
 const UNFOLD: f32 = 0.8;
+
+/// How far above the floor a flip's tucked feet stay, px: just over what
+/// counts as on the ground (0.5 px).
+const FLIP_CLEARANCE: f32 = 0.6;
 
 /// Seconds the arms and head of an airborne motion lag its pelvis: three
 /// frames at 60 fps.
@@ -130,8 +189,63 @@ const LAG: f32 = 0.05;
 const CROUCH_FOR: f32 = 0.6;
 const CROUCH_SCALE: (f32, f32) = (0.6, 1.3);
 
+/// Seconds at a motion's end over which its progress comes to rest at
+/// the end (three frames at 60 fps).
+const SETTLE: f32 = 0.05;
+
 /// How long a new motion takes to blend from the last one's upper body.
 const BLEND: f32 = 0.12;
+
+/// A step ends no farther from the landing foot than this share of the
+/// leg's reach at the lowered pelvis: the trailing knee keeps a little bend
+/// (a leg at full reach locks the knee, and IK would jitter there).
+const STEP_REACH: f32 = 0.9;
+
+/// The square of how low the pelvis may sit in a long step, as a share of
+/// its standing height over the ankle: √0.85 ≈ 92%, about the dip of a
+/// walk's "down" position (Williams, *The Animator's Survival Kit*).
+const STEP_DROP_SQ: f32 = 0.85;
+
+/// How high a step drawn without height (a flat line) lifts its swinging
+/// ankle, in H: a plain walk's lift, the least a drawn arc asks for.
+const FLAT_STEP_LIFT: f32 = 0.15;
+
+/// The share of the leg's full reach a released stance foot is held to, so
+/// the foot it releases can still follow its lift (a target out of reach
+/// would drag the toe).
+const RELEASE_REACH: f32 = 0.98;
+
+/// A stomp's foot arc `sin(π s^k)` with this `k < 1`: it peaks early and
+/// comes down steeply, the stamp (a walk's arc is `k = 1`, symmetric).
+const STOMP_ARC_SKEW: f32 = 0.6;
+
+/// How far a released foot slides on toward the step over its lift, in H
+/// per lift time squared (it starts at rest and gathers speed).
+const RELEASE_SLIDE: f32 = 0.1;
+
+/// A backward shuffle's (moonwalk's) heel lift at its peak, degrees: each
+/// heel in turn, as the dance has it, well inside the ankle's 50° of
+/// plantarflexion.
+const MOONWALK_HEEL: f32 = 30.0;
+
+/// A leap's trailing foot or a hop's free foot comes down this far behind
+/// the landing one, in H: about half a foot's length.
+const TRAILING_FOOT: f32 = 0.08;
+
+/// A flip's tuck `smooth(sin(π w) · gain)`: above 1 the tuck is whole for
+/// the middle of the flight (gain 1.6: from w ≈ 0.22 to 0.78), not only at
+/// its top, so the body turns folded.
+const TUCK_GAIN: f32 = 1.6;
+
+/// Without a drawn loop centre, a flip turns about this share of its drawn
+/// height (the middle of a loop sits a little above half its height, where
+/// the pen's loop closes).
+const LOOP_CENTRE_SHARE: f32 = 0.7;
+
+/// The flight's share where the flip's path is bent through the loop's
+/// centre is kept in this span, away from take-off and landing, so both
+/// stay gentle.
+const FLIP_CENTRE_SPAN: (f32, f32) = (0.3, 0.7);
 
 /// One motion, planned.
 pub struct Plan<'a> {
@@ -154,6 +268,17 @@ pub struct Plan<'a> {
     /// For a long step: when the stance foot can no longer reach the
     /// ground and pushes off (the step becomes a run), as u.
     release: f32,
+    /// A step's heel lift at touchdown, as the planted leg will stand on
+    /// it (more than asked where the leg cannot reach or the ankle would
+    /// dorsiflex past its limit): the swinging foot arrives so pitched.
+    land_lift: Option<f32>,
+    /// The step's swing in joint space, once prepared ([`Plan::prepare`]).
+    swing_path: Option<Swing>,
+    /// Where the last motion left the body, faded out at the start.
+    pub carry: Carry,
+    /// How much further than asked the trunk leaned for a step's swinging
+    /// foot as it left the ground (see `Body::leaving`), once prepared.
+    toe_off: Option<f32>,
 }
 
 impl<'a> Plan<'a> {
@@ -181,8 +306,8 @@ impl<'a> Plan<'a> {
         // from the landing foot than the leg reaches.
         let stance_ankle = start.feet[idx(start.lead)].ankle(rig).x;
         let mid = stance_ankle + CONTACT_SHARE * (x1 - stance_ankle);
-        let reach = 0.9
-            * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * 0.85)
+        let reach = STEP_REACH
+            * ((rig.thigh + rig.shin).powi(2) - (rig.stand - rig.ankle_h).powi(2) * STEP_DROP_SQ)
                 .max(0.0)
                 .sqrt();
         let off = (mid - x1).clamp(-reach, reach);
@@ -199,9 +324,104 @@ impl<'a> Plan<'a> {
             swing,
             pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
             release: f32::INFINITY,
+            land_lift: None,
+            swing_path: None,
+            carry: Carry::default(),
+            toe_off: None,
         };
         plan.release = plan.find_release();
         plan
+    }
+
+    /// What a step works out from its own poses, once its carry is set:
+    /// the heel lift it lands on, then its swing from the leg it leaves
+    /// the ground with to the leg it sets down with.
+    pub fn prepare(&mut self) {
+        use MotionKind::*;
+        if !matches!(self.motion.kind, Walk | Tiptoe | Stomp | StompInPlace) {
+            return;
+        }
+        // Twice: the toe is placed for the lift (see `step`), which moves
+        // it a little.
+        for _ in 0..2 {
+            self.land_lift = self.rig.planted_lift(&self.body(self.t1), self.swing);
+        }
+        let preswing = matches!(self.start.feet[idx(self.swing)], Foot::Planted { .. });
+        let s_off = if preswing { PRE_SWING } else { 0.0 };
+        if preswing {
+            // Just before the toe leaves: how much further than asked the
+            // trunk leaned to keep that leg within its range.
+            let t = self.t0 + (self.u_at(s_off) - 1e-4).clamp(0.0, 1.0) * (self.t1 - self.t0);
+            let body = self.body(t);
+            let asked = self.rig.lean_within(body.upper.lean);
+            self.toe_off = Some(self.rig.adapt(&body, asked).1 - asked);
+        }
+        // Walking backward keeps the foot path (`step`'s `free_at`): the
+        // normative swing is a forward one, and a backward leg's straight
+        // knee lerped behind the body scrapes its toe, which only a knee
+        // snapped up by tens of degrees in a key would clear.
+        if self.dir * self.rig.fwd < 0.0 {
+            return;
+        }
+        let leg_at = |u: f32| {
+            let body = self.body(self.t0 + u.clamp(0.0, 1.0) * (self.t1 - self.t0));
+            LegAngles::of(self.rig, &self.rig.pose(&body), body.turn, self.swing)
+        };
+        // Just inside the pre-swing and the set-down, whose legs are solved
+        // by IK.
+        let eps = 1e-4;
+        let from = if preswing {
+            leg_at(self.u_at(s_off) - eps)
+        } else {
+            leg_at(0.0)
+        };
+        let to = leg_at(self.u_at(s_off + SET_DOWN * (1.0 - s_off)) + eps);
+        let knee_peak = self.rig.knee_for_lift(self.swing_lift(s_off));
+        self.swing_path = Some(Swing {
+            from,
+            to,
+            knee_peak,
+        });
+    }
+
+    /// The u at which the motion's progress reaches `s`.
+    fn u_at(&self, s: f32) -> f32 {
+        let (mut lo, mut hi) = (0.0f32, 1.0f32);
+        for _ in 0..20 {
+            let mid = 0.5 * (lo + hi);
+            if self.progress(mid) < s {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        hi
+    }
+
+    /// How high a step's swinging ankle rises under the hip, px.
+    fn swing_lift(&self, s_off: f32) -> f32 {
+        let rig = self.rig;
+        // The toe rises with the drawn height, at most to the knee's peak.
+        let drawn = if self.motion.height > 0.0 {
+            self.motion.height
+        } else {
+            FLAT_STEP_LIFT * rig.h
+        };
+        // (A step drawn in less than DIP_TIME lifts its foot less: a knee
+        // cannot rise and stamp in a few hundredths of a second.)
+        // At most what bends the knee to the kind's `knee_peak` with the
+        // foot under the hip: a higher arc marches (hip and knee up in
+        // front), never past that. A quick step bends its knee less: no
+        // further than it can bend and straighten again in the swing's
+        // time at KNEE_RATE.
+        let swing_time = (self.t1 - self.t0) * (1.0 - s_off);
+        let knee_peak = self
+            .gait
+            .knee_peak
+            .min(KNEE_RATE.to_radians() * swing_time / PI);
+        (self.gait.lift * drawn * self.within(1.0))
+            .min(rig.lift_for_knee(knee_peak))
+            .max(0.0)
     }
 
     /// The first moment of a step at which the stance foot, heel raised as
@@ -214,10 +434,11 @@ impl<'a> Plan<'a> {
         let Foot::Planted { toe, .. } = self.start.feet[idx(self.start.lead)] else {
             return 0.0;
         };
-        let ankle = self.rig.ankle_for(toe, RELEASE_HEEL.to_radians());
+        let ankle = self.rig.ankle_for(toe, self.release_heel());
         // A little short of full reach, so the foot it releases can still
         // follow its lift (a target out of reach would drag the toe).
-        let reach = (self.rig.thigh + self.rig.shin) * 0.98;
+        let reach = (self.rig.thigh + self.rig.shin) * RELEASE_REACH;
+        let ankle_max = self.rig.limits.kept(super::limits::Measure::Ankle).max;
         (0..=100)
             .map(|i| i as f32 / 100.0)
             .find(|&u| {
@@ -226,7 +447,14 @@ impl<'a> Plan<'a> {
                 // as far as the rig's adaptation goes.
                 let lunge = Vec2::new(0.0, LUNGE * ADAPT.drop * (self.rig.thigh + self.rig.shin));
                 let hip = self.pelvis_at(u, t) + self.rig.hip + lunge;
-                hip.distance(ankle) > reach
+                // Or reached only on a toe pointed past the ankle's range
+                // (walking backward, raising the heel moves the ankle away
+                // from the hip).
+                let (leg, lift) = self.rig.plant(self.start.lead, hip, toe, self.gait.heel);
+                let read = self
+                    .rig
+                    .ankle_reading(self.start.lead, leg.ankle - leg.knee, lift);
+                hip.distance(ankle) > reach || read > ankle_max
             })
             .unwrap_or(f32::INFINITY)
     }
@@ -248,11 +476,15 @@ impl<'a> Plan<'a> {
             Some(tc) => tc.sample(u as f64) as f32,
             None => smooth(u),
         };
-        if s.is_finite() {
+        let s = if s.is_finite() {
             s.clamp(0.0, 1.0)
         } else {
             smooth(u)
-        }
+        };
+        // Settled in the last SETTLE seconds: a pen still moving fast as
+        // it ends would leave the body a frame short of where it lands.
+        let e = (SETTLE / (self.t1 - self.t0)).min(0.5);
+        s + (1.0 - s) * smooth((u - 1.0 + e) / e)
     }
 
     /// The upper body at u, blended in from where the last motion left it.
@@ -262,7 +494,10 @@ impl<'a> Plan<'a> {
             // Follow-through and overlapping action (Thomas & Johnston,
             // The Illusion of Life): the arms and head arrive a few frames
             // after the pelvis.
-            let lagged = self.gait.at(u - LAG / (self.t1 - self.t0));
+            // (Caught up by the end: the next motion may swing the arms
+            // against each other, which flips one arm's sign.)
+            let lag = LAG / (self.t1 - self.t0);
+            let lagged = self.gait.at(u - lag * smooth((1.0 - u) / lag));
             own.swing = lagged.swing;
             own.elbow = lagged.elbow;
             own.neck = lagged.neck;
@@ -275,14 +510,19 @@ impl<'a> Plan<'a> {
         self.rig.ground - self.rig.stand
     }
 
-    /// The body at clip time t.
+    /// The body at clip time t, carried from where the last motion left it.
     pub fn body(&self, t: f32) -> Body {
+        self.carry.apply(self.body_raw(t), t - self.t0)
+    }
+
+    /// The body at clip time t as this motion plans it.
+    pub fn body_raw(&self, t: f32) -> Body {
         let u = ((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0);
         use MotionKind::*;
         match self.motion.kind {
             Walk | Tiptoe | Stomp | StompInPlace => self.step(u, t),
             Shuffle => self.shuffle(u, t),
-            Pause => self.hold(),
+            Pause => self.hold(t),
             Hop | Jump | Leap | JumpInPlace => self.flight(u, t),
             FrontFlip | BackFlip => self.flip(u, t),
         }
@@ -295,7 +535,7 @@ impl<'a> Plan<'a> {
         let feet = b.feet.map(|f| match f {
             FootGoal::Planted { toe, heel } => Foot::Planted { toe, heel },
             FootGoal::Free { ankle, pitch } => Foot::Air { ankle, pitch },
-            FootGoal::Tucked { .. } => Foot::Planted {
+            FootGoal::Tucked { .. } | FootGoal::Swung { .. } => Foot::Planted {
                 toe: self.rig.toe_for(self.x1, heel),
                 heel,
             },
@@ -335,6 +575,9 @@ impl<'a> Plan<'a> {
             feet,
             split: None,
             together: self.motion.kind.is_airborne(),
+            sit: self.motion.kind.is_airborne(),
+            landing: None,
+            leaving: None,
         }
     }
 
@@ -366,12 +609,25 @@ impl<'a> Plan<'a> {
         self.start.feet[idx(side)].ankle(self.rig)
     }
 
-    fn hold(&self) -> Body {
-        self.upright(
-            self.start.pelvis,
-            self.start.upper,
-            self.start.feet.map(|f| f.goal()),
-        )
+    /// Standing as the last motion left the body; a foot left in the air
+    /// comes down over [`PAUSE_SET_DOWN`] seconds.
+    fn hold(&self, t: f32) -> Body {
+        let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
+        let feet = self.start.feet.map(|f| match f {
+            Foot::Air { ankle, pitch } if k < 1.0 => {
+                let ground = Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h);
+                FootGoal::Free {
+                    ankle: ankle.lerp(ground, k),
+                    pitch: pitch * (1.0 - k),
+                }
+            }
+            Foot::Air { ankle, .. } => FootGoal::Planted {
+                toe: self.rig.toe_for(ankle.x, 0.0),
+                heel: 0.0,
+            },
+            planted => planted.goal(),
+        });
+        self.upright(self.start.pelvis, self.start.upper, feet)
     }
 
     /// A step on the ground: the stance foot stays planted, the swing foot
@@ -393,7 +649,12 @@ impl<'a> Plan<'a> {
             Foot::Air { .. } => None,
         };
         let (s_off, toe_off_pitch) = match preswing {
-            Some((_, h0)) => (PRE_SWING, h0.max(PRE_SWING_HEEL.to_radians())),
+            Some((_, h0)) => {
+                // (Less in a quick step: the heel rises no faster than
+                // PRE_SWING_HEEL in PRE_SWING_TIME.)
+                let quick = (PRE_SWING * (self.t1 - self.t0) / PRE_SWING_TIME).min(1.0);
+                (PRE_SWING, h0.max(PRE_SWING_HEEL.to_radians() * quick))
+            }
             None => (0.0, self.start_pitch(self.swing)),
         };
         if let Some((toe, h0)) = preswing
@@ -417,48 +678,94 @@ impl<'a> Plan<'a> {
         let to_x = if in_place { from.x } else { self.x1 };
         // The toe rises with the drawn height, at most to the knee; a stomp
         // lifts high early and strikes down late.
-        let drawn = if self.motion.height > 0.0 {
-            self.motion.height
-        } else {
-            0.15 * rig.h
-        };
-        // (A step drawn in less than DIP_TIME lifts its foot less: a knee
-        // cannot rise and stamp in a few hundredths of a second.)
-        // At most what bends the knee to the kind's `knee_peak` with the
-        // foot under the hip: a higher arc marches (hip and knee up in front),
-        // never past that.
-        let lift = (self.gait.lift * drawn * self.within(1.0))
-            .min(rig.lift_for_knee(self.gait.knee_peak))
-            .max(0.0);
+        let lift = self.swing_lift(s_off);
         let stomping = matches!(kind, MotionKind::Stomp | MotionKind::StompInPlace);
-        let arc = if stomping {
-            (PI * s.clamp(0.0, 1.0).powf(0.6)).sin()
-        } else {
-            (PI * s).sin()
-        };
-        let x = from.x + (to_x - from.x) * smooth(s);
-        // Down to the ground at the end (on its toe, for a raised heel): its
-        // height blends from where it took off to where it lands.
-        let land_y = rig.ankle_for(rig.toe_for(to_x, heel), heel).y;
-        let base_y = from.y + (land_y - from.y) * smooth(s);
-        let swing_goal = if s >= 1.0 {
-            FootGoal::Planted {
-                toe: rig.toe_for(to_x, heel),
-                heel,
-            }
-        } else {
+        // Where it lands: the heel as the planted leg will stand on it, the
+        // toe where that puts the ankle at x1 (a toe-first landing's ankle
+        // stands behind its toe, not over the drawn spot).
+        // (The kind's own heel, not the one blending in from the last
+        // motion, so the spot does not move as it blends.)
+        let land_lift = self.land_lift.unwrap_or(self.gait.heel).max(self.gait.heel);
+        let land_toe = rig.toe_for(to_x, land_lift);
+        let land = rig.ankle_for(land_toe, land_lift);
+        // The foot in the air at swing progress s: its ankle and pitch.
+        let free_at = |s: f32| {
+            let arc = if stomping {
+                (PI * s.clamp(0.0, 1.0).powf(STOMP_ARC_SKEW)).sin()
+            } else {
+                (PI * s).sin()
+            };
+            let x = from.x + (land.x - from.x) * smooth((s / SET_DOWN).min(1.0));
+            // Down to the ground at the end (on its toe, for a raised
+            // heel): its height blends from where it took off to where it
+            // lands.
+            let base_y = from.y + (land.y - from.y) * smooth(s);
             // The toe clears the floor from the moment it leaves (a foot
             // pitched toe-down would drag its toe along otherwise).
-            let pitch = from_pitch + (heel - from_pitch) * smooth(s);
+            // (Pitched for landing by the set-down, so its toe is then
+            // over its spot too.)
+            let pitch = from_pitch + (land_lift - from_pitch) * smooth((s / SET_DOWN).min(1.0));
             let mut ankle = Vec2::new(x, base_y - lift * arc);
             let toe_y = ankle.y + doodle_character::turn(rig.foot, -rig.fwd * pitch).y;
             let floor = rig.ground - TOE_CLEARANCE * rig.h * (PI * s).sin();
             ankle.y -= (toe_y - floor).max(0.0);
+            (ankle, pitch)
+        };
+        let swing_goal = if s >= 1.0 {
+            FootGoal::Planted {
+                toe: land_toe,
+                heel,
+            }
+        } else if s >= SET_DOWN {
+            // Setting down: led by the toe, solved as a planted leg is (its
+            // heel rising where the leg cannot reach or the ankle would
+            // dorsiflex past its limit), so it touches down in the very
+            // pose it then stands in, and the body adapts to the landing
+            // leg before it lands instead of in one key.
+            let (ankle, pitch) = free_at(SET_DOWN);
+            let toe = ankle + doodle_character::turn(rig.foot, -rig.fwd * pitch);
+            let k = (s - SET_DOWN) / (1.0 - SET_DOWN);
+            // (The toe over its spot by half way, then straight down.)
+            let (kx, ky) = (smooth(2.0 * k), smooth(k));
+            FootGoal::Planted {
+                toe: Vec2::new(
+                    toe.x + (land_toe.x - toe.x) * kx,
+                    toe.y + (land_toe.y - toe.y) * ky,
+                ),
+                heel: pitch + (land_lift - pitch) * ky,
+            }
+        } else if let Some(swing) = &self.swing_path {
+            let clear = SWING_CLEARANCE + TOE_CLEARANCE * rig.h * (PI * s).sin();
+            swing.at(s / SET_DOWN, clear)
+        } else {
+            let (ankle, pitch) = free_at(s);
             FootGoal::Free { ankle, pitch }
         };
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
         feet[idx(self.swing)] = swing_goal;
-        self.stance(u, t, pelvis, upper, feet)
+        let landing = (SET_DOWN..1.0)
+            .contains(&s)
+            .then(|| (self.swing, smooth((s - SET_DOWN) / (1.0 - SET_DOWN))));
+        // A foot that rolled off its toe leaves the body's adaptation to it
+        // behind gradually (see `Body::leaving`).
+        let leaving = self
+            .toe_off
+            .filter(|_| s < TOE_OFF_UNWIND)
+            .map(|lean| (lean, 1.0 - smooth(s / TOE_OFF_UNWIND)));
+        Body {
+            landing,
+            leaving,
+            ..self.stance(u, t, pelvis, upper, feet)
+        }
+    }
+
+    /// The heel lift a step's stance foot pushes off with, radians.
+    fn release_heel(&self) -> f32 {
+        if self.dir * self.rig.fwd < 0.0 {
+            RELEASE_HEEL_BACKWARD.to_radians()
+        } else {
+            RELEASE_HEEL.to_radians()
+        }
     }
 
     /// A step's stance foot: planted, its heel rising before a long step's
@@ -472,13 +779,13 @@ impl<'a> Plan<'a> {
             let ramp = (HEEL_OFF / (self.t1 - self.t0)).min(self.release).max(1e-3);
             let k = smooth(((u - (self.release - ramp)) / ramp).clamp(0.0, 1.0));
             if let FootGoal::Planted { heel, .. } = &mut feet[idx(self.start.lead)] {
-                *heel = heel.max(RELEASE_HEEL.to_radians() * k);
+                *heel = heel.max(self.release_heel() * k);
             }
         }
         if u >= self.release {
             // A long step: the stance foot pushes off and lifts.
             let stance = self.start.lead;
-            let heel = RELEASE_HEEL.to_radians();
+            let heel = self.release_heel();
             let ankle = match self.start.feet[idx(stance)] {
                 Foot::Planted { toe, .. } => rig.ankle_for(toe, heel),
                 Foot::Air { ankle, .. } => ankle,
@@ -492,11 +799,36 @@ impl<'a> Plan<'a> {
             let since = (u - self.release) * duration / lift_time;
             // (Eased out: the toe leaves at once, then slows.)
             let v = since.min(1.0);
-            let up = 0.25 * rig.h * v * (2.0 - v);
-            let along = self.dir * 0.1 * rig.h * since * since;
+            let backward = self.dir * rig.fwd < 0.0;
+            let rise = if backward {
+                RELEASE_RISE_BACKWARD
+            } else {
+                RELEASE_RISE
+            };
+            let up = rise * rig.h * v * (2.0 - v);
+            let along = if backward {
+                // With the pelvis from where it was at the release, and
+                // drawn back toward under it.
+                let t = self.t0 + self.release * duration;
+                let at_release = self.pelvis_at(self.release, t).x;
+                let gather = at_release - rig.pelvis_over_ankle.x - ankle.x;
+                (pelvis.x - at_release + gather * RELEASE_GATHER) * smooth(v)
+            } else {
+                self.dir * RELEASE_SLIDE * rig.h * since * since
+            };
+            // Stepping backward the foot levels as it leaves, its heel
+            // coming down about the toe, rather than the leg folding up
+            // under a foot left on its toe in front of the body.
+            let (ankle, pitch) = match self.start.feet[idx(stance)] {
+                Foot::Planted { toe, .. } if backward => {
+                    let pitch = heel * (1.0 - smooth(v));
+                    (rig.ankle_for(toe, pitch), pitch)
+                }
+                _ => (ankle, heel),
+            };
             feet[idx(stance)] = FootGoal::Free {
                 ankle: ankle + Vec2::new(along, -up),
-                pitch: heel,
+                pitch,
             };
         }
         self.upright(pelvis, upper, feet)
@@ -525,7 +857,9 @@ impl<'a> Plan<'a> {
                 toe.x += shift;
                 if backward {
                     let phase = if i == 0 { 0.0 } else { PI };
-                    *heel += 30f32.to_radians() * (TAU * s + phase).sin().max(0.0) * (PI * s).sin();
+                    *heel += MOONWALK_HEEL.to_radians()
+                        * (TAU * s + phase).sin().max(0.0)
+                        * (PI * s).sin();
                 }
             }
         }
@@ -565,9 +899,21 @@ impl<'a> Plan<'a> {
         let x = if on.contains(&side) {
             self.x1
         } else {
-            self.x1 - self.dir * 0.08 * self.rig.h
+            self.x1 - self.dir * TRAILING_FOOT * self.rig.h
         };
         Vec2::new(x, self.rig.ground - self.rig.ankle_h)
+    }
+
+    /// Where a foot that does not push off is tucked to: drawn up by
+    /// `tuck` from where it stood, or, left in the air, from the ground
+    /// under it.
+    fn tucked(&self, side: Side, tuck: Vec2) -> Vec2 {
+        match self.start.feet[idx(side)] {
+            Foot::Planted { .. } => self.start_ankle(side) - tuck,
+            Foot::Air { ankle, .. } => {
+                Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h) - tuck
+            }
+        }
     }
 
     /// How much of a crouch or an absorb fits a phase taking `part` of the
@@ -620,7 +966,7 @@ impl<'a> Plan<'a> {
                 if !off.contains(&side) {
                     // A foot left in the air levels out as it tucks.
                     feet[idx(side)] = FootGoal::Free {
-                        ankle: from - tuck * smooth(v),
+                        ankle: from.lerp(self.tucked(side, tuck), smooth(v)),
                         pitch: self.start_pitch(side) * (1.0 - smooth(v)),
                     };
                 } else if from.distance(to) > 0.5 {
@@ -651,10 +997,11 @@ impl<'a> Plan<'a> {
             let w = (u - a) / (b - a);
             let rise = 4.0 * self.motion.height * w * (1.0 - w);
             for side in [Side::Near, Side::Far] {
-                let mut from = self.pushoff(side);
-                if !off.contains(&side) {
-                    from -= tuck;
-                }
+                let from = if off.contains(&side) {
+                    self.pushoff(side)
+                } else {
+                    self.tucked(side, tuck)
+                };
                 let mut to = self.touchdown(side);
                 if !on.contains(&side) {
                     to -= tuck;
@@ -675,15 +1022,25 @@ impl<'a> Plan<'a> {
             let v = (u - b) / (1.0 - b);
             for side in [Side::Near, Side::Far] {
                 let at = self.touchdown(side);
-                feet[idx(side)] = if on.contains(&side) || v >= 1.0 {
+                let hop = self.motion.kind == MotionKind::Hop;
+                feet[idx(side)] = if on.contains(&side) || (v >= 1.0 && !hop) {
                     down(at)
+                } else if hop {
+                    // A hop's free foot stays up, held at part of its
+                    // tuck: the next hop lifts it from there (set down
+                    // and lifted again, it snapped the knee at the hops'
+                    // meeting), a step swings it, a pause sets it down.
+                    free(at - tuck * (1.0 - (1.0 - HOP_HOLD) * smooth(v)))
                 } else {
                     free(at - tuck * (1.0 - smooth(v)))
                 };
             }
             Vec2::new(
                 td.x,
-                td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin(),
+                // sin², not sin: near straight a knee bends fastest for
+                // the first pixels of the dip, and a dip that starts (and
+                // ends) at speed snapped the knees in one key.
+                td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin().powi(2),
             )
         };
         // A leap's trailing leg (the one that does not land) may split
@@ -721,10 +1078,10 @@ impl<'a> Plan<'a> {
         let w = (u - a) / (b - a);
         let body = self.flip_body(w);
         // Where the centre of mass is, then the pelvis that puts it there.
-        let placed = Body {
+        let placed = self.above_floor(Body {
             pelvis: self.com_path(w) - self.com_of(&body),
             ..body
-        };
+        });
         if (FOLD..=UNFOLD).contains(&w) {
             return placed;
         }
@@ -745,10 +1102,10 @@ impl<'a> Plan<'a> {
             }
         };
         let tucked = self.flip_body(at);
-        let tucked = Body {
+        let tucked = self.above_floor(Body {
             pelvis: self.com_path(at) - self.com_of(&tucked),
             ..tucked
-        };
+        });
         let posed = self.rig.skeleton.forward(&self.rig.pose(&tucked));
         let mut feet = placed.feet;
         for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
@@ -776,6 +1133,27 @@ impl<'a> Plan<'a> {
         Body { feet, ..placed }
     }
 
+    /// `body` raised until its feet clear the floor by
+    /// [`FLIP_CLEARANCE`]: a low loop's tuck turns its feet through the
+    /// bottom of the turn.
+    fn above_floor(&self, body: Body) -> Body {
+        let posed = self.rig.skeleton.forward(&self.rig.pose(&body));
+        let lowest = [
+            Joint::NearAnkle,
+            Joint::NearToe,
+            Joint::FarAnkle,
+            Joint::FarToe,
+        ]
+        .map(|j| posed.joint(j).y)
+        .into_iter()
+        .fold(f32::MIN, f32::max);
+        let below = lowest - (self.rig.ground - FLIP_CLEARANCE);
+        Body {
+            pelvis: body.pelvis - Vec2::new(0.0, below.max(0.0)),
+            ..body
+        }
+    }
+
     /// The flip's body at flight time w, the pelvis at the origin.
     fn flip_body(&self, w: f32) -> Body {
         let g = self.gait;
@@ -783,7 +1161,7 @@ impl<'a> Plan<'a> {
         let u = a + (b - a) * w;
         let t = self.t0 + u * (self.t1 - self.t0);
         let turn = self.flip_turn(w);
-        let tuck = smooth((PI * w).sin().max(0.0) * 1.6);
+        let tuck = smooth((PI * w).sin().max(0.0) * TUCK_GAIN);
         let folded = FootGoal::Tucked {
             hip: g.tuck_hip * tuck,
             knee: g.tuck_knee * tuck,
@@ -796,6 +1174,9 @@ impl<'a> Plan<'a> {
             feet: [folded, folded],
             split: None,
             together: self.motion.kind.is_airborne(),
+            sit: self.motion.kind.is_airborne(),
+            landing: None,
+            leaving: None,
         }
     }
 
@@ -836,7 +1217,7 @@ impl<'a> Plan<'a> {
         let c1 = td + self.com_of(&self.flip_body(1.0));
         let (xc, hc) = match self.motion.loop_centre {
             Some(c) => (c.x, c.y),
-            None => (0.5 * (c0.x + c1.x), self.motion.height * 0.7),
+            None => (0.5 * (c0.x + c1.x), self.motion.height * LOOP_CENTRE_SHARE),
         };
         // Through the loop's centre at the moment of flight whose chord
         // point is nearest it (so the bump is mostly upward), kept away
@@ -845,7 +1226,8 @@ impl<'a> Plan<'a> {
         let chord = |w: f32| c0.lerp(c1, w);
         let d = c1 - c0;
         let wc = if d.length_squared() > 1.0 {
-            ((centre - c0).dot(d) / d.length_squared()).clamp(0.3, 0.7)
+            ((centre - c0).dot(d) / d.length_squared())
+                .clamp(FLIP_CENTRE_SPAN.0, FLIP_CENTRE_SPAN.1)
         } else {
             0.5
         };
