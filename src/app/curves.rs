@@ -13,6 +13,7 @@
 //!   so the differences show (at 60 keys a second they are all but gone).
 
 use super::colours::kind_colour;
+use super::live::Live;
 use super::session::Session;
 use crate::curves::{
     AnyTrack, BSpline, Clip, Curve, Interp, Key, Nlerp, RotationInterp, Slerp, SlerpPath, Track,
@@ -341,8 +342,9 @@ fn plot_track(ui: &mut Ui, track: &Track<f32>, keys: &[Key<f32>], duration: f32,
         painter.circle_filled(at(k.time, k.value), 1.5, Color32::from_rgb(255, 200, 80));
     }
     let x = at(playhead, lo).x;
-    painter.line_segment(
-        [Pos2::new(x, rect.top()), Pos2::new(x, rect.bottom())],
+    Live::new(ui.ctx(), painter.clip_rect()).line(
+        Pos2::new(x, rect.top()),
+        Pos2::new(x, rect.bottom()),
         Line::new(1.0, Color32::WHITE),
     );
 }

@@ -24,6 +24,7 @@ pub mod curves;
 mod dialogs;
 pub mod gpu;
 pub mod hooks;
+mod live;
 pub mod playhead;
 pub mod recovery;
 pub mod session;

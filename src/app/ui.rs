@@ -9,6 +9,7 @@
 use super::colours::kind_colour;
 use super::commands::{self, Command, Menu};
 use super::curves::CurveView;
+use super::live::Live;
 use super::playhead::Playhead;
 use super::session::{Mode, Session};
 use crate::render::film::Look;
@@ -357,12 +358,28 @@ fn motion_editor(ui: &mut Ui, read: &Motion, shown: &Motion, edit: Option<Edit>)
 /// The clip's motions as labelled spans, the playhead, and scrubbing.
 fn timeline(ui: &mut Ui, session: &Session, playhead: &Playhead) -> Option<Command> {
     let duration = session.clip().duration;
-    ui.label(format!(
-        "{:.2} s of {:.2} s{}",
-        playhead.t,
-        duration,
-        if playhead.playing { "" } else { "  (paused)" }
-    ));
+    // The time changes every playing frame: painted live (`live.rs`), in
+    // a row kept for it.
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let (row, _) = ui.allocate_exact_size(
+        vec2(
+            ui.available_width(),
+            ui.text_style_height(&egui::TextStyle::Body),
+        ),
+        egui::Sense::hover(),
+    );
+    Live::new(ui.ctx(), row).text(
+        row.left_center(),
+        egui::Align2::LEFT_CENTER,
+        format!(
+            "{:.2} s of {:.2} s{}",
+            playhead.t,
+            duration,
+            if playhead.playing { "" } else { "  (paused)" }
+        ),
+        font,
+        ui.visuals().text_color(),
+    );
     let (rect, response) = ui.allocate_exact_size(
         vec2(ui.available_width(), 44.0),
         egui::Sense::click_and_drag(),
@@ -388,8 +405,9 @@ fn timeline(ui: &mut Ui, session: &Session, playhead: &Playhead) -> Option<Comma
         }
     }
     let x = x_of(playhead.t);
-    painter.line_segment(
-        [egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())],
+    Live::new(ui.ctx(), painter.clip_rect()).line(
+        egui::pos2(x, rect.top()),
+        egui::pos2(x, rect.bottom()),
         Line::new(2.0, Color32::WHITE),
     );
     if response.dragged() || response.clicked() {

@@ -358,12 +358,17 @@ impl App {
             .map(|s| s.take_egui_input(&window))
             .unwrap_or_default();
         let ctx = self.egui_ctx.clone();
-        let output = ctx.run_ui(raw, |ui| self.ui(ui));
+        let output = ctx.run_ui(raw, |ui| {
+            // (Each pass, should egui run this twice in one frame.)
+            super::live::begin_frame(ui.ctx());
+            self.ui(ui)
+        });
+        let live = super::live::painted(&ctx);
         if let Some(state) = self.egui_state.as_mut() {
             state.handle_platform_output(&window, output.platform_output);
         }
         let ppp = output.pixels_per_point;
-        let (paint, overlay_from) = tessellate(&ctx, output.shapes, ppp, self.place.visible);
+        let (paint, overlay_from) = tessellate(&ctx, output.shapes, ppp, self.place.visible, &live);
         let ui_done = Instant::now();
         self.log_canvas(ppp);
         // The canvas: the replay's frame, or the playhead's.
@@ -794,12 +799,27 @@ const ONION: u32 = 3;
 /// it can then be drawn once and kept: `gpu::Paint`).
 fn tessellate(
     ctx: &egui::Context,
-    shapes: Vec<egui::epaint::ClippedShape>,
+    mut shapes: Vec<egui::epaint::ClippedShape>,
     ppp: f32,
     overlay: egui::Rect,
+    live: &[egui::Rect],
 ) -> (Vec<egui::ClippedPrimitive>, Option<usize>) {
     let on_canvas = |s: &egui::epaint::ClippedShape| overlay.expand(1.0).contains_rect(s.clip_rect);
     let feathered = ctx.tessellation_options(|t| t.feathering);
+    // The playhead's shapes (`live.rs`), when they are the frame's last:
+    // drawn after the overlay, over the cached panels.
+    let n = live.len();
+    let live_last = n > 0
+        && shapes.len() >= n
+        && shapes[shapes.len() - n..]
+            .iter()
+            .zip(live)
+            .all(|(s, r)| s.clip_rect == *r);
+    let live_shapes = if live_last {
+        shapes.split_off(shapes.len() - n)
+    } else {
+        Vec::new()
+    };
     let mut out = Vec::new();
     // Where each run of overlay shapes started, and whether the last run
     // is the overlay.
@@ -825,6 +845,9 @@ fn tessellate(
         [from] if last_is_overlay => Some(from),
         _ => None,
     };
+    if !live_shapes.is_empty() {
+        out.extend(ctx.tessellate(live_shapes, ppp));
+    }
     (out, overlay_from)
 }
 
