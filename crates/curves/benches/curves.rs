@@ -20,18 +20,25 @@
 //! evaluation of a Vec2 segment, `a₀ + u(a₁ + u(a₂ + u·a₃))`, plus the
 //! `u = (t − t₀)/Δt` that feeds it. The group `cr/limit/cubic` measures
 //! exactly that (one segment, the playback times, no lookup), so every
-//! other figure reads against it: playback through a cursor should sit
-//! near it, random access adds an O(1) index on uniform keys (a binary
-//! search on uneven ones), and the 10,000-key sweep adds a new segment
-//! every sample (lookup and a 40-byte copy). On this project's 2-core AMD
-//! EPYC a cubic costs 1–2 ns idle; loaded by other builds (load average
-//! 11–15) the same loop measured 8–23 ns, so compare figures only within
-//! one run. The sweep over 10,000 keys is bounded by that lookup, not the
-//! cubic: it changes segment every sample, and keeping `u = (t − tᵢ)/Δtᵢ`
-//! exact (the exports' bytes depend on it) costs two loads more than
-//! bevy's `t − ⌊t⌋`. The bar (issue 13): ≤ 5 ns a
-//! sample for 10,000-key playback, and ≥ 1.5× `bevy_curve` in each
-//! uniform-key group.
+//! other figure reads against it. On uniform keys every access (the
+//! cursor included) is one O(1) guess `⌊(t − t₀)/Δt⌋`, a test that the
+//! segment holds `t`, and the cubic; on uneven keys the cursor tests its
+//! segment and the next, and random access searches. On this project's
+//! 2-core AMD EPYC a cubic costs 1–2 ns idle and the uniform guess adds
+//! about 2 ns; a bare guess and cubic written inline over the same
+//! records runs about 10% under `Track::sample`.
+//!
+//! **What bounds each group.** In cache (64 keys, and any playback or
+//! sweep, whose accesses are in order) the lookup's instructions. Random
+//! access over 10,000 keys is bound by memory: 10,000 segments of 48 bytes
+//! (coefficients, the span and `1/Δt`, kept so that `u = (t − tᵢ)/Δtᵢ` is
+//! exact, as the exports' bytes need) and the shuffled times overflow the
+//! 512 KB L2 where bevy's 32-byte segments fit, so both pay about the same
+//! miss and the ratio falls toward 1.4. Loaded by other builds, the same
+//! loops measure several times slower (8–23 ns for the bare cubic at load
+//! 11–15), so compare figures only within one run. The bar (issue 13):
+//! ≤ 5 ns a sample for 10,000-key playback, and ≥ 1.5× `bevy_curve` in
+//! each uniform-key group.
 //!
 //! Run: `cargo bench -p doodle-curves --bench curves -- --warm-up-time 1
 //! --measurement-time 2`.

@@ -20,15 +20,15 @@
 //! Sampling: segments are cached as power-basis coefficients (one Horner
 //! evaluation a sample). [`Curve::sample`] finds the segment in O(1) when
 //! the keys are uniformly spaced (detected at build) and by binary search
-//! otherwise; a [`TrackCursor`] remembers its segment, so playback at
-//! increasing times costs O(1) a sample. Before the first key the track
+//! otherwise; a [`TrackCursor`] remembers its segment on uneven keys, so
+//! playback at increasing times costs O(1) a sample on any keys. Before the first key the track
 //! holds the first value, after the last the last; a NaN time gives the
 //! first value.
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use glam::{Quat, Vec2, Vec3};
+use glam::{Quat, Vec2, Vec3, Vec4};
 
 use super::curve::{Curve, CurveDeriv, Interval};
 use super::easing::Easing;
@@ -125,6 +125,13 @@ pub trait TrackValue: VectorSpace<Scalar = f32> {
     fn interpolate(a: Self, b: Self, u: f32) -> Self {
         a.lerp_to(b, u)
     }
+    /// A cubic segment's power-basis coefficients at `u`, by Horner's
+    /// rule ([`horner`]). A type may compute it another way if every lane
+    /// gets the same operations in the same order (so the same bits).
+    #[inline(always)]
+    fn cubic(c: &[Self; 4], u: f32) -> Self {
+        horner(c, u)
+    }
     /// A key value made consistent with the previous one (quaternions are
     /// normalised and put in the previous key's hemisphere, so cubic and
     /// linear segments take the short way).
@@ -135,7 +142,21 @@ pub trait TrackValue: VectorSpace<Scalar = f32> {
 }
 
 impl TrackValue for f32 {}
-impl TrackValue for Vec2 {}
+
+impl TrackValue for Vec2 {
+    /// Horner's rule with both lanes in one SIMD register (glam's `Vec4`):
+    /// the compiler packs a `Vec2` by itself only in some callers, and the
+    /// packed form is a third quicker (`benches/curves.rs`). The same
+    /// multiplies and adds per lane, with no fused multiply-add, so the
+    /// same bits as [`horner`].
+    #[inline(always)]
+    fn cubic(c: &[Self; 4], u: f32) -> Self {
+        let w = |v: Vec2| Vec4::new(v.x, v.y, 0.0, 0.0);
+        let r = w(c[0]) + (w(c[1]) + (w(c[2]) + w(c[3]) * u) * u) * u;
+        Vec2::new(r.x, r.y)
+    }
+}
+
 impl TrackValue for Vec3 {}
 
 impl TrackValue for Quat {
@@ -229,8 +250,38 @@ pub struct Track<T: TrackValue> {
     /// First and last key: `(time, value)`, held outside the keys.
     first: (f32, T),
     last: (f32, T),
-    /// `Some(1/Δt)` when keys are uniformly spaced.
-    uniform: Option<f32>,
+    /// The O(1) lookup, when keys are uniformly spaced.
+    uniform: Option<Uniform>,
+}
+
+/// What the O(1) lookup on uniform keys reads: `i = ⌊(t − t₀)/Δt⌋`,
+/// clamped to the segments.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Uniform {
+    t0: f32,
+    inv_dt: f32,
+    /// The last segment's index, as a float (exact: at most
+    /// [`MAX_UNIFORM_KEYS`], under 2²⁴).
+    last: f32,
+    /// Whether every segment is a cubic, so that the hot path
+    /// ([`Track::sample_uniform`]) tests this once, not each segment's kind.
+    cubic: bool,
+}
+
+impl Uniform {
+    /// The index of the segment that holds `t` if the keys are exactly
+    /// uniform (one step off at most when they are only nearly so),
+    /// clamped to the segments; 0 at NaN. Branch-free, so the range check
+    /// waits for the segment's own test.
+    #[inline(always)]
+    fn guess(&self, t: f32) -> usize {
+        let x = (t - self.t0) * self.inv_dt;
+        // Selects, not `f32::max`/`min`: each compiles to one instruction
+        // (`maxss`, `minss`), and NaN fails the first and becomes 0.
+        let x = if x > 0.0 { x } else { 0.0 };
+        let x = if x < self.last { x } else { self.last };
+        floor_index(x)
+    }
 }
 
 /// Keys count as uniform when each is within this fraction of a step of
@@ -238,9 +289,10 @@ pub struct Track<T: TrackValue> {
 const UNIFORM_TOLERANCE: f32 = 1e-3;
 
 /// The most keys a track samples in O(1) as uniform (more are searched):
-/// it keeps a uniform track's `(t − t₀)/Δt` inside an i32 (see
-/// [`floor_index`]). A 60 fps track of this many keys would last 207 days.
-const MAX_UNIFORM_KEYS: usize = 1 << 30;
+/// under 2²⁴, every segment index is exact as an f32, so the lookup
+/// clamps in floats ([`Uniform::guess`]). A 60 fps track of this many
+/// keys lasts 77 hours.
+const MAX_UNIFORM_KEYS: usize = 1 << 24;
 
 impl<T: TrackValue> Track<T> {
     /// Builds a track: checks the keys (at least one, finite, strictly
@@ -264,12 +316,17 @@ impl<T: TrackValue> Track<T> {
             keys[i].value = keys[i].value.align(prev);
         }
         fill_tangents(&mut keys);
-        let segments = keys
+        let segments: Vec<Segment<T>> = keys
             .windows(2)
             .map(|w| Segment::between(&w[0], &w[1]))
             .collect();
         let times = keys.iter().map(|k| k.time).collect();
-        let uniform = uniform_step(&keys);
+        let uniform = uniform_step(&keys).map(|u| Uniform {
+            cubic: segments
+                .iter()
+                .all(|s: &Segment<T>| s.kind == SegKind::Cubic),
+            ..u
+        });
         let (a, b) = (&keys[0], &keys[keys.len() - 1]);
         Ok(Self {
             first: (a.time, a.value),
@@ -332,18 +389,13 @@ impl<T: TrackValue> Track<T> {
     /// keys (and at NaN, which fails every comparison here).
     #[inline(always)]
     fn find(&self, t: f32) -> Option<(usize, &Segment<T>)> {
-        if let Some(inv) = self.uniform {
-            let x = (t - self.first.0) * inv;
-            if !(x >= 0.0 && t < self.last.0) {
-                return None;
-            }
-            let i = floor_index(x).min(self.segments.len() - 1);
+        if let Some(inv) = &self.uniform {
+            let i = inv.guess(t);
             let s = &self.segments[i];
             if s.holds(t) {
                 return Some((i, s));
             }
-            // Key times are only nearly uniform: at most one step off.
-            return Some(self.neighbour(i, t));
+            return self.beside(i, t);
         }
         if !(t >= self.first.0 && t < self.last.0) {
             return None;
@@ -352,18 +404,22 @@ impl<T: TrackValue> Track<T> {
         Some((i, &self.segments[i]))
     }
 
-    /// The segment beside `i` that holds `t`, when the O(1) guess on nearly
-    /// uniform keys lands one step off (`t` is inside the keys, so
-    /// `i > 0` when it is early and `i + 1 < n` when it is late).
+    /// When the O(1) guess `i` on uniform keys does not hold `t`: `None`
+    /// outside the keys (or at NaN), else the segment beside it, since
+    /// nearly uniform keys put it one step off at most (`t` is inside the
+    /// keys, so `i > 0` when it is early and `i + 1 < n` when it is late).
     #[cold]
     #[inline(never)]
-    fn neighbour(&self, i: usize, t: f32) -> (usize, &Segment<T>) {
+    fn beside(&self, i: usize, t: f32) -> Option<(usize, &Segment<T>)> {
+        if !(t >= self.first.0 && t < self.last.0) {
+            return None;
+        }
         let j = if t < self.segments[i].t0 {
             i - 1
         } else {
             i + 1
         };
-        (j, &self.segments[j])
+        Some((j, &self.segments[j]))
     }
 
     /// The value held outside the keys: the last at or after the end, the
@@ -377,12 +433,51 @@ impl<T: TrackValue> Track<T> {
         }
     }
 
+    /// Whether [`Track::sample_uniform`] applies: uniform keys, cubic
+    /// segments.
+    #[inline(always)]
+    pub(super) fn is_uniform_cubic(&self) -> bool {
+        self.uniform.as_ref().is_some_and(|u| u.cubic)
+    }
+
+    /// Random access's hot path: on uniform cubic keys, the value at `t`
+    /// when the guessed segment holds it; `None` otherwise. Everything else
+    /// is [`Track::sample_anywhere`], out of line, so that this path is a
+    /// handful of instructions with no call to spill registers around
+    /// (about 10% over a bare lookup and cubic, `benches/curves.rs`).
+    ///
+    /// Rounding puts the guess one segment off for a frame that falls on
+    /// a key's time (one in 17 at 60 fps over 10,000 keys at 30 fps), and
+    /// those take the slow path. Stepping to the neighbour without a branch
+    /// instead was measured: a dependent second load on every sample, 2 ns
+    /// slower in all.
+    #[inline(always)]
+    pub(super) fn sample_uniform(&self, t: f32) -> Option<T> {
+        let u = self.uniform.as_ref().filter(|u| u.cubic)?;
+        let i = u.guess(t);
+        debug_assert!(i < self.segments.len());
+        // SAFETY: `guess` clamps its index to the last segment's.
+        let s = unsafe { self.segments.get_unchecked(i) };
+        debug_assert_eq!(s.kind, SegKind::Cubic);
+        s.holds(t).then(|| T::cubic(&s.c, s.u(t)).finish())
+    }
+
+    /// The value at `t`, by any path: outside the keys, at NaN, on uneven
+    /// keys, on a non-cubic segment or one step off the uniform guess.
+    #[inline(never)]
+    fn sample_anywhere(&self, t: f32) -> T {
+        match self.find(t) {
+            Some((i, s)) => self.eval(i, s, t),
+            None => self.held(t),
+        }
+    }
+
     /// Segment `i`, `s`, at `t` (inside it or at its end).
     #[inline(always)]
     fn eval(&self, i: usize, s: &Segment<T>, t: f32) -> T {
         let u = s.u(t);
         if s.kind == SegKind::Cubic {
-            horner(&s.c, u).finish()
+            T::cubic(&s.c, u).finish()
         } else {
             self.eval_kind(s.kind, &s.c, i, u)
         }
@@ -392,7 +487,7 @@ impl<T: TrackValue> Track<T> {
     #[inline(never)]
     fn eval_kind(&self, kind: SegKind, c: &[T; 4], i: usize, u: f32) -> T {
         match kind {
-            SegKind::Cubic => horner(c, u).finish(),
+            SegKind::Cubic => T::cubic(c, u).finish(),
             SegKind::Interpolate => T::interpolate(c[0], c[1], u),
             SegKind::Ease => {
                 let e = match self.keys[i].interp {
@@ -416,10 +511,10 @@ impl<T: TrackValue> Curve for Track<T> {
     }
     #[inline]
     fn sample(&self, t: f32) -> T {
-        match self.find(t) {
-            Some((i, s)) => self.eval(i, s, t),
-            None => self.held(t),
+        if let Some(v) = self.sample_uniform(t) {
+            return v;
         }
+        self.sample_anywhere(t)
     }
 }
 
@@ -450,9 +545,9 @@ impl<T: TrackValue> CurveDeriv for Track<T> {
     }
 }
 
-/// Uniform step detection: `Some(1/Δt)` if every key is within
+/// Uniform step detection: the O(1) lookup if every key is within
 /// [`UNIFORM_TOLERANCE`] steps of `t₀ + i·Δt`.
-fn uniform_step<T>(keys: &[Key<T>]) -> Option<f32> {
+fn uniform_step<T>(keys: &[Key<T>]) -> Option<Uniform> {
     let n = keys.len();
     if !(2..=MAX_UNIFORM_KEYS).contains(&n) {
         return None;
@@ -463,7 +558,12 @@ fn uniform_step<T>(keys: &[Key<T>]) -> Option<f32> {
     keys.iter()
         .enumerate()
         .all(|(i, k)| (k.time as f64 - (t0 + i as f64 * dt)).abs() <= tol)
-        .then_some((1.0 / dt) as f32)
+        .then_some(Uniform {
+            t0: keys[0].time,
+            inv_dt: (1.0 / dt) as f32,
+            last: (n - 2) as f32,
+            cubic: false,
+        })
 }
 
 /// Fills `None` tangents by the rules in the module docs.
@@ -493,14 +593,114 @@ fn fill_tangents<T: TrackValue>(keys: &mut [Key<T>]) {
     }
 }
 
-/// `⌊x⌋` as an index, for `x` in `[0, 2³¹)` (the caller has checked it is
-/// not NaN, not negative and inside a track's keys).
+/// `⌊x⌋` as an index, for `x` in `[0, MAX_UNIFORM_KEYS]` (the caller
+/// clamps it, NaN included).
 #[inline(always)]
 fn floor_index(x: f32) -> usize {
-    debug_assert!((0.0..MAX_UNIFORM_KEYS as f32 * 2.0).contains(&x));
-    // SAFETY: `x` is finite and in `[0, 2·MAX_UNIFORM_KEYS]`, which fits an
+    debug_assert!((0.0..=MAX_UNIFORM_KEYS as f32).contains(&x));
+    // SAFETY: `x` is finite and in `[0, MAX_UNIFORM_KEYS]`, which fits an
     // i32, so the truncation is defined. `as i32` would be the same
     // instruction plus six for NaN and saturation, a tenth of a sample's
     // cost on the hot path.
     unsafe { x.to_int_unchecked::<i32>() as usize }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::easing::{EaseFamily, EaseMode};
+
+    /// The value by the slow, obvious route: binary search over the key
+    /// times, then the segment's evaluation.
+    fn by_search<T: TrackValue>(track: &Track<T>, t: f32) -> T {
+        if !(t >= track.first.0 && t < track.last.0) {
+            return track.held(t);
+        }
+        let i = track.times.partition_point(|&k| k <= t) - 1;
+        track.eval(i, &track.segments[i], t)
+    }
+
+    /// Times at key times, one ulp either side of them, between them and
+    /// outside the track.
+    fn probes(times: &[f32]) -> Vec<f32> {
+        let mut ts = vec![f32::NAN, -1.0, 1e9, f32::INFINITY, f32::NEG_INFINITY];
+        for w in times.windows(2) {
+            for t in [w[0], w[0].next_down(), w[0].next_up(), 0.5 * (w[0] + w[1])] {
+                ts.push(t);
+            }
+        }
+        ts.push(times[times.len() - 1]);
+        ts
+    }
+
+    /// The O(1) path on uniform keys gives the bits the binary search
+    /// gives, on exactly and nearly uniform keys (each key up to the
+    /// tolerance off its grid time), through `sample` and the cursor.
+    #[test]
+    fn uniform_lookup_is_the_search_bit_for_bit() {
+        for jitter in [0.0, 0.9 * UNIFORM_TOLERANCE] {
+            let n = 200;
+            let times: Vec<f32> = (0..n)
+                .map(|i| {
+                    let off = if i % 3 == 1 { jitter } else { -jitter };
+                    (i as f32 + if i == 0 || i == n - 1 { 0.0 } else { off }) / 30.0
+                })
+                .collect();
+            let values: Vec<Vec2> = (0..n)
+                .map(|i| Vec2::new((i as f32 * 0.7).sin(), i as f32 * 0.1))
+                .collect();
+            let track = Track::catmull_rom(&times, &values).unwrap();
+            assert!(track.is_uniform_cubic(), "jitter {jitter}");
+            let mut cursor = track.cursor();
+            for t in probes(&times) {
+                let want = by_search(&track, t);
+                assert_eq!(
+                    track.sample(t).to_array().map(f32::to_bits),
+                    want.to_array().map(f32::to_bits),
+                    "at {t}"
+                );
+                if !t.is_nan() {
+                    assert_eq!(cursor.sample(t), want, "cursor at {t}");
+                }
+            }
+        }
+    }
+
+    /// Vec2's packed Horner is the scalar one, bit for bit.
+    #[test]
+    fn packed_cubic_is_horner() {
+        let c = [
+            Vec2::new(0.1, -3.7),
+            Vec2::new(1.0 / 3.0, 2.9),
+            Vec2::new(-7.25, 1e-3),
+            Vec2::new(0.7, -1.1),
+        ];
+        for k in 0..=1000 {
+            let u = k as f32 / 1000.0;
+            let (a, b) = (Vec2::cubic(&c, u), horner(&c, u));
+            assert_eq!(
+                a.to_array().map(f32::to_bits),
+                b.to_array().map(f32::to_bits),
+                "at {u}"
+            );
+        }
+    }
+
+    /// A uniform track with a segment that is not a cubic (here eased)
+    /// leaves the hot path and still finds its segments in O(1).
+    #[test]
+    fn uniform_track_with_an_eased_segment() {
+        let times: Vec<f32> = (0..8).map(|i| i as f32 * 0.5).collect();
+        let mut keys: Vec<Key<f32>> = times
+            .iter()
+            .map(|&t| Key::new(t, t * t, Interp::CatmullRom))
+            .collect();
+        keys[3].interp = Interp::Ease(Easing::Penner(EaseFamily::Back, EaseMode::InOut));
+        let track = Track::new(keys).unwrap();
+        assert!(track.is_uniform() && !track.is_uniform_cubic());
+        for t in probes(&times) {
+            let (a, b) = (track.sample(t), by_search(&track, t));
+            assert!(a.to_bits() == b.to_bits(), "at {t}: {a} {b}");
+        }
+    }
 }

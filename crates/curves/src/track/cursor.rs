@@ -1,12 +1,13 @@
 //! Playback's sampler: a [`TrackCursor`] remembers its segment.
 
-use super::segment::Segment;
 use super::{Track, TrackValue};
+use crate::Curve;
 
-/// Samples a track at increasing times in O(1) each: it keeps the current
-/// segment (a copy, so the common case touches nothing else), steps to the
-/// next one, and jumps (O(1) on uniform keys, galloping search otherwise)
-/// when time skips ahead. Going back in time searches again.
+/// Samples a track at increasing times in O(1) each. On uneven keys it
+/// tests the segment it sampled last, then the next one, and gallops when
+/// time skips ahead; going back in time searches again. On uniform cubic
+/// keys it is random access, O(1) anywhere and quicker there than any
+/// test of the current segment.
 ///
 /// ```
 /// use doodle_curves::{Curve, Track};
@@ -23,10 +24,12 @@ use super::{Track, TrackValue};
 #[derive(Debug, Clone)]
 pub struct TrackCursor<'a, T: TrackValue> {
     track: &'a Track<T>,
-    /// The track's segments, held here so the hot path reads one slice.
-    segments: &'a [Segment<T>],
-    /// The current segment (0 until the first sample finds one).
+    /// The segment sampled last (0 until the first sample finds one).
     index: usize,
+    /// Whether the track's keys are uniform and its segments cubic: the
+    /// cursor is then random access ([`Track::sample_uniform`]). Held here,
+    /// in the caller's registers, so that a loop tests it once.
+    uniform: bool,
 }
 
 impl<'a, T: TrackValue> TrackCursor<'a, T> {
@@ -34,62 +37,78 @@ impl<'a, T: TrackValue> TrackCursor<'a, T> {
     pub(super) fn new(track: &'a Track<T>) -> Self {
         TrackCursor {
             track,
-            segments: &track.segments,
             index: 0,
+            uniform: track.is_uniform_cubic(),
         }
     }
 
     /// The value at time `t`.
-    #[inline]
+    ///
+    /// The out-of-line jump is a function of the track and the index only,
+    /// not of `&mut self`, so that the cursor stays in registers in a
+    /// caller's loop (a cursor passed by reference to an out-of-line call
+    /// is kept in memory, and so is everything the loop holds across it).
+    #[inline(always)]
     pub fn sample(&mut self, t: f32) -> T {
+        // On uniform cubic keys the O(1) guess beats testing the current
+        // segment, whose test fails every other frame at 60 fps over 30 fps
+        // keys and every frame of a sweep that skips keys: 4.6 against
+        // 5.4 ns a sample (`benches/curves.rs`).
+        if self.uniform {
+            return self.track.sample(t);
+        }
+        self.step(t)
+    }
+
+    /// On other keys: the current segment, the next, or a jump.
+    #[inline]
+    fn step(&mut self, t: f32) -> T {
         let (i, track) = (self.index, self.track);
-        if let Some(s) = self.segments.get(i)
+        if let Some(s) = track.segments.get(i)
             && s.holds(t)
         {
             return track.eval(i, s, t);
         }
-        // Playback's usual case: the next segment.
-        if let Some(s) = self.segments.get(i + 1)
+        // Playback's usual case on uneven keys: the next segment.
+        if let Some(s) = track.segments.get(i + 1)
             && s.holds(t)
         {
             self.index = i + 1;
             return track.eval(i + 1, s, t);
         }
-        self.seek(t)
+        let (j, v) = track.seek_from(i, t);
+        self.index = j;
+        v
     }
+}
 
-    /// Anywhere else: on uniform keys one O(1) guess (as random access),
-    /// on uneven ones a gallop. Kept out of line so that the two checks
-    /// above stay a short loop body.
+impl<T: TrackValue> Track<T> {
+    /// A cursor's jump from segment `from` to wherever `t` is, and the
+    /// value there: on uniform keys the O(1) lookup, on uneven ones a
+    /// gallop; outside the keys the held value (and `from` kept).
     #[inline(never)]
-    fn seek(&mut self, t: f32) -> T {
-        let track = self.track;
-        let found = if track.uniform.is_some() {
-            track.find(t)
+    fn seek_from(&self, from: usize, t: f32) -> (usize, T) {
+        let found = if self.uniform.is_some() {
+            self.find(t)
         } else {
-            self.gallop(t)
+            self.gallop(from, t)
         };
         match found {
-            Some((i, s)) => {
-                self.index = i;
-                track.eval(i, s, t)
-            }
-            None => track.held(t),
+            Some((i, s)) => (i, self.eval(i, s, t)),
+            None => (from, self.held(t)),
         }
     }
 
-    /// On uneven keys, the segment holding `t`: skipping ahead, gallop
-    /// (1, 2, 4, … segments) from the current one and bisect the last gap,
+    /// On uneven keys, the segment holding `t`: skipping ahead from segment
+    /// `from`, gallop (1, 2, 4, … segments) and bisect the last gap,
     /// O(log gap); otherwise search the whole track.
-    #[inline(never)]
-    fn gallop(&self, t: f32) -> Option<(usize, &'a Segment<T>)> {
-        let track: &'a Track<T> = self.track;
-        let times = &track.times;
+    fn gallop(&self, from: usize, t: f32) -> Option<(usize, &super::segment::Segment<T>)> {
+        let times = &self.times;
         let n = self.segments.len();
-        if !(t >= track.first.0 && t < track.last.0 && times[self.index] <= t) {
-            return track.find(t);
+        if !(t >= self.first.0 && t < self.last.0 && times[from] <= t) {
+            return self.find(t);
         }
-        let (mut lo, mut step) = (self.index, 1);
+        let (mut lo, mut step) = (from, 1);
         while lo + step < n && times[lo + step] <= t {
             lo += step;
             step *= 2;
