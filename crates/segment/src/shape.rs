@@ -3,20 +3,24 @@
 //! curvature at its apex (which a tremor of a few pixels swamps).
 //!
 //! In the arc's own frame (u from 0 at take-off to 1 at landing along the
-//! chord, v the height above it), with the apex at u = c:
+//! chord, v the height above it), with the apex at u = c and w the
+//! distance to the ends in units of the apex's (w = u / c before it,
+//! (1 − u) / (1 − c) after):
 //!
 //! ```text
-//! pointed  v = h · u / c,            u ≤ c;   h · (1 − u) / (1 − c), u ≥ c
-//! rounded  v = h · sin(π/2 · u / c), u ≤ c;   h · sin(π/2 · (1 − u) / (1 − c))
+//! pointed  v = h · w · (1 + β (1 − w))   two lines, bowed by β ≤ 0.3
+//! rounded  v = h · sin(π/2 · w)
 //! ```
 //!
-//! Each model takes its best h (closed form) and its best c (over a grid);
-//! the costs are the sums of squared residuals. A tremor adds the same
-//! noise to both sums, the shapes' difference stays. A leaning arc moves c;
-//! both models follow it.
+//! each plus a tremor, a · sin(2π f t) + b · cos(2π f t) in the pen's time
+//! t. Each model takes its best h, a and b (closed form), and its best c,
+//! β and f (over grids); the costs are the sums of squared residuals. A
+//! leaning arc moves c; both models follow it. The tremor is a wave in
+//! time, the shapes are in space: a hasty hand draws a tiptoe in about one
+//! tremor period, and a 3 px wave on a 15 px arc bends a pointed arc round
+//! or a rounded one pointed unless it is fitted and taken out of both.
 
 use super::prep::Point;
-use glam::Vec2;
 use std::f32::consts::FRAC_PI_2;
 
 /// Bins along the chord.
@@ -27,8 +31,32 @@ const APEX_GRID: [f32; 11] = [
     0.2, 0.26, 0.32, 0.38, 0.44, 0.5, 0.56, 0.62, 0.68, 0.74, 0.8,
 ];
 
+/// How far a pointed arc's flanks may bow outward: v = h·w·(1 + β(1 − w))
+/// for β in this grid. A hand's straight stroke bows a little (the test
+/// kit's by 0.15); 0.3 is still far from a rounded arc (a half sine is
+/// nearest at β ≈ 0.8).
+const BOWS: [f32; 3] = [0.0, 0.15, 0.3];
+
+/// The tremor frequencies tried, Hz: a hand's physiological tremor is
+/// 8–12 Hz (a hasty hand's 7–13 Hz, its frequency wandering), a margin
+/// either side. The tremor is a wave in *time*, the shapes are in space:
+/// fitted with both models, it is taken out of both, where it otherwise
+/// bends a pointed arc round or a rounded one pointed (a tiptoe takes
+/// about one tremor period to draw).
+const TREMOR_HZ: [f32; 10] = [6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0];
+
+/// One bin's means: chord position, height, and the tremor's sine and
+/// cosine at each frequency.
+#[derive(Clone, Copy)]
+struct Bin {
+    u: f32,
+    v: f32,
+    wave: [(f32, f32); TREMOR_HZ.len()],
+}
+
 /// Sums of squared residuals of the pointed and the rounded model, px²,
-/// over the binned pts[a..=b] (None for a degenerate chord).
+/// over the binned pts[a..=b] (None for a degenerate chord), each with the
+/// pen's tremor fitted too (the best of `TREMOR_HZ`).
 pub fn costs(pts: &[Point], a: usize, b: usize) -> Option<(f32, f32)> {
     let (pa, pb) = (pts[a].pos, pts[b].pos);
     let chord = pb - pa;
@@ -44,52 +72,143 @@ pub fn costs(pts: &[Point], a: usize, b: usize) -> Option<(f32, f32)> {
     }
     // The points binned along the chord, each bin its mean: every part of
     // the arc weighs the same, however much path a tremor drew there (it
-    // curls where the pen slows, at the apex above all).
-    let mut bins = [(0.0f32, 0.0f32, 0u32); BINS];
+    // curls where the pen slows, at the apex above all). Time is taken
+    // from the take-off, for the tremor's phase.
+    let t0 = pts[a].t;
+    let mut sums = [(0.0f32, 0.0f32, [(0.0f32, 0.0f32); TREMOR_HZ.len()], 0u32); BINS];
     for p in &pts[a..=b] {
         let d = p.pos - pa;
         let (u, v) = (d.dot(along) / len, d.dot(up));
         let k = ((u.clamp(0.0, 1.0) * BINS as f32) as usize).min(BINS - 1);
-        bins[k] = (bins[k].0 + u, bins[k].1 + v, bins[k].2 + 1);
+        let t = (p.t - t0) as f32;
+        let bin = &mut sums[k];
+        bin.0 += u;
+        bin.1 += v;
+        for (w, hz) in bin.2.iter_mut().zip(TREMOR_HZ) {
+            let (sin, cos) = (std::f32::consts::TAU * hz * t).sin_cos();
+            *w = (w.0 + sin, w.1 + cos);
+        }
+        bin.3 += 1;
     }
-    let uv: Vec<Vec2> = bins
+    let bins: Vec<Bin> = sums
         .iter()
-        .filter(|b| b.2 > 0)
-        .map(|&(u, v, n)| Vec2::new(u, v) / n as f32)
+        .filter(|b| b.3 > 0)
+        .map(|&(u, v, wave, n)| {
+            let n = n as f32;
+            Bin {
+                u: u / n,
+                v: v / n,
+                wave: wave.map(|(s, c)| (s / n, c / n)),
+            }
+        })
         .collect();
-    let best = |shape: fn(f32) -> f32| {
+    let waves: Vec<Wave> = (0..TREMOR_HZ.len()).map(|i| Wave::new(&bins, i)).collect();
+    let best = |shape: &dyn Fn(f32) -> f32| {
         APEX_GRID
             .iter()
-            .map(|&c| fit(&uv, c, shape))
+            .map(|&c| fit(&bins, &waves, c, shape))
             .fold(f32::INFINITY, f32::min)
     };
-    Some((best(|w| w), best(|w| (FRAC_PI_2 * w).sin())))
+    let pointed = BOWS
+        .iter()
+        .map(|&bow| best(&|w| w * (1.0 + bow * (1.0 - w))))
+        .fold(f32::INFINITY, f32::min);
+    let rounded = best(&|w| (FRAC_PI_2 * w).sin());
+    Some((pointed, rounded))
 }
 
-/// The least-squares cost of v = h · shape(w), w the distance to the ends
-/// in units of the apex's (0 at the ends, 1 at the apex), h at its best.
-fn fit(uv: &[Vec2], c: f32, shape: fn(f32) -> f32) -> f32 {
+/// One tremor frequency over the bins: the heights with the wave taken
+/// out (the part of v the wave's sine and cosine cannot explain), and the
+/// wave's own Gram matrix, inverted, to take it out of a shape's column.
+struct Wave {
+    /// Index into `TREMOR_HZ`.
+    i: usize,
+    /// (SᵀS)⁻¹ for S = [sin cos], and Sᵀv.
+    inv: [[f32; 2]; 2],
+    sv: [f32; 2],
+    /// ‖v‖² − vᵀS (SᵀS)⁻¹ Sᵀv: what the wave leaves of the heights.
+    rest: f32,
+}
+
+impl Wave {
+    fn new(bins: &[Bin], i: usize) -> Wave {
+        let (mut ss, mut sc, mut cc, mut sv, mut cv, mut vv) = (0.0f32, 0.0, 0.0, 0.0, 0.0, 0.0);
+        for b in bins {
+            let (s, c) = b.wave[i];
+            ss += s * s;
+            sc += s * c;
+            cc += c * c;
+            sv += s * b.v;
+            cv += c * b.v;
+            vv += b.v * b.v;
+        }
+        let det = ss * cc - sc * sc;
+        if det.abs() < 1e-9 * (1.0 + ss * cc) {
+            // Too short a stretch to hold a wave: no tremor fitted.
+            return Wave {
+                i,
+                inv: [[0.0; 2]; 2],
+                sv: [0.0; 2],
+                rest: vv,
+            };
+        }
+        let inv = [[cc / det, -sc / det], [-sc / det, ss / det]];
+        let proj = sv * (inv[0][0] * sv + inv[0][1] * cv) + cv * (inv[1][0] * sv + inv[1][1] * cv);
+        Wave {
+            i,
+            inv,
+            sv: [sv, cv],
+            rest: (vv - proj).max(0.0),
+        }
+    }
+}
+
+/// The least-squares cost of v = h · shape(w) + tremor, w the distance to
+/// the ends in units of the apex's (0 at the ends, 1 at the apex), h and
+/// the tremor's sine and cosine at their best, the best tremor frequency:
+/// with the wave's columns S, the shape's column f taken out of them
+/// (f⊥ = f − S(SᵀS)⁻¹Sᵀf, v⊥ likewise), the cost is ‖v⊥‖² − (f⊥·v⊥)²/‖f⊥‖².
+fn fit(bins: &[Bin], waves: &[Wave], c: f32, shape: &dyn Fn(f32) -> f32) -> f32 {
     let w = |u: f32| {
         let u = u.clamp(0.0, 1.0);
         if u <= c { u / c } else { (1.0 - u) / (1.0 - c) }
     };
-    let (mut fv, mut ff, mut vv) = (0.0f32, 0.0f32, 0.0f32);
-    for p in uv {
-        let f = shape(w(p.x));
-        fv += f * p.y;
-        ff += f * f;
-        vv += p.y * p.y;
+    let mut f = [0.0f32; BINS];
+    let (mut ff, mut fv) = (0.0f32, 0.0f32);
+    for (k, b) in bins.iter().enumerate() {
+        f[k] = shape(w(b.u));
+        ff += f[k] * f[k];
+        fv += f[k] * b.v;
     }
-    if ff < 1e-9 {
-        return vv;
+    let mut best = f32::INFINITY;
+    for wave in waves {
+        let (mut fs, mut fc) = (0.0f32, 0.0f32);
+        for (k, b) in bins.iter().enumerate() {
+            let (s, c) = b.wave[wave.i];
+            fs += f[k] * s;
+            fc += f[k] * c;
+        }
+        // f⊥·f⊥ and f⊥·v⊥.
+        let (a0, a1) = (
+            wave.inv[0][0] * fs + wave.inv[0][1] * fc,
+            wave.inv[1][0] * fs + wave.inv[1][1] * fc,
+        );
+        let ffp = ff - (a0 * fs + a1 * fc);
+        let fvp = fv - (a0 * wave.sv[0] + a1 * wave.sv[1]);
+        let cost = if ffp < 1e-9 {
+            wave.rest
+        } else {
+            (wave.rest - fvp * fvp / ffp).max(0.0)
+        };
+        best = best.min(cost);
     }
-    // Σ(v − h f)² at h = Σfv / Σff.
-    (vv - fv * fv / ff).max(0.0)
+    best
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Vec2;
     use proptest::prelude::*;
 
     fn arc(f: impl Fn(f32) -> f32, l: f32, h: f32, lean: f32, noise: &[f32]) -> Vec<Point> {
