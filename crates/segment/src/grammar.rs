@@ -504,7 +504,7 @@ impl Context<'_> {
     /// A walk that is pointed is a tiptoe.
     fn pointed_or_not(&self, mut g: Gesture) -> Gesture {
         let l = (g.x1 - g.x0).abs();
-        if g.kind == MotionKind::Walk && l <= self.sz(self.p.tiptoe) && self.pointed(g.a, g.b) {
+        if g.kind == MotionKind::Walk && l <= self.sz(self.p.tiptoe) && self.pointed(&g) {
             g.kind = MotionKind::Tiptoe;
         }
         g
@@ -555,18 +555,27 @@ impl Context<'_> {
 
     /// A pointed arc (a tiptoe) is two near-straight strokes meeting at the
     /// apex: it is explained better by two lines than by a rounded arc,
-    /// the whole arc from take-off to landing (`shape`) and its crown alone
-    /// (`crown`), weighed together (the geometric mean of the two ratios
-    /// of costs): the one judges the arc whole, the other holds where the
-    /// arc's feet were found a little off.
-    fn pointed(&self, a: usize, b: usize) -> bool {
+    /// the whole arc from take-off to landing (`shape`, its tremor fitted)
+    /// and its crown alone (`crown`), weighed together (a weighted
+    /// geometric mean of the two ratios of costs): the one judges the arc
+    /// whole, the other holds where the arc's feet were found a little
+    /// off. Where the shapes leave it open, the arc's proportions weigh in
+    /// (`Params::steep_weight`, `short_weight`): a tiptoe's step is short
+    /// and steep, a walk's long and low.
+    fn pointed(&self, g: &Gesture) -> bool {
+        let (a, b) = (g.a, g.b);
         let Some((pointed, rounded)) = shape::costs(self.pts, a, b) else {
             return false;
         };
         let whole = pointed / rounded.max(1e-6);
         let top = crown::costs(self.pts, a, b, self.p.crown)
             .map_or(whole, |(wedge, cap)| wedge / cap.max(1e-6));
-        (whole * top).sqrt() < self.p.pointed
+        let p = self.p;
+        let evidence = p.pointed_whole * whole.ln() + (1.0 - p.pointed_whole) * top.ln();
+        let l = (g.x1 - g.x0).abs().max(1e-3);
+        let steep = (g.height.max(1e-3) / l / p.steep_ref).ln();
+        let short = (l / self.h / p.short_ref).ln();
+        evidence < p.pointed.ln() + p.steep_weight * steep - p.short_weight * short
     }
 
     /// A loop found by its turning is one where some stretch that turns a

@@ -110,6 +110,29 @@ pub struct Params {
     /// against 0 to 0.45).
     pub pointed: f32,
     pub crown: f32,
+    /// The two ratios are weighed in a geometric mean, the whole arc's by
+    /// `pointed_whole`, the crown's by the rest: the whole arc's fit, its
+    /// tremor taken out, is the surer of the two (fitted on the tuning
+    /// seeds of every hand by logistic regression, 0.57; 0.55 rounded).
+    pub pointed_whole: f32,
+    /// Where the shapes leave it open (a hasty hand's 3 px tremor on a
+    /// tiptoe 12–30 px high), the arc's proportions weigh in: the mean
+    /// ratio must be under `pointed` · ((h/L) / `steep_ref`)^`steep_weight`
+    /// · ((L/H) / `short_ref`)^−`short_weight`. A tiptoe is a short, steep
+    /// step (gestures.md: L ≤ 0.7 H), a walk a longer, lower one (up to
+    /// 1.2 H): at h = 0.3 L and L = 0.5 H, between the two, the shapes
+    /// alone decide; an arc twice as steep passes with a ratio twice as
+    /// high (2^1.1 ≈ 2.1), one 1.5 times as long needs one half as low
+    /// (1.5^−1.7 ≈ 0.5). The references are the midpoints
+    /// between the classes; the weights were fitted on the tuning seeds of
+    /// every hand together, by logistic regression on the log-ratios and
+    /// log-proportions (1.10 and 1.70), the clean, mouse and tablet hands'
+    /// tiptoes and walks reading as before: their shapes' evidence is
+    /// many times stronger than the proportions'.
+    pub steep_ref: f32,
+    pub steep_weight: f32,
+    pub short_ref: f32,
+    pub short_weight: f32,
     /// Tall arcs (hop, jump) rise at least this fraction of their length.
     pub tall: f32,
     /// A pen whose position, averaged over `hold_smooth` seconds, stays in
@@ -160,6 +183,11 @@ impl Default for Params {
             tiptoe: 0.7,
             pointed: 1.0,
             crown: 0.15,
+            pointed_whole: 0.55,
+            steep_ref: 0.3,
+            steep_weight: 1.1,
+            short_ref: 0.5,
+            short_weight: 1.7,
             tall: 0.6,
             hold_radius: 0.02,
             hold_time: 0.25,

@@ -74,6 +74,11 @@ fn params() -> Params {
             "turn_scale" => &mut p.turn_scale,
             "pointed" => &mut p.pointed,
             "crown" => &mut p.crown,
+            "pointed_whole" => &mut p.pointed_whole,
+            "steep_ref" => &mut p.steep_ref,
+            "steep_weight" => &mut p.steep_weight,
+            "short_ref" => &mut p.short_ref,
+            "short_weight" => &mut p.short_weight,
             "hold_radius" => &mut p.hold_radius,
             "hold_speed" => &mut p.hold_speed,
             "hold_time" => {
