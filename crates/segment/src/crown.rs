@@ -11,6 +11,7 @@
 //! whole shape and on its top.
 
 use super::prep::Point;
+use super::shape::TREMOR_HZ;
 use glam::Vec2;
 
 /// Bins across the crown, as the whole-arc fit bins its points: every part
@@ -22,8 +23,10 @@ const BINS: usize = 14;
 const MIN_BINS: usize = 5;
 
 /// Sums of squared residuals of the wedge and the cap over the crown of
-/// pts[a..=b] (None when the crown is too small to fit).
-pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32) -> Option<(f32, f32)> {
+/// pts[a..=b] (None when the crown is too small to fit); with `tremor`,
+/// each model fits the pen's tremor too (a sine and a cosine in time, the
+/// best of `shape::TREMOR_HZ`), as the whole arc's fit does.
+pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32, tremor: bool) -> Option<(f32, f32)> {
     let (pa, pb) = (pts[a].pos, pts[b].pos);
     let chord = pb - pa;
     let len = chord.length();
@@ -41,8 +44,13 @@ pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32) -> Option<(f32, f32)>
         Vec2::new(d.dot(along) / len, d.dot(up))
     };
     let top = pts[a..=b].iter().map(|p| uv(p).y).fold(0.0f32, f32::max);
-    let crown = || pts[a..=b].iter().map(uv).filter(|q| q.y >= frac * top);
-    let (lo, hi) = crown().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), q| {
+    let crown = || {
+        pts[a..=b]
+            .iter()
+            .map(move |p| (uv(p), (p.t - pts[a].t) as f32))
+            .filter(|(q, _)| q.y >= frac * top)
+    };
+    let (lo, hi) = crown().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), (q, _)| {
         (lo.min(q.x), hi.max(q.x))
     });
     let span = hi - lo;
@@ -50,17 +58,24 @@ pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32) -> Option<(f32, f32)>
     if span.is_nan() || span <= 1e-4 {
         return None;
     }
-    let mut bins = [(Vec2::ZERO, 0u32); BINS];
-    for q in crown() {
+    let waves = if tremor { TREMOR_HZ.len() } else { 0 };
+    let mut bins = [(Vec2::ZERO, [(0.0f32, 0.0f32); TREMOR_HZ.len()], 0u32); BINS];
+    for (q, t) in crown() {
         let k = (((q.x - lo) / span * BINS as f32) as usize).min(BINS - 1);
-        bins[k] = (bins[k].0 + q, bins[k].1 + 1);
+        let bin = &mut bins[k];
+        bin.0 += q;
+        for (w, hz) in bin.1.iter_mut().zip(TREMOR_HZ).take(waves) {
+            let (sin, cos) = (std::f32::consts::TAU * hz * t).sin_cos();
+            *w = (w.0 + sin, w.1 + cos);
+        }
+        bin.2 += 1;
     }
-    let uv: Vec<Vec2> = bins
+    let bins: Vec<(Vec2, [(f32, f32); TREMOR_HZ.len()])> = bins
         .iter()
-        .filter(|b| b.1 > 0)
-        .map(|&(q, n)| q / n as f32)
+        .filter(|b| b.2 > 0)
+        .map(|&(q, w, n)| (q / n as f32, w.map(|(s, c)| (s / n as f32, c / n as f32))))
         .collect();
-    if uv.len() < MIN_BINS {
+    if bins.len() < MIN_BINS {
         return None;
     }
     // The apex anywhere across the crown but its two outer bins each side
@@ -68,58 +83,83 @@ pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32) -> Option<(f32, f32)>
     let (mut wedge, mut cap) = (f32::INFINITY, f32::INFINITY);
     for i in 2..=BINS - 2 {
         let c = lo + span * i as f32 / BINS as f32;
-        wedge = wedge.min(fit(&uv, c, |d| d));
-        cap = cap.min(fit(&uv, c, |d| d * d));
+        if waves == 0 {
+            wedge = wedge.min(fit(&bins, c, |d| d, None));
+            cap = cap.min(fit(&bins, c, |d| d * d, None));
+        }
+        for w in 0..waves {
+            wedge = wedge.min(fit(&bins, c, |d| d, Some(w)));
+            cap = cap.min(fit(&bins, c, |d| d * d, Some(w)));
+        }
     }
     Some((wedge, cap))
 }
 
 /// The residual of v = h − kₗ·f((c − u)⁺) − kᵣ·f((u − c)⁺) at its least
-/// squares (h, kₗ, kᵣ).
-fn fit(uv: &[Vec2], c: f32, f: fn(f32) -> f32) -> f32 {
-    let mut m = [[0.0f64; 3]; 3];
-    let mut r = [0.0f64; 3];
+/// squares (h, kₗ, kᵣ), plus a·sin + b·cos of the tremor's `wave`-th
+/// frequency where one is given.
+fn fit(
+    bins: &[(Vec2, [(f32, f32); TREMOR_HZ.len()])],
+    c: f32,
+    f: fn(f32) -> f32,
+    wave: Option<usize>,
+) -> f32 {
+    let n = if wave.is_some() { 5 } else { 3 };
+    let mut m = [[0.0f64; 5]; 5];
+    let mut r = [0.0f64; 5];
     let mut vv = 0.0f64;
-    for q in uv {
+    for (q, w) in bins {
+        let (s, co) = wave.map_or((0.0, 0.0), |i| w[i]);
         let x = [
             1.0,
             -f((c - q.x).max(0.0)) as f64,
             -f((q.x - c).max(0.0)) as f64,
+            s as f64,
+            co as f64,
         ];
-        for i in 0..3 {
-            for j in 0..3 {
+        for i in 0..n {
+            for j in 0..n {
                 m[i][j] += x[i] * x[j];
             }
             r[i] += x[i] * q.y as f64;
         }
         vv += q.y as f64 * q.y as f64;
     }
-    match solve3(m, r) {
+    match solve(m, r, n) {
         // Σv² − βᵀXᵀv at the normal equations' solution.
-        Some(beta) => (vv - (0..3).map(|k| beta[k] * r[k]).sum::<f64>()).max(0.0) as f32,
+        Some(beta) => (vv - (0..n).map(|k| beta[k] * r[k]).sum::<f64>()).max(0.0) as f32,
         None => f32::INFINITY,
     }
 }
 
-/// m β = r by Cramer's rule (None when m is singular: a flank with no
-/// points).
-fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> Option<[f64; 3]> {
-    let det = |m: &[[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    };
-    let d = det(&m);
-    if d.abs() < 1e-12 * (1.0 + m[0][0].powi(3)) {
-        return None;
-    }
-    let mut beta = [0.0; 3];
-    for (k, b) in beta.iter_mut().enumerate() {
-        let mut mk = m;
-        for i in 0..3 {
-            mk[i][k] = r[i];
+/// The first n rows and columns of m β = r, by Gaussian elimination with
+/// partial pivoting (None when m is singular: a flank with no points, a
+/// wave the crown's few bins cannot hold).
+fn solve(mut m: [[f64; 5]; 5], mut r: [f64; 5], n: usize) -> Option<[f64; 5]> {
+    let scale = (0..n)
+        .map(|i| m[i][i].abs())
+        .fold(0.0f64, f64::max)
+        .max(1e-30);
+    for col in 0..n {
+        let piv = (col..n).max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))?;
+        if m[piv][col].abs() < 1e-10 * scale {
+            return None;
         }
-        *b = det(&mk) / d;
+        m.swap(col, piv);
+        r.swap(col, piv);
+        for row in col + 1..n {
+            let k = m[row][col] / m[col][col];
+            let pivot = m[col];
+            for (x, p) in m[row][col..n].iter_mut().zip(&pivot[col..n]) {
+                *x -= k * p;
+            }
+            r[row] -= k * r[col];
+        }
+    }
+    let mut beta = [0.0f64; 5];
+    for row in (0..n).rev() {
+        let rest: f64 = (row + 1..n).map(|j| m[row][j] * beta[j]).sum();
+        beta[row] = (r[row] - rest) / m[row][row];
     }
     Some(beta)
 }
@@ -158,10 +198,10 @@ mod tests {
             let h = ratio * l;
             let noise: Vec<f32> = noise.iter().map(|e| e * 0.05 * h).collect();
             let tent = arc(|s| 1.0 - (2.0 * s - 1.0).abs(), l, h, feet * l, &noise);
-            let (w, c) = costs(&tent, 0, tent.len() - 1, 0.15).unwrap();
+            let (w, c) = costs(&tent, 0, tent.len() - 1, 0.15, false).unwrap();
             prop_assert!(w < c, "tent {w} {c}");
             let sine = arc(|s| (std::f32::consts::PI * s).sin(), l, h, feet * l, &noise);
-            let (w, c) = costs(&sine, 0, sine.len() - 1, 0.15).unwrap();
+            let (w, c) = costs(&sine, 0, sine.len() - 1, 0.15, false).unwrap();
             prop_assert!(c < w, "sine {w} {c}");
         }
     }

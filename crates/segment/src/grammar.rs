@@ -51,6 +51,12 @@ const FOOT_REACH: f32 = 0.25;
 /// open point after point.
 const SETTLE_SLACK: f32 = 0.01;
 
+/// The flanks the pen's pace over an arc's middle is measured against,
+/// in chords (`shape::middle_pace`): from 0.15 to 0.35 of the chord and
+/// from 0.65 to 0.85, clear of the feet, where a landing found a little
+/// off or a pen starting from rest would sway the pace.
+const MIDDLE_SIDE: f32 = 0.2;
+
 /// What the parse sees.
 pub(crate) struct Context<'a> {
     pub pts: &'a [Point],
@@ -559,19 +565,28 @@ impl Context<'_> {
     /// and its crown alone (`crown`), weighed together (a weighted
     /// geometric mean of the two ratios of costs): the one judges the arc
     /// whole, the other holds where the arc's feet were found a little
-    /// off. Where the shapes leave it open, the arc's proportions weigh in
-    /// (`Params::steep_weight`, `short_weight`): a tiptoe's step is short
-    /// and steep, a walk's long and low.
+    /// off. Where the shapes leave it open, the pen's pace over the arc's
+    /// middle and the arc's proportions weigh in (`Params::pointed`): a
+    /// hand slows at a corner, and a tiptoe's step is short and steep, a
+    /// walk's long and low.
     fn pointed(&self, g: &Gesture) -> bool {
         let (a, b) = (g.a, g.b);
         let Some((pointed, rounded)) = shape::costs(self.pts, a, b) else {
             return false;
         };
         let whole = pointed / rounded.max(1e-6);
-        let top = crown::costs(self.pts, a, b, self.p.crown)
-            .map_or(whole, |(wedge, cap)| wedge / cap.max(1e-6));
         let p = self.p;
-        let evidence = p.pointed_whole * whole.ln() + (1.0 - p.pointed_whole) * top.ln();
+        let crown = |tremor| {
+            crown::costs(self.pts, a, b, p.crown, tremor)
+                .map_or(whole, |(wedge, cap)| wedge / cap.max(1e-6))
+        };
+        let (top, top_still) = (crown(false), crown(true));
+        let middle =
+            shape::middle_pace(self.pts, a, b, p.middle, MIDDLE_SIDE).unwrap_or(p.middle_ref);
+        let evidence = p.pointed_whole * whole.ln()
+            + p.crown_still * top_still.ln()
+            + (1.0 - p.pointed_whole - p.crown_still) * top.ln()
+            - p.middle_weight * (middle - p.middle_ref);
         let l = (g.x1 - g.x0).abs().max(1e-3);
         let steep = (g.height.max(1e-3) / l / p.steep_ref).ln();
         let short = (l / self.h / p.short_ref).ln();

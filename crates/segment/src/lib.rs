@@ -101,34 +101,50 @@ pub struct Params {
     pub jump: f32,
     /// Tiptoe steps are at most this long.
     pub tiptoe: f32,
-    /// An arc is pointed (a tiptoe) when two lines explain its points with
-    /// less than this fraction of the squared residual a rounded arc leaves
-    /// (`shape`), its crown (the points above `crown` of its height)
-    /// taken alone too (`crown`); 1: whichever explains them better. The
-    /// crown starts low enough to hold most of the arc's points, high
-    /// enough to leave out its feet (fitted on the tuning seeds: 0.15
-    /// against 0 to 0.45).
+    /// Tiptoe or walk (`Context::pointed`): an arc is pointed (a tiptoe)
+    /// when two lines explain its points with less than `pointed` times
+    /// the squared residual a rounded arc leaves, the ratios of the whole
+    /// arc's fit (`shape`, the pen's tremor fitted with both shapes), of
+    /// its crown's (the points above `crown` of its height, `crown`)
+    /// and of its crown's with the tremor fitted too weighed in a geometric
+    /// mean by `pointed_whole`, the rest and `crown_still`. The crown
+    /// starts low enough to hold most of the arc's points, high enough to
+    /// leave out its feet (0.15 against 0 to 0.45). The crown is judged
+    /// both ways because with few bins a fitted tremor sometimes takes the
+    /// corner itself, and unfitted it bends the shapes: each fit goes
+    /// wrong on other arcs.
+    ///
+    /// Where the shapes leave it open (a hasty hand's 3 px tremor on a
+    /// tiptoe 12–30 px high), the pen's pace and the arc's proportions
+    /// weigh in, so that the mean ratio must be under `pointed` ·
+    /// e^(`middle_weight` · (m − `middle_ref`)) · ((h/L) /
+    /// `steep_ref`)^`steep_weight` · ((L/H) / `short_ref`)^−`short_weight`:
+    ///
+    /// - m is ln of the pen's time per unit of chord over the chord's
+    ///   middle (`middle` to 1 − `middle`) against its flanks either side
+    ///   (`shape::middle_pace`): a hand slows at a corner, and runs a round
+    ///   arc's flat top faster along the chord than its sides;
+    /// - a tiptoe is a short, steep step (gestures.md: L ≤ 0.7 H), a walk
+    ///   a longer, lower one (up to 1.2 H): at h = 0.3 L and L = 0.5 H,
+    ///   between the two, the proportions say nothing; an arc twice as
+    ///   steep passes with a ratio twice as high, one 1.5 times as long
+    ///   needs a ratio 0.58 times as low (1.5^−1.35).
+    ///
+    /// The references are the midpoints between the classes (m = 0: the
+    /// pen as slow over the middle as over the flanks); `pointed` and the
+    /// weights were fitted together on the tuning seeds of every hand
+    /// (clean, hasty, mouse, tablet; 3000 mixed doodles each) by logistic
+    /// regression of tiptoe against walk on the log-ratios, m and the
+    /// log-proportions, and rounded. The clean, mouse and tablet hands'
+    /// shapes speak many times louder than pace and proportions, and read
+    /// as before.
     pub pointed: f32,
     pub crown: f32,
-    /// The two ratios are weighed in a geometric mean, the whole arc's by
-    /// `pointed_whole`, the crown's by the rest: the whole arc's fit, its
-    /// tremor taken out, is the surer of the two (fitted on the tuning
-    /// seeds of every hand by logistic regression, 0.57; 0.55 rounded).
     pub pointed_whole: f32,
-    /// Where the shapes leave it open (a hasty hand's 3 px tremor on a
-    /// tiptoe 12–30 px high), the arc's proportions weigh in: the mean
-    /// ratio must be under `pointed` · ((h/L) / `steep_ref`)^`steep_weight`
-    /// · ((L/H) / `short_ref`)^−`short_weight`. A tiptoe is a short, steep
-    /// step (gestures.md: L ≤ 0.7 H), a walk a longer, lower one (up to
-    /// 1.2 H): at h = 0.3 L and L = 0.5 H, between the two, the shapes
-    /// alone decide; an arc twice as steep passes with a ratio twice as
-    /// high (2^1.1 ≈ 2.1), one 1.5 times as long needs one half as low
-    /// (1.5^−1.7 ≈ 0.5). The references are the midpoints
-    /// between the classes; the weights were fitted on the tuning seeds of
-    /// every hand together, by logistic regression on the log-ratios and
-    /// log-proportions (1.10 and 1.70), the clean, mouse and tablet hands'
-    /// tiptoes and walks reading as before: their shapes' evidence is
-    /// many times stronger than the proportions'.
+    pub crown_still: f32,
+    pub middle: f32,
+    pub middle_ref: f32,
+    pub middle_weight: f32,
     pub steep_ref: f32,
     pub steep_weight: f32,
     pub short_ref: f32,
@@ -148,6 +164,14 @@ pub struct Params {
     pub hold_time: f64,
     pub hold_smooth: f64,
     pub hold_speed: f32,
+    /// A fast hand's tremor leaves more of a creep in the average than a
+    /// slow hand's (its frequency wanders down to where 0.15 s is less
+    /// than a period): the averaged pen may also travel at `hold_pace`
+    /// times its own pace before the hold, where that is more than
+    /// `hold_speed` (fitted on the tuning seeds: the hasty hand's pauses
+    /// are found from 0.05 on, the tablet's slow touch-downs read as
+    /// pauses from 0.15).
+    pub hold_pace: f32,
     /// A new stroke starting further than this from where the last ended
     /// is walked to.
     pub walk_to: f32,
@@ -181,18 +205,23 @@ impl Default for Params {
             leap: 1.2,
             jump: 0.6,
             tiptoe: 0.7,
-            pointed: 1.0,
+            pointed: 1.075,
             crown: 0.15,
-            pointed_whole: 0.55,
+            pointed_whole: 0.41,
+            crown_still: 0.29,
+            middle: 0.35,
+            middle_ref: 0.0,
+            middle_weight: 0.6,
             steep_ref: 0.3,
-            steep_weight: 1.1,
+            steep_weight: 1.0,
             short_ref: 0.5,
-            short_weight: 1.7,
+            short_weight: 1.35,
             tall: 0.6,
             hold_radius: 0.02,
             hold_time: 0.25,
             hold_smooth: 0.15,
             hold_speed: 0.15,
+            hold_pace: 0.1,
             walk_to: 0.2,
             corner_min: 0.02,
             corner_max: 0.05,

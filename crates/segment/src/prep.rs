@@ -49,8 +49,8 @@ impl Prep {
     /// and its least duration (s);
     /// `hold.2` in seconds too: the pen's position is averaged over it
     /// before a hold is looked for, and travels at most `hold.3` px/s in
-    /// one.
-    pub fn new(step: f32, jitter: f32, hold: (f32, f64, f64, f32)) -> Self {
+    /// one, or `hold.4` times its own pace before it where that is more.
+    pub fn new(step: f32, jitter: f32, hold: (f32, f64, f64, f32, f32)) -> Self {
         Prep {
             step: step.max(0.1),
             jitter: jitter.max(0.0),
@@ -60,7 +60,7 @@ impl Prep {
             raw: Vec::new(),
             points: Vec::new(),
             holds: Vec::new(),
-            still: Still::new(hold.0, hold.1, hold.2, hold.3),
+            still: Still::new(hold.0, hold.1, hold.2, hold.3, hold.4),
             finished: false,
         }
     }
@@ -182,7 +182,7 @@ mod tests {
 
     #[test]
     fn resamples_evenly_and_keeps_time() {
-        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY));
+        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY, 0.0));
         for s in line(101, 1.0, 0.01) {
             prep.push(s);
         }
@@ -198,7 +198,7 @@ mod tests {
 
     #[test]
     fn a_still_pen_is_a_hold_and_adds_no_points() {
-        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY));
+        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY, 0.0));
         for i in 0..120 {
             let wiggle = if i % 2 == 0 { 0.2 } else { -0.2 };
             prep.push(Sample::new(10.0 + wiggle, 5.0, i as f64 / 120.0));
@@ -213,7 +213,7 @@ mod tests {
 
     #[test]
     fn bad_samples_are_ignored() {
-        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY));
+        let mut prep = Prep::new(2.0, 0.5, (3.0, 0.25, 0.0, f32::INFINITY, 0.0));
         prep.push(Sample::new(f32::NAN, 0.0, 0.0));
         prep.push(Sample::new(0.0, 0.0, 1.0));
         prep.push(Sample::new(5.0, 0.0, 0.5));

@@ -206,6 +206,7 @@ impl Reader {
                 p.hold_time,
                 p.hold_smooth,
                 p.hold_speed * h,
+                p.hold_pace,
             ),
         );
         self.stroke = Some(Current {

@@ -43,7 +43,7 @@ const BOWS: [f32; 3] = [0.0, 0.15, 0.3];
 /// fitted with both models, it is taken out of both, where it otherwise
 /// bends a pointed arc round or a rounded one pointed (a tiptoe takes
 /// about one tremor period to draw).
-const TREMOR_HZ: [f32; 10] = [6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0];
+pub(crate) const TREMOR_HZ: [f32; 10] = [6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0];
 
 /// One bin's means: chord position, height, and the tremor's sine and
 /// cosine at each frequency.
@@ -203,6 +203,37 @@ fn fit(bins: &[Bin], waves: &[Wave], c: f32, shape: &dyn Fn(f32) -> f32) -> f32 
         best = best.min(cost);
     }
     best
+}
+
+/// How slowly the pen crosses the middle of the chord against its flanks
+/// either side: ln of the time per unit of chord from `q` to 1 − `q`
+/// over that from `q` − `side` to `q` and from 1 − `q` to 1 − `q` +
+/// `side`. The pen runs a pointed arc's straight flanks at an even pace
+/// along the chord and slows at its corner; it runs a rounded arc's flat
+/// top faster along the chord than its steeper sides. Time is the one
+/// measure a tremor of the position does not blur; the flanks either side
+/// make it the drawing's own pace, whatever the hand's speed, and a pace
+/// that rises or falls across the arc cancels between them.
+pub fn middle_pace(pts: &[Point], a: usize, b: usize, q: f32, side: f32) -> Option<f32> {
+    let (pa, pb) = (pts[a].pos, pts[b].pos);
+    let chord = pb - pa;
+    let len2 = chord.length_squared();
+    if len2 < 1e-6 {
+        return None;
+    }
+    let u = |i: usize| (pts[i].pos - pa).dot(chord) / len2;
+    let mut at = a;
+    let mut cross = |x: f32| -> Option<f64> {
+        at = (at..=b).find(|&i| u(i) >= x)?;
+        Some(pts[at].t)
+    };
+    let t = [q - side, q, 1.0 - q, 1.0 - q + side].map(&mut cross);
+    let [Some(t0), Some(t1), Some(t2), Some(t3)] = t else {
+        return None;
+    };
+    let middle = (t2 - t1) / (1.0 - 2.0 * q) as f64;
+    let sides = (t1 - t0 + t3 - t2) / (2.0 * side) as f64;
+    (middle > 0.0 && sides > 0.0).then(|| (middle / sides).ln() as f32)
 }
 
 #[cfg(test)]

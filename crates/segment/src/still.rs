@@ -36,6 +36,8 @@ pub struct Still {
     side: f32,
     time: f64,
     speed: f32,
+    /// The share of the pen's own pace it may keep in a hold (`new`).
+    pace: f32,
     /// The first sample's time: a hold starts no earlier.
     first: f64,
     /// The samples of the last `smooth` s, and their sum.
@@ -62,12 +64,15 @@ const PATH_STEP: f64 = 0.04;
 impl Still {
     /// Holds of at least `time` s within a box of side `2 * radius` px,
     /// the pen's position averaged over `smooth` s, travelling at most
-    /// `speed` px/s on average.
-    pub fn new(radius: f32, time: f64, smooth: f64, speed: f32) -> Still {
+    /// `speed` px/s on average, or `pace` times the averaged pen's own pace
+    /// before the hold where that is more (a fast hand's tremor leaves more
+    /// of a creep in the average; a slow hand rounds its corners slower).
+    pub fn new(radius: f32, time: f64, smooth: f64, speed: f32, pace: f32) -> Still {
         Still {
             side: 2.0 * radius.max(0.0),
             time,
             speed,
+            pace,
             first: f64::NAN,
             smooth: smooth.max(0.0),
             recent: VecDeque::new(),
@@ -84,9 +89,18 @@ impl Still {
     /// The hold the window is now, if it has lasted long enough. An
     /// average stands for the pen half its span earlier: so do the times.
     pub fn current(&self) -> Option<Hold> {
-        let (&(_, t0, _), &(_, t1, _)) = (self.window.front()?, self.window.back()?);
+        let (&(_, t0, s0), &(_, t1, _)) = (self.window.front()?, self.window.back()?);
         let lag = |t: f64| (t - 0.5 * self.smooth).max(self.first);
-        let still = self.calm <= self.speed * self.time as f32;
+        // The averaged pen's pace from its first average to the window,
+        // once it has gone on for a hold's time (before, no pace is known).
+        let drawn = t0 - self.first - self.smooth;
+        let pace = if drawn >= self.time {
+            s0 / drawn as f32
+        } else {
+            0.0
+        };
+        let speed = self.speed.max(self.pace * pace);
+        let still = self.calm <= speed * self.time as f32;
         (t1 - t0 >= self.time && still).then(|| Hold {
             pos: 0.5 * (self.lo + self.hi),
             t0: lag(t0),
@@ -193,7 +207,7 @@ mod tests {
 
     #[test]
     fn a_pen_trembling_inside_the_box_is_held() {
-        let mut s = Still::new(4.0, 0.25, 0.0, f32::INFINITY);
+        let mut s = Still::new(4.0, 0.25, 0.0, f32::INFINITY, 0.0);
         for i in 0..60 {
             let t = i as f64 / 120.0;
             let wobble = 3.0 * (t * 10.0 * std::f64::consts::TAU).sin() as f32;
@@ -208,7 +222,7 @@ mod tests {
 
     #[test]
     fn a_moving_pen_is_never_held() {
-        let mut s = Still::new(4.0, 0.25, 0.0, f32::INFINITY);
+        let mut s = Still::new(4.0, 0.25, 0.0, f32::INFINITY, 0.0);
         for i in 0..200 {
             let t = i as f64 / 120.0;
             assert_eq!(s.push(Vec2::new(i as f32 * 2.0, 0.0), t), None);
@@ -222,7 +236,7 @@ mod tests {
         // most 15 px/s. 3 px of tremor at 13 Hz: too much for the box, held
         // once averaged over 0.15 s. (At 10 Hz, where a 0.15 s boxcar
         // leaves a fifth of it, such a tremor can still break a pause.)
-        let mut s = Still::new(2.0, 0.25, 0.15, 15.0);
+        let mut s = Still::new(2.0, 0.25, 0.15, 15.0, 0.0);
         let mut held = false;
         for i in 0..72 {
             let t = i as f64 / 120.0;
@@ -233,7 +247,7 @@ mod tests {
         assert!(held);
         // Round a sharp touch-down at 30 px/s: down 3.75 px and back up,
         // the average inside the box, but travelling.
-        let mut s = Still::new(2.0, 0.25, 0.15, 15.0);
+        let mut s = Still::new(2.0, 0.25, 0.15, 15.0, 0.0);
         for i in 0..30 {
             let t = i as f64 / 120.0;
             let y = 3.75 - (30.0 * t as f32 - 3.75).abs();
@@ -241,7 +255,7 @@ mod tests {
             assert!(s.current().is_none(), "{t}");
         }
         // 20 px/s, steadily: always on the move.
-        let mut s = Still::new(2.0, 0.25, 0.15, 15.0);
+        let mut s = Still::new(2.0, 0.25, 0.15, 15.0, 0.0);
         for i in 0..120 {
             let t = i as f64 / 120.0;
             s.push(Vec2::new(20.0 * t as f32, 0.0), t);
@@ -256,7 +270,7 @@ mod tests {
         fn the_window_is_the_longest_fitting_run(
             steps in prop::collection::vec((-3.0f32..3.0, -3.0f32..3.0), 1..120)
         ) {
-            let mut s = Still::new(2.5, 1e9, 0.0, f32::INFINITY);
+            let mut s = Still::new(2.5, 1e9, 0.0, f32::INFINITY, 0.0);
             let mut all = Vec::new();
             let mut p = Vec2::ZERO;
             for (i, (dx, dy)) in steps.into_iter().enumerate() {

@@ -75,12 +75,17 @@ fn params() -> Params {
             "pointed" => &mut p.pointed,
             "crown" => &mut p.crown,
             "pointed_whole" => &mut p.pointed_whole,
+            "crown_still" => &mut p.crown_still,
+            "middle" => &mut p.middle,
+            "middle_ref" => &mut p.middle_ref,
+            "middle_weight" => &mut p.middle_weight,
             "steep_ref" => &mut p.steep_ref,
             "steep_weight" => &mut p.steep_weight,
             "short_ref" => &mut p.short_ref,
             "short_weight" => &mut p.short_weight,
             "hold_radius" => &mut p.hold_radius,
             "hold_speed" => &mut p.hold_speed,
+            "hold_pace" => &mut p.hold_pace,
             "hold_time" => {
                 p.hold_time = v as f64;
                 continue;
