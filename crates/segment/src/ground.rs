@@ -56,6 +56,8 @@ pub(crate) struct GroundLine {
     peak: f32,
     /// The lowest point since that peak: (height, index).
     valley: Option<(f32, usize)>,
+    /// Below the line, the highest point since the valley (height, index).
+    crest: Option<(f32, usize)>,
     /// The run of points within the touch band of each other that the pen
     /// is on: (first index, lowest and highest height).
     run: Option<(usize, f32, f32)>,
@@ -67,6 +69,7 @@ impl GroundLine {
             base,
             peak: 0.0,
             valley: None,
+            crest: None,
             run: None,
         }
     }
@@ -107,9 +110,13 @@ impl GroundLine {
             return Seen::At(height, label);
         }
         // The lowest point since the peak (below the line: since the pen
-        // went below it), and the flat run the pen is on.
+        // went below it), the highest since that, and the flat run the pen
+        // is on.
         if self.valley.is_none_or(|(low, _)| height < low) {
             self.valley = Some((height, i));
+            self.crest = None;
+        } else if self.crest.is_none_or(|(high, _)| height > high) {
+            self.crest = Some((height, i));
         }
         self.run = match self.run {
             Some((k, lo, hi)) if hi.max(height) - lo.min(height) < p.touch * h => {
@@ -132,7 +139,18 @@ impl GroundLine {
             // measured along x: a pen trembling at the V's bottom draws
             // path there, but goes nowhere.
             let ran = (pt.pos.x - pts[run].pos.x).abs() >= p.final_after * h;
-            ran.then_some(run)
+            // Or, as above the line, a crest the pen comes up to out of a
+            // V and goes down from again into the next: a hasty hand's V
+            // lands up to 0.06 H below the line, and two Vs would run into
+            // one. The crest is near the line (within `reland`), the V
+            // under it as deep as a V, the pen down from it by
+            // `reland_rise`.
+            let relanded = self.crest.and_then(|(high, c)| {
+                let fell = high - height >= p.reland_rise * h;
+                let came_up = high >= -p.reland * h && high - low >= p.dip * h;
+                (fell && came_up).then_some(c)
+            });
+            if ran { Some(run) } else { relanded }
         };
         if let Some(k) = at {
             *self = GroundLine::new(pts[k].pos.y);
