@@ -41,6 +41,17 @@ const LOOP_CANDIDATE: f32 = 0.6;
 const WOUND_AREA: f32 = 0.035;
 const WOUND_ROUND: f32 = 0.6;
 
+/// A loop that encloses at least this much, in H², need only be this
+/// round (`Context::wide_loop`), where it fails `Params::loop_round` or
+/// `WOUND_ROUND`: a hasty hand's large, tilted loop, entered and left
+/// along its strokes, is often less round than those bars, and no spike
+/// encloses anything like it (on the tuning seeds of every hand, a jump
+/// in place's roundest window winding a full turn encloses 0.045 H² at
+/// most; the bars were fitted there, against 0.05 to 0.08 H² and 0.1 to
+/// 0.15).
+const WIDE_LOOP_AREA: f32 = 0.08;
+const WIDE_LOOP_ROUND: f32 = 0.1;
+
 /// How far from an excursion's stretch above the air line its feet are
 /// looked for, in H of path (`Context::relief`): a low arc crosses the air
 /// line a little off its feet, and a walk is at least 0.3 H long.
@@ -601,7 +612,8 @@ impl Context<'_> {
     fn enclosing(&self, a: usize, turn: &[f32], l: Loops) -> Option<Loops> {
         let bars = (self.p.loop_area * self.h * self.h, self.p.loop_round);
         let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
-        let window = loop_window::roundest(self.pts, a, turn, l.clockwise, amount, bars)?;
+        let window = loop_window::roundest(self.pts, a, turn, l.clockwise, amount, bars)
+            .or_else(|| self.wide_loop(a, turn, l.clockwise))?;
         Some(Loops { window, ..l })
     }
 
@@ -622,8 +634,17 @@ impl Context<'_> {
         let l = features::loops(&wind)?;
         let bars = (WOUND_AREA * self.h * self.h, WOUND_ROUND);
         let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
-        let window = loop_window::roundest(self.pts, a, &wind, l.clockwise, amount, bars)?;
+        let window = loop_window::roundest(self.pts, a, &wind, l.clockwise, amount, bars)
+            .or_else(|| self.wide_loop(a, &wind, l.clockwise))?;
         Some(Loops { window, ..l })
+    }
+
+    /// A loop that encloses more than a spike ever does need not be round
+    /// (`WIDE_LOOP_AREA`).
+    fn wide_loop(&self, a: usize, turn: &[f32], clockwise: bool) -> Option<(usize, usize)> {
+        let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
+        let bars = (WIDE_LOOP_AREA * self.h * self.h, WIDE_LOOP_ROUND);
+        loop_window::roundest(self.pts, a, turn, clockwise, amount, bars)
     }
 
     fn gesture(
