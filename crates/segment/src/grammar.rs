@@ -727,6 +727,12 @@ impl Context<'_> {
                 let better = i > r.start && h(i - 1).abs() < h(i).abs();
                 return Some(if better { i - 1 } else { i });
             }
+            // A pen held still at its lowest point has landed there,
+            // whatever it does after the hold (a V out of a pause digs
+            // lower than the landing).
+            if h(low) < touch && self.held_between(self.pts[low].t, self.pts[i].t) {
+                return Some(low);
+            }
             if h(i) < h(low) - slack {
                 low = i;
             }
@@ -743,6 +749,14 @@ impl Context<'_> {
             .chain(self.holds)
             .any(|h| h.t1 > t_low);
         (r.closed || self.ended || held).then_some(low)
+    }
+
+    /// Whether a hold ends after `t0` and begins before `t1`.
+    fn held_between(&self, t0: f64, t1: f64) -> bool {
+        self.ongoing_hold
+            .iter()
+            .chain(self.holds)
+            .any(|h| h.t1 > t0 && h.t0 < t1)
     }
 
     /// The take-off from ground region `r` into what follows: going back
