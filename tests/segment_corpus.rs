@@ -45,14 +45,16 @@ fn bar(style: Style) -> Option<(f64, f32)> {
 
 /// What the reader reaches now on the held-back seeds, a little under the
 /// figures printed (so that a change for the worse fails, not noise): the
-/// floor below which no change may take it.
-/// Clean and mouse hands floor at the bar itself, which they reach.
+/// floor below which no change may take it. Held back as of the last
+/// change: clean 100.00 %, mouse 99.78 %, tablet 99.25 %, hasty 95.24 %,
+/// trackpad 94.24 %; median height / distance errors 1.9 / 1.3 %, 2.1 /
+/// 1.4 %, 2.0 / 1.2 %, 2.6 / 2.2 %, 3.0 / 1.9 %.
 fn floor(style: Style) -> (f64, f32) {
     match style {
-        Style::Clean | Style::Mouse => (0.99, 0.025),
-        Style::Tablet => (0.985, 0.025),
-        Style::Hasty => (0.92, 0.03),
-        Style::Trackpad => (0.93, 0.035),
+        Style::Clean | Style::Mouse => (0.995, 0.025),
+        Style::Tablet => (0.99, 0.025),
+        Style::Hasty => (0.95, 0.03),
+        Style::Trackpad => (0.94, 0.035),
     }
 }
 
@@ -113,12 +115,9 @@ fn mixed_doodles_hold_their_floor_on_every_hand() {
     assert!(failures.is_empty(), "{failures:?}");
 }
 
-/// Issue 15's bar, asserted: `cargo test --test segment_corpus --
-/// --ignored meet_the_bar`. Ignored only while it is not reached: the
-/// hasty hand reads 92.6 % of 95 %, the tablet 98.8 % of 99 % (clean and
-/// mouse reach theirs, asserted by their floors); see docs/gestures.md.
+/// Issue 15's bar, asserted on the held-back seeds: clean, mouse and
+/// tablet 99 %, hasty 95 %, median sizes within 3 % (docs/gestures.md).
 #[test]
-#[ignore = "issue 15's bar is not reached yet on the hasty hand and the tablet"]
 fn mixed_doodles_meet_the_bar() {
     let mut failures = Vec::new();
     for style in Style::ALL {

@@ -11,7 +11,7 @@
 //! whole shape and on its top.
 
 use super::prep::Point;
-use super::shape::TREMOR_HZ;
+use super::shape::{TREMOR_HZ, waves_at};
 use glam::Vec2;
 
 /// Bins across the crown, as the whole-arc fit bins its points: every part
@@ -64,9 +64,10 @@ pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32, tremor: bool) -> Opti
         let k = (((q.x - lo) / span * BINS as f32) as usize).min(BINS - 1);
         let bin = &mut bins[k];
         bin.0 += q;
-        for (w, hz) in bin.1.iter_mut().zip(TREMOR_HZ).take(waves) {
-            let (sin, cos) = (std::f32::consts::TAU * hz * t).sin_cos();
-            *w = (w.0 + sin, w.1 + cos);
+        if tremor {
+            for (w, (sin, cos)) in bin.1.iter_mut().zip(waves_at(t)) {
+                *w = (w.0 + sin, w.1 + cos);
+            }
         }
         bin.2 += 1;
     }

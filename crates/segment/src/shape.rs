@@ -45,6 +45,21 @@ const BOWS: [f32; 3] = [0.0, 0.15, 0.3];
 /// about one tremor period to draw).
 pub(crate) const TREMOR_HZ: [f32; 10] = [6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0];
 
+/// The tremor's sine and cosine at time `t` (s) at each of `TREMOR_HZ`,
+/// which are evenly spaced: from the first frequency's by turning it on
+/// by the spacing's, two `sin_cos` a point instead of ten.
+pub(crate) fn waves_at(t: f32) -> [(f32, f32); TREMOR_HZ.len()] {
+    let (s0, c0) = (std::f32::consts::TAU * TREMOR_HZ[0] * t).sin_cos();
+    let (ds, dc) = (std::f32::consts::TAU * (TREMOR_HZ[1] - TREMOR_HZ[0]) * t).sin_cos();
+    let mut out = [(0.0f32, 0.0f32); TREMOR_HZ.len()];
+    let (mut s, mut c) = (s0, c0);
+    for w in &mut out {
+        *w = (s, c);
+        (s, c) = (s * dc + c * ds, c * dc - s * ds);
+    }
+    out
+}
+
 /// One bin's means: chord position, height, and the tremor's sine and
 /// cosine at each frequency.
 #[derive(Clone, Copy)]
@@ -84,8 +99,7 @@ pub fn costs(pts: &[Point], a: usize, b: usize) -> Option<(f32, f32)> {
         let bin = &mut sums[k];
         bin.0 += u;
         bin.1 += v;
-        for (w, hz) in bin.2.iter_mut().zip(TREMOR_HZ) {
-            let (sin, cos) = (std::f32::consts::TAU * hz * t).sin_cos();
+        for (w, (sin, cos)) in bin.2.iter_mut().zip(waves_at(t)) {
             *w = (w.0 + sin, w.1 + cos);
         }
         bin.3 += 1;
