@@ -88,9 +88,9 @@ pub fn costs(pts: &[Point], a: usize, b: usize, frac: f32, tremor: bool) -> Opti
             wedge = wedge.min(fit(&bins, c, |d| d, None));
             cap = cap.min(fit(&bins, c, |d| d * d, None));
         }
-        for w in 0..waves {
-            wedge = wedge.min(fit(&bins, c, |d| d, Some(w)));
-            cap = cap.min(fit(&bins, c, |d| d * d, Some(w)));
+        if waves > 0 {
+            wedge = wedge.min(fit_trembling(&bins, c, |d| d));
+            cap = cap.min(fit_trembling(&bins, c, |d| d * d));
         }
     }
     Some((wedge, cap))
@@ -131,6 +131,104 @@ fn fit(
         Some(beta) => (vv - (0..n).map(|k| beta[k] * r[k]).sum::<f64>()).max(0.0) as f32,
         None => f32::INFINITY,
     }
+}
+
+/// As [`fit`] with a tremor's wave, at the best of `TREMOR_HZ`: the same
+/// least squares, the wave's two columns S taken out of the shape's three
+/// X by their Schur complement (M = XᵀX − XᵀS (SᵀS)⁻¹ SᵀX, and so on), so
+/// that each frequency costs its six sums XᵀS, not a fit of five columns.
+fn fit_trembling(bins: &[(Vec2, [(f32, f32); TREMOR_HZ.len()])], c: f32, f: fn(f32) -> f32) -> f32 {
+    let xs: Vec<[f64; 3]> = bins
+        .iter()
+        .map(|(q, _)| {
+            [
+                1.0,
+                -f((c - q.x).max(0.0)) as f64,
+                -f((q.x - c).max(0.0)) as f64,
+            ]
+        })
+        .collect();
+    let mut a = [[0.0f64; 3]; 3];
+    let mut r = [0.0f64; 3];
+    let mut vv = 0.0f64;
+    for (x, (q, _)) in xs.iter().zip(bins) {
+        let v = q.y as f64;
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] += x[i] * x[j];
+            }
+            r[i] += x[i] * v;
+        }
+        vv += v * v;
+    }
+    let mut best = f32::INFINITY;
+    for w in 0..TREMOR_HZ.len() {
+        // SᵀS, Sᵀv and XᵀS.
+        let (mut ss, mut sc, mut cc, mut sv, mut cv) = (0.0f64, 0.0, 0.0, 0.0, 0.0);
+        let mut b = [[0.0f64; 2]; 3];
+        for (x, (q, waves)) in xs.iter().zip(bins) {
+            let (s, co) = (waves[w].0 as f64, waves[w].1 as f64);
+            let v = q.y as f64;
+            ss += s * s;
+            sc += s * co;
+            cc += co * co;
+            sv += s * v;
+            cv += co * v;
+            for i in 0..3 {
+                b[i][0] += x[i] * s;
+                b[i][1] += x[i] * co;
+            }
+        }
+        let det = ss * cc - sc * sc;
+        if det.abs() < 1e-12 * (1.0 + ss * cc) {
+            continue;
+        }
+        let g = [[cc / det, -sc / det], [-sc / det, ss / det]];
+        // B G⁻¹, then M, q and what the wave leaves of v.
+        let bg: [[f64; 2]; 3] = std::array::from_fn(|i| {
+            [
+                b[i][0] * g[0][0] + b[i][1] * g[1][0],
+                b[i][0] * g[0][1] + b[i][1] * g[1][1],
+            ]
+        });
+        let mut m = [[0.0f64; 3]; 3];
+        let mut q = [0.0f64; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] = a[i][j] - (bg[i][0] * b[j][0] + bg[i][1] * b[j][1]);
+            }
+            q[i] = r[i] - (bg[i][0] * sv + bg[i][1] * cv);
+        }
+        let rest = vv - (sv * (g[0][0] * sv + g[0][1] * cv) + cv * (g[1][0] * sv + g[1][1] * cv));
+        if let Some(beta) = solve3(m, q) {
+            let cost = (rest - (0..3).map(|k| beta[k] * q[k]).sum::<f64>()).max(0.0) as f32;
+            best = best.min(cost);
+        }
+    }
+    best
+}
+
+/// m β = r by Cramer's rule, for the tremor's many small fits (None when
+/// m is singular).
+fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: &[[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(&m);
+    if d.abs() < 1e-12 * (1.0 + m[0][0].powi(3)) {
+        return None;
+    }
+    let mut beta = [0.0; 3];
+    for (k, b) in beta.iter_mut().enumerate() {
+        let mut mk = m;
+        for i in 0..3 {
+            mk[i][k] = r[i];
+        }
+        *b = det(&mk) / d;
+    }
+    Some(beta)
 }
 
 /// The first n rows and columns of m β = r, by Gaussian elimination with
