@@ -41,6 +41,17 @@ const LOOP_CANDIDATE: f32 = 0.6;
 const WOUND_AREA: f32 = 0.035;
 const WOUND_ROUND: f32 = 0.6;
 
+/// A loop that encloses at least this much, in H², need only be this
+/// round (`Context::wide_loop`), where it fails `Params::loop_round` or
+/// `WOUND_ROUND`: a hasty hand's large, tilted loop, entered and left
+/// along its strokes, is often less round than those bars, and no spike
+/// encloses anything like it (on the tuning seeds of every hand, a jump
+/// in place's roundest window winding a full turn encloses 0.045 H² at
+/// most; the bars were fitted there, against 0.05 to 0.08 H² and 0.1 to
+/// 0.15).
+const WIDE_LOOP_AREA: f32 = 0.08;
+const WIDE_LOOP_ROUND: f32 = 0.1;
+
 /// How far from an excursion's stretch above the air line its feet are
 /// looked for, in H of path (`Context::relief`): a low arc crosses the air
 /// line a little off its feet, and a walk is at least 0.3 H long.
@@ -50,6 +61,12 @@ const FOOT_REACH: f32 = 0.25;
 /// wiggles of a pen running on along the ground do not keep its landing
 /// open point after point.
 const SETTLE_SLACK: f32 = 0.01;
+
+/// The flanks the pen's pace over an arc's middle is measured against,
+/// in chords (`shape::middle_pace`): from 0.15 to 0.35 of the chord and
+/// from 0.65 to 0.85, clear of the feet, where a landing found a little
+/// off or a pen starting from rest would sway the pace.
+const MIDDLE_SIDE: f32 = 0.2;
 
 /// What the parse sees.
 pub(crate) struct Context<'a> {
@@ -504,7 +521,7 @@ impl Context<'_> {
     /// A walk that is pointed is a tiptoe.
     fn pointed_or_not(&self, mut g: Gesture) -> Gesture {
         let l = (g.x1 - g.x0).abs();
-        if g.kind == MotionKind::Walk && l <= self.sz(self.p.tiptoe) && self.pointed(g.a, g.b) {
+        if g.kind == MotionKind::Walk && l <= self.sz(self.p.tiptoe) && self.pointed(&g) {
             g.kind = MotionKind::Tiptoe;
         }
         g
@@ -555,18 +572,36 @@ impl Context<'_> {
 
     /// A pointed arc (a tiptoe) is two near-straight strokes meeting at the
     /// apex: it is explained better by two lines than by a rounded arc,
-    /// the whole arc from take-off to landing (`shape`) and its crown alone
-    /// (`crown`), weighed together (the geometric mean of the two ratios
-    /// of costs): the one judges the arc whole, the other holds where the
-    /// arc's feet were found a little off.
-    fn pointed(&self, a: usize, b: usize) -> bool {
+    /// the whole arc from take-off to landing (`shape`, its tremor fitted)
+    /// and its crown alone (`crown`), weighed together (a weighted
+    /// geometric mean of the two ratios of costs): the one judges the arc
+    /// whole, the other holds where the arc's feet were found a little
+    /// off. Where the shapes leave it open, the pen's pace over the arc's
+    /// middle and the arc's proportions weigh in (`Params::pointed`): a
+    /// hand slows at a corner, and a tiptoe's step is short and steep, a
+    /// walk's long and low.
+    fn pointed(&self, g: &Gesture) -> bool {
+        let (a, b) = (g.a, g.b);
         let Some((pointed, rounded)) = shape::costs(self.pts, a, b) else {
             return false;
         };
         let whole = pointed / rounded.max(1e-6);
-        let top = crown::costs(self.pts, a, b, self.p.crown)
-            .map_or(whole, |(wedge, cap)| wedge / cap.max(1e-6));
-        (whole * top).sqrt() < self.p.pointed
+        let p = self.p;
+        let crown = |tremor| {
+            crown::costs(self.pts, a, b, p.crown, tremor)
+                .map_or(whole, |(wedge, cap)| wedge / cap.max(1e-6))
+        };
+        let (top, top_still) = (crown(false), crown(true));
+        let middle =
+            shape::middle_pace(self.pts, a, b, p.middle, MIDDLE_SIDE).unwrap_or(p.middle_ref);
+        let evidence = p.pointed_whole * whole.ln()
+            + p.crown_still * top_still.ln()
+            + (1.0 - p.pointed_whole - p.crown_still) * top.ln()
+            - p.middle_weight * (middle - p.middle_ref);
+        let l = (g.x1 - g.x0).abs().max(1e-3);
+        let steep = (g.height.max(1e-3) / l / p.steep_ref).ln();
+        let short = (l / self.h / p.short_ref).ln();
+        evidence < p.pointed.ln() + p.steep_weight * steep - p.short_weight * short
     }
 
     /// A loop found by its turning is one where some stretch that turns a
@@ -577,7 +612,8 @@ impl Context<'_> {
     fn enclosing(&self, a: usize, turn: &[f32], l: Loops) -> Option<Loops> {
         let bars = (self.p.loop_area * self.h * self.h, self.p.loop_round);
         let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
-        let window = loop_window::roundest(self.pts, a, turn, l.clockwise, amount, bars)?;
+        let window = loop_window::roundest(self.pts, a, turn, l.clockwise, amount, bars)
+            .or_else(|| self.wide_loop(a, turn, l.clockwise))?;
         Some(Loops { window, ..l })
     }
 
@@ -598,8 +634,17 @@ impl Context<'_> {
         let l = features::loops(&wind)?;
         let bars = (WOUND_AREA * self.h * self.h, WOUND_ROUND);
         let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
-        let window = loop_window::roundest(self.pts, a, &wind, l.clockwise, amount, bars)?;
+        let window = loop_window::roundest(self.pts, a, &wind, l.clockwise, amount, bars)
+            .or_else(|| self.wide_loop(a, &wind, l.clockwise))?;
         Some(Loops { window, ..l })
+    }
+
+    /// A loop that encloses more than a spike ever does need not be round
+    /// (`WIDE_LOOP_AREA`).
+    fn wide_loop(&self, a: usize, turn: &[f32], clockwise: bool) -> Option<(usize, usize)> {
+        let amount = std::f32::consts::TAU * (1.0 - features::SHORT_OF_A_TURN);
+        let bars = (WIDE_LOOP_AREA * self.h * self.h, WIDE_LOOP_ROUND);
+        loop_window::roundest(self.pts, a, turn, clockwise, amount, bars)
     }
 
     fn gesture(
@@ -682,6 +727,12 @@ impl Context<'_> {
                 let better = i > r.start && h(i - 1).abs() < h(i).abs();
                 return Some(if better { i - 1 } else { i });
             }
+            // A pen held still at its lowest point has landed there,
+            // whatever it does after the hold (a V out of a pause digs
+            // lower than the landing).
+            if h(low) < touch && self.held_between(self.pts[low].t, self.pts[i].t) {
+                return Some(low);
+            }
             if h(i) < h(low) - slack {
                 low = i;
             }
@@ -698,6 +749,14 @@ impl Context<'_> {
             .chain(self.holds)
             .any(|h| h.t1 > t_low);
         (r.closed || self.ended || held).then_some(low)
+    }
+
+    /// Whether a hold ends after `t0` and begins before `t1`.
+    fn held_between(&self, t0: f64, t1: f64) -> bool {
+        self.ongoing_hold
+            .iter()
+            .chain(self.holds)
+            .any(|h| h.t1 > t0 && h.t0 < t1)
     }
 
     /// The take-off from ground region `r` into what follows: going back
