@@ -164,6 +164,10 @@ const SET_DOWN: f32 = 0.85;
 /// 10–15° of extension against 25–30° of flexion at double support).
 const CONTACT_SHARE: f32 = 0.35;
 
+/// The part of an airborne motion's crouch in which a foot that is not
+/// beside the push-off foot gathers to it (steps there), before the push.
+const GATHER: f32 = 0.6;
+
 /// How much of its tuck a hop's free foot keeps when the hop lands.
 const HOP_HOLD: f32 = 0.5;
 
@@ -279,6 +283,16 @@ pub struct Plan<'a> {
     /// How much further than asked the trunk leaned for a step's swinging
     /// foot as it left the ground (see `Body::leaving`), once prepared.
     toe_off: Option<f32>,
+    /// An airborne motion's feet as they push off (near, far): the ankle
+    /// and the heel lift the planted leg stood on at the end of the crouch
+    /// (raised by [`Anatomy::plant`] where the leg could not reach the flat
+    /// foot), once prepared. The flight leaves from there, so the foot does
+    /// not drop flat in the first key of the flight.
+    takeoff: [Option<(Vec2, f32)>; 2],
+    /// An airborne motion's foot left in the air by the last motion that
+    /// gathers to its push-off spot in the crouch, in joint space (near,
+    /// far), once prepared.
+    gather: [Option<Swing>; 2],
 }
 
 impl<'a> Plan<'a> {
@@ -328,6 +342,8 @@ impl<'a> Plan<'a> {
             swing_path: None,
             carry: Carry::default(),
             toe_off: None,
+            takeoff: [None; 2],
+            gather: [None; 2],
         };
         plan.release = plan.find_release();
         plan
@@ -338,6 +354,10 @@ impl<'a> Plan<'a> {
     /// the ground with to the leg it sets down with.
     pub fn prepare(&mut self) {
         use MotionKind::*;
+        if self.motion.kind.is_airborne() {
+            self.prepare_takeoff();
+            return;
+        }
         if !matches!(self.motion.kind, Walk | Tiptoe | Stomp | StompInPlace) {
             return;
         }
@@ -382,6 +402,46 @@ impl<'a> Plan<'a> {
             to,
             knee_peak,
         });
+    }
+
+    /// Where each pushing-off foot of an airborne motion leaves the ground
+    /// (see [`Plan::takeoff`]): the last moment of the crouch, as the pose
+    /// solves its planted legs.
+    fn prepare_takeoff(&mut self) {
+        let a = self.gait.takeoff;
+        let duration = self.t1 - self.t0;
+        for side in self.flight_feet().0 {
+            let (from, to) = (self.start_ankle(side), self.pushoff(side));
+            if !matches!(self.start.feet[idx(side)], Foot::Air { .. }) || from.distance(to) <= 0.5 {
+                continue;
+            }
+            let leg_at = |t: f32| {
+                let body = self.body(t);
+                LegAngles::of(self.rig, &self.rig.pose(&body), body.turn, side)
+            };
+            let down = self.t0 + (GATHER * a * duration + 1e-4).min(duration);
+            self.gather[idx(side)] = Some(Swing {
+                from: leg_at(self.t0),
+                to: leg_at(down),
+                // (No knee bump: the foot is already up, it only comes
+                // down to its spot.)
+                knee_peak: 0.0,
+            });
+        }
+        let t = self.t0 + (a - 1e-4).max(0.0) * (self.t1 - self.t0);
+        let body = self.body(t);
+        for side in self.flight_feet().0 {
+            if let FootGoal::Planted { toe, .. } = body.feet[idx(side)]
+                && let Some(lift) = self.rig.planted_lift(&body, side)
+            {
+                self.takeoff[idx(side)] = Some((self.rig.ankle_for(toe, lift), lift));
+            }
+        }
+    }
+
+    /// A pushing-off foot's ankle and heel lift as it leaves the ground.
+    fn leaves(&self, side: Side) -> (Vec2, f32) {
+        self.takeoff[idx(side)].unwrap_or((self.pushoff(side), 0.0))
     }
 
     /// The u at which the motion's progress reaches `s`.
@@ -844,10 +904,22 @@ impl<'a> Plan<'a> {
         let shift = (self.x1 - lead_ankle) * s;
         let backward = self.dir * rig.fwd < 0.0;
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
+        // A foot left in the air comes down over PAUSE_SET_DOWN seconds as
+        // the shuffle starts, as a pause sets it down (planted at once, a
+        // run's folded leg straightened 60° in a key), sliding with the
+        // other.
+        let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
         for (i, f) in feet.iter_mut().enumerate() {
-            if let FootGoal::Free { ankle, .. } = f {
-                // A foot left in the air comes down as the shuffle starts.
+            if let FootGoal::Free { ankle, pitch } = *f {
                 let down = rig.toe_for(ankle.x, 0.0);
+                if k < 1.0 {
+                    let spot = Vec2::new(ankle.x + shift, rig.ground - rig.ankle_h);
+                    *f = FootGoal::Free {
+                        ankle: ankle.lerp(spot, k),
+                        pitch: pitch * (1.0 - k),
+                    };
+                    continue;
+                }
                 *f = FootGoal::Planted {
                     toe: down,
                     heel: 0.0,
@@ -970,9 +1042,18 @@ impl<'a> Plan<'a> {
                         pitch: self.start_pitch(side) * (1.0 - smooth(v)),
                     };
                 } else if from.distance(to) > 0.5 {
-                    let k = (v / 0.6).min(1.0);
+                    let k = (v / GATHER).min(1.0);
                     let arc = Vec2::new(0.0, 0.1 * rig.h * (PI * k).sin());
-                    feet[idx(side)] = if k < 1.0 {
+                    let gather = self.gather[idx(side)].filter(|_| k < 1.0);
+                    feet[idx(side)] = if let Some(swing) = gather {
+                        // A foot left in the air (a run's folded leg)
+                        // comes down by its angles: solved by IK on a path
+                        // from behind the body to under it, the thigh
+                        // swung through 70° in a key as the ankle passed
+                        // near the hip (`sketches/drawn-tall.ron`).
+                        let clear = SWING_CLEARANCE + TOE_CLEARANCE * rig.h * (PI * k).sin();
+                        swing.at(k, clear)
+                    } else if k < 1.0 {
                         FootGoal::Free {
                             ankle: from.lerp(to, smooth(k)) - arc,
                             pitch: self.start_pitch(side) * (1.0 - smooth(k)),
@@ -997,10 +1078,12 @@ impl<'a> Plan<'a> {
             let w = (u - a) / (b - a);
             let rise = 4.0 * self.motion.height * w * (1.0 - w);
             for side in [Side::Near, Side::Far] {
-                let from = if off.contains(&side) {
-                    self.pushoff(side)
+                // A foot that pushed off leaves on its toe, the heel lift
+                // it stood on unwinding over the flight.
+                let (from, from_pitch) = if off.contains(&side) {
+                    self.leaves(side)
                 } else {
-                    self.tucked(side, tuck)
+                    (self.tucked(side, tuck), 0.0)
                 };
                 let mut to = self.touchdown(side);
                 if !on.contains(&side) {
@@ -1014,7 +1097,10 @@ impl<'a> Plan<'a> {
                 };
                 let lift = Vec2::new(split, -rise) - tuck * (PI * w).sin();
                 // Along at no speed at the ends: off and down without sliding.
-                feet[idx(side)] = free(from.lerp(to, smooth(w)) + lift);
+                feet[idx(side)] = FootGoal::Free {
+                    ankle: from.lerp(to, smooth(w)) + lift,
+                    pitch: from_pitch * (1.0 - smooth(w)),
+                };
             }
             Vec2::new(lo.x + (td.x - lo.x) * w, stand - rise)
         } else {
@@ -1089,17 +1175,23 @@ impl<'a> Plan<'a> {
         // tuck, and coming down from the tuck to the landing spot, starting
         // and ending at rest: they leave and touch without sliding.
         let leaving = w < FOLD;
+        // (Leaving on the toe the crouch ended on, its heel lift fading
+        // into the tuck's pitch.)
+        let ground = |s: Side| {
+            if leaving {
+                self.leaves(s)
+            } else {
+                (self.touchdown(s), 0.0)
+            }
+        };
+        // The tuck as the fold's end holds it, held in the body's frame
+        // (turning with the body about its pelvis), not where it was left
+        // in the world: an ankle held there while the body turned some 15°
+        // a key about it bent the knees 30° in the unfold's first key.
         let (at, k) = if leaving {
             (FOLD, 1.0 - smooth(w / FOLD))
         } else {
             (UNFOLD, smooth((w - UNFOLD) / (1.0 - UNFOLD)))
-        };
-        let ground = |s: Side| {
-            if leaving {
-                self.pushoff(s)
-            } else {
-                self.touchdown(s)
-            }
         };
         let tucked = self.flip_body(at);
         let tucked = self.above_floor(Body {
@@ -1107,13 +1199,16 @@ impl<'a> Plan<'a> {
             ..tucked
         });
         let posed = self.rig.skeleton.forward(&self.rig.pose(&tucked));
+        let in_body = |ankle: Vec2| {
+            placed.pelvis + doodle_character::turn(ankle - tucked.pelvis, placed.turn - tucked.turn)
+        };
         let mut feet = placed.feet;
         for (i, side) in [Side::Near, Side::Far].into_iter().enumerate() {
-            let ankle = posed.joint(if side == Side::Near {
+            let ankle = in_body(posed.joint(if side == Side::Near {
                 Joint::NearAnkle
             } else {
                 Joint::FarAnkle
-            });
+            }));
             // The foot turns with it: flat on the ground (k = 1), as the
             // tuck holds it against the shin at the fold (k = 0), where the
             // tuck's foot angle, root + fwd·(hip − knee), is a pitch of
@@ -1125,9 +1220,10 @@ impl<'a> Plan<'a> {
                 }
                 _ => 0.0,
             };
+            let (spot, lift) = ground(side);
             feet[i] = FootGoal::Free {
-                ankle: ankle.lerp(ground(side), k),
-                pitch: tuck_pitch * (1.0 - k),
+                ankle: ankle.lerp(spot, k),
+                pitch: tuck_pitch * (1.0 - k) + lift * k,
             };
         }
         Body { feet, ..placed }
