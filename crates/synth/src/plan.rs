@@ -1199,7 +1199,13 @@ impl<'a> Plan<'a> {
             ..tucked
         });
         let posed = self.rig.skeleton.forward(&self.rig.pose(&tucked));
+        // (Leaving, the tuck the feet rise to is where the fold's end will
+        // hold it: held in the body's frame there, a back flip's knees
+        // bent 55° in a key as its feet left.)
         let in_body = |ankle: Vec2| {
+            if leaving {
+                return ankle;
+            }
             placed.pelvis + doodle_character::turn(ankle - tucked.pelvis, placed.turn - tucked.turn)
         };
         let mut feet = placed.feet;
