@@ -996,6 +996,36 @@ impl<'a> Plan<'a> {
         (part * (self.t1 - self.t0) / DIP_TIME).clamp(0.0, 1.0)
     }
 
+    /// A crouch's or an absorb's depth, px, for a phase taking `part` of
+    /// the motion: `depth`, but no deeper than bends the knees (a leg
+    /// under the hip, from standing) as far as they can bend and
+    /// straighten again in that time at [`KNEE_RATE`], as a quick step's
+    /// swing is limited. (A short landing's absorb of 11 px over four keys
+    /// bent a nearly straight knee 35° in its first key.)
+    fn dip(&self, depth: f32, part: f32) -> f32 {
+        let rig = self.rig;
+        let time = part * (self.t1 - self.t0);
+        let knee = rig.knee_for_lift(0.0) + KNEE_RATE.to_radians() * time / PI;
+        depth.min(rig.lift_for_knee(knee))
+    }
+
+    /// How deep a landing absorbs, px: the kind's absorb for the time it
+    /// has ([`Plan::within`]), no deeper than the knees bend and
+    /// straighten again in it ([`Plan::dip`]). A leap keeps its whole
+    /// absorb: its trailing foot, held by IK on a spot just behind the
+    /// landing one with its thigh at the split's limit, comes down through
+    /// it, and a shallower dip let the pelvis rise off the folded leg
+    /// faster (`sketches/leap.ron`: the knee unfolded 48° in a key).
+    fn absorb(&self) -> f32 {
+        let b = 1.0 - self.gait.landing;
+        let depth = self.gait.absorb * self.within(1.0 - b) * self.rig.h;
+        if self.motion.kind == MotionKind::Leap {
+            depth
+        } else {
+            self.dip(depth, 1.0 - b)
+        }
+    }
+
     /// How deep the crouch is for the drawn height (see [`CROUCH_FOR`]).
     fn anticipation(&self) -> f32 {
         let rise = self.motion.height / (CROUCH_FOR * self.rig.h);
@@ -1068,10 +1098,7 @@ impl<'a> Plan<'a> {
                 p.x,
                 // Eased in from standing (sin², not sin: near straight the
                 // knee bends fastest for the first pixels of the dip).
-                p.y + g.crouch
-                    * self.anticipation()
-                    * self.within(a)
-                    * rig.h
+                p.y + self.dip(g.crouch * self.anticipation() * self.within(a) * rig.h, a)
                     * (PI * v).sin().powi(2),
             )
         } else if u <= b {
@@ -1126,7 +1153,7 @@ impl<'a> Plan<'a> {
                 // sin², not sin: near straight a knee bends fastest for
                 // the first pixels of the dip, and a dip that starts (and
                 // ends) at speed snapped the knees in one key.
-                td.y + g.absorb * self.within(1.0 - b) * rig.h * (PI * v).sin().powi(2),
+                td.y + self.absorb() * (PI * v).sin().powi(2),
             )
         };
         // A leap's trailing leg (the one that does not land) may split
