@@ -88,6 +88,10 @@ pub struct Body {
     /// the toe. (Holding the pelvis's lowering as well lowered the swinging
     /// leg into its clearance: more knee snaps, on `sketches/tiptoe.ron`.)
     pub leaving: Option<(f32, f32)>,
+    /// Moved by this after the body has adapted ([`Anatomy::adapt`]): the
+    /// part of a new motion's carry ([`super::Carry`]) that the adaptation
+    /// itself differs by where two motions meet.
+    pub shift: Vec2,
 }
 
 /// What the synthesizer needs to know of a skeleton, measured once: its
@@ -177,6 +181,7 @@ impl Anatomy {
         let u = &body.upper;
         let lean = self.lean_within(u.lean);
         let (pelvis, lean) = self.adapt(body, lean);
+        let pelvis = pelvis + body.shift;
         let mut pose = Pose::at(pelvis);
         let torso = body.turn - fwd * lean;
         pose.set_angle(Bone::Torso, torso);
@@ -220,7 +225,7 @@ impl Anatomy {
             return None;
         };
         let (pelvis, lean) = self.adapt(body, self.lean_within(body.upper.lean));
-        let hip = pelvis + turn(self.hip, body.turn - self.fwd * lean);
+        let hip = pelvis + body.shift + turn(self.hip, body.turn - self.fwd * lean);
         Some(self.plant(side, hip, toe, heel).1)
     }
 

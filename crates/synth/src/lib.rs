@@ -120,6 +120,12 @@ const CARRY: f32 = 0.1;
 pub(crate) struct Carry {
     pelvis: Vec2,
     turn: f32,
+    /// What the posed pelvis still differs by once the body has adapted
+    /// to its feet (a crouch's sit-back, which the last motion did not
+    /// have), faded out with the rest after the adaptation
+    /// ([`Body::shift`]): the sit-back of a jump that followed a step moved
+    /// the pelvis 28 px in its first key.
+    adapted: Vec2,
 }
 
 impl Carry {
@@ -127,6 +133,7 @@ impl Carry {
         Carry {
             pelvis: last.pelvis - first.pelvis,
             turn: last.turn - first.turn,
+            adapted: Vec2::ZERO,
         }
     }
 
@@ -138,6 +145,7 @@ impl Carry {
         }
         body.pelvis += self.pelvis * fade;
         body.turn += self.turn * fade;
+        body.shift += self.adapted * fade;
         body
     }
 }
@@ -215,6 +223,7 @@ impl Synth {
                 sit: false,
                 landing: None,
                 leaving: None,
+                shift: Vec2::ZERO,
             },
         };
         // Clip time 0: standing.
@@ -244,6 +253,8 @@ impl Synth {
         // The body carried over from where the last motion left it (see
         // `Carry`), so no joint jumps where one motion meets the next.
         plan.carry = Carry::between(&self.last_body, &plan.body_raw(start));
+        plan.carry.adapted =
+            self.rig.pose(&self.last_body).root - self.rig.pose(&plan.body(start)).root;
         plan.prepare();
         // Keys on the clip's own grid of 1 / rate (so frames at the rate, or
         // at any divisor of it, fall on keys), plus the motion's ends.

@@ -638,6 +638,7 @@ impl<'a> Plan<'a> {
             sit: self.motion.kind.is_airborne(),
             landing: None,
             leaving: None,
+            shift: Vec2::ZERO,
         }
     }
 
@@ -1306,6 +1307,7 @@ impl<'a> Plan<'a> {
             sit: self.motion.kind.is_airborne(),
             landing: None,
             leaving: None,
+            shift: Vec2::ZERO,
         }
     }
 
