@@ -65,11 +65,6 @@ const KNEE_HYPEREXTENSION: f32 = 5.0;
 /// within −20..70° and the knee at most 100°: issue 14's bar.
 const WALK_ENVELOPE: f64 = 0.95;
 
-/// How many files of `sketches/` may still fail `doodle check` (issue 14
-/// asks none): a ratchet at what is measured now, the largest key-to-key
-/// step at a jump's take-off and a front flip's.
-const CHECK_FAILING_RATCHET: usize = 2;
-
 #[derive(Default)]
 struct Tally {
     frames: usize,
@@ -261,9 +256,8 @@ fn tuning_doodles_move_within_the_human_range() {
 }
 
 /// `doodle check` (the library call the command makes) on every file in
-/// `sketches/`: no joint leaves its limits in any. Issue 14 asks every file
-/// to pass every figure; the sketches that do not yet are held by a ratchet
-/// (docs/motion.md, "What is left").
+/// `sketches/`: every file passes every figure (issue 14), and no joint
+/// leaves its limits in any.
 #[test]
 fn doodle_check_passes_on_the_sketches() {
     let limits = synth::limits::Limits::builtin();
@@ -296,8 +290,5 @@ fn doodle_check_passes_on_the_sketches() {
         files.len()
     );
     assert!(bad.is_empty(), "joints outside their limits in {bad:?}");
-    assert!(
-        failing.len() <= CHECK_FAILING_RATCHET,
-        "doodle check fails on {failing:?}"
-    );
+    assert!(failing.is_empty(), "doodle check fails on {failing:?}");
 }

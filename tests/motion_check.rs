@@ -41,12 +41,28 @@ fn the_json_report_holds_every_figure() {
     assert!(v["worst"]["joint"].is_string());
 }
 
+/// Every file in `sketches/` passes, as the command reports it (issue 14).
+#[test]
+fn every_sample_checks_ok() {
+    for name in common::samples() {
+        let (code, out, err) = common::doodle(&["check", &sketch(&format!("{name}.ron"))]);
+        assert_eq!(code, 0, "{name}:\n{out}{err}");
+        assert!(!out.contains("OUT"), "{name}:\n{out}");
+    }
+}
+
 #[test]
 fn something_out_is_exit_1_naming_it_and_a_missing_file_exit_2() {
-    // The sample `mixed` still turns both knees more than 45° in one key as
-    // its front flip's feet leave the ground (docs/motion.md, "What is
-    // left"); the sample jump, used here before, now passes.
-    let (code, out, err) = common::doodle(&["check", &sketch("mixed.ron")]);
+    // Every sample passes now (the sample mixed, used here before, and the
+    // sample jump before it), so a generated doodle whose front flip's
+    // centre of mass leaves its parabola by 0.13 H (limit 0.08 H: the
+    // flip bends its path through the drawn loop's centre) stands in.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("flip.ron");
+    doodle_testkit::samples::generated(55, None)
+        .save(&path)
+        .expect("the sketch saves");
+    let (code, out, err) = common::doodle(&["check", &path.display().to_string()]);
     assert_eq!(code, 1, "{out}");
     assert!(out.contains("OUT"), "{out}");
     assert!(err.contains("not within its limits"), "{err}");
