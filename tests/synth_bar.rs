@@ -18,9 +18,9 @@ const FPS: f64 = 60.0;
 /// `no_angle_track_jumps_between_consecutive_keys`): what is measured now.
 /// (190 on motion-2; 202 once merged with reading-2, whose reading gives
 /// some generated doodles other motions, 200 after the toe-off fixes of
-/// the merge; 108 on motion-3 after the take-offs, flips' unfolds and
-/// absorbs: docs/motion.md, "What is left".)
-const SPIKE_RATCHET: usize = 108;
+/// the merge; 102 on motion-3 after the take-offs, flips' unfolds,
+/// absorbs and sit-backs: docs/motion.md, "What is left".)
+const SPIKE_RATCHET: usize = 102;
 
 struct Case {
     name: String,

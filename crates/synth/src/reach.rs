@@ -47,6 +47,15 @@ pub const ADAPT: Adaptation = Adaptation {
     lean_over: 1.25,
 };
 
+/// The excess of dorsiflexion, degrees, for which a crouching body sits
+/// back the whole of [`Adaptation::sit`] at the most: an excess that
+/// appears between two keys moves the pelvis back in proportion, never all
+/// the way at once. Twice the ankle's 20° of dorsiflexion: the excess of
+/// a jump's first crouch keys after a step (8°, 19°, 24°) then sits back
+/// over four keys, not one. (Measured over the synthesizer bar's corpus:
+/// 102 spikes, against 105 at 20° and 109 at 10°.)
+const SIT_FULL_AT: f32 = 40.0;
+
 impl Anatomy {
     /// What a bone's pose angle reads at its joint: the measure, the rest
     /// reading and the sign (reading = rest + sign · angle).
@@ -209,9 +218,15 @@ impl Anatomy {
         if !body.sit || self.dorsiflexion(body, pelvis, lean) <= 0.0 {
             return (pelvis, lean);
         }
-        // Sitting back, as little as suffices.
-        let back = |d: f32| pelvis - Vec2::new(self.fwd * d, 0.0);
-        let (mut lo, mut hi) = (0.0f32, ADAPT.sit * (self.thigh + self.shin));
+        // Sitting back, as little as suffices, but no further than the
+        // excess asks: the whole sit-back for an excess of SIT_FULL_AT
+        // (what the sit-back could not undo at once jumped the pelvis back
+        // 28 px in one key at a jump's first crouch after a step).
+        let excess = self.dorsiflexion(body, pelvis, lean);
+        let most = ADAPT.sit * (self.thigh + self.shin);
+        let cap = most * (excess / SIT_FULL_AT.to_radians()).min(1.0);
+        let back = |d: f32| pelvis - Vec2::new(self.fwd * d.min(cap), 0.0);
+        let (mut lo, mut hi) = (0.0f32, most);
         if self.dorsiflexion(body, back(hi), lean) > 0.0 {
             return (back(hi), lean);
         }
