@@ -1,7 +1,8 @@
 //! The segmenter on doodles drawn by every hand of the test kit
-//! (`testkit::hands`: clean, hasty, mouse, tablet, and the trackpad hand it
-//! was never designed against), H from 100 to 230 px, both facings, every
-//! kind in every direction, single gestures and mixed sequences of 1 to 8.
+//! (`testkit::hands`: clean, hasty, mouse, tablet, and the trackpad and
+//! shaky hands it was never designed against), H from 100 to 230 px (the
+//! shaky hand 80 to 160), both facings, every kind in every direction,
+//! single gestures and mixed sequences of 1 to 8.
 //!
 //! Every figure here is computed on the **held-back** seeds
 //! (`hands::HELD_OUT` on); the reader's thresholds were fitted on the
@@ -34,12 +35,13 @@ fn read_corpus(style: Style, first_seed: u64, n: u64, single: bool) -> Tally {
 }
 
 /// Issue 15's bar on mixed doodles: (accuracy, median height and distance
-/// error). The trackpad hand was not designed against and has none.
+/// error). The trackpad and shaky hands were not designed against and have
+/// none.
 fn bar(style: Style) -> Option<(f64, f32)> {
     match style {
         Style::Clean | Style::Mouse | Style::Tablet => Some((0.99, 0.03)),
         Style::Hasty => Some((0.95, 0.03)),
-        Style::Trackpad => None,
+        Style::Trackpad | Style::Shaky => None,
     }
 }
 
@@ -47,14 +49,16 @@ fn bar(style: Style) -> Option<(f64, f32)> {
 /// figures printed (so that a change for the worse fails, not noise): the
 /// floor below which no change may take it. Held back as of the last
 /// change: clean 100.00 %, mouse 99.78 %, tablet 99.25 %, hasty 95.24 %,
-/// trackpad 94.24 %; median height / distance errors 1.9 / 1.3 %, 2.1 /
-/// 1.4 %, 2.0 / 1.2 %, 2.6 / 2.2 %, 3.0 / 1.9 %.
+/// trackpad 94.24 %, shaky 92.61 % (first measured, never tuned on);
+/// median height / distance errors 1.9 / 1.3 %, 2.1 / 1.4 %, 2.0 / 1.2 %,
+/// 2.6 / 2.2 %, 3.0 / 1.9 %, 2.2 / 2.2 %.
 fn floor(style: Style) -> (f64, f32) {
     match style {
         Style::Clean | Style::Mouse => (0.995, 0.025),
         Style::Tablet => (0.99, 0.025),
         Style::Hasty => (0.95, 0.03),
         Style::Trackpad => (0.94, 0.035),
+        Style::Shaky => (0.92, 0.025),
     }
 }
 
@@ -138,8 +142,8 @@ fn mixed_doodles_meet_the_bar() {
 #[ignore]
 fn tuning_report() {
     for style in Style::ALL {
-        if style == Style::Trackpad {
-            continue; // never looked at while tuning
+        if !style.tuned_on() {
+            continue; // the trackpad and shaky hands: never looked at while tuning
         }
         let t = read_corpus(style, 0, MIXED, false);
         println!("{}", t.report(&format!("TUNING mixed, {}", style.name())));
@@ -163,6 +167,7 @@ fn show_case() {
     let single = !var("SINGLE").is_empty();
     for seed in var("SEED").split(',').filter_map(|s| s.parse::<u64>().ok()) {
         assert!(seed < HELD_OUT, "held-back seeds are not for looking at");
+        assert!(style.tuned_on(), "{} is never looked at", style.name());
         let (spec, drawn) = hands::case(style, seed, single);
         let reading = read_strokes(&drawn.strokes, spec.h, spec.facing, 600.0);
         let mut t = Tally::default();

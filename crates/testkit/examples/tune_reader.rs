@@ -163,8 +163,8 @@ fn main() {
     let hands = Style::ALL
         .into_iter()
         .filter(|s| var("HANDS").is_empty() || var("HANDS").split(',').any(|h| h == s.name()))
-        // The trackpad hand is never looked at while tuning.
-        .filter(|s| held || *s != Style::Trackpad);
+        // The trackpad and shaky hands are never looked at while tuning.
+        .filter(|s| held || s.tuned_on());
     for style in hands {
         let mut t = Tally::default();
         for seed in first..first + n {

@@ -8,8 +8,10 @@
 //! | mouse | uneven 60–125 Hz events with some dropped, whole-pixel positions, each gesture leaning up to ±0.3 of its height, 250–1100 px/s, crossing spikes and tilted loops |
 //! | tablet | 200–240 Hz, very smooth, slow and deliberate (1.2–2.5 H/s) |
 //! | trackpad | *not designed against*: written before the reader was changed and only ever measured held out. 45–80 Hz with drops, a slower 4–6 Hz tremor of about 1.5 px, speed swinging ±50 %, gestures stretched ±15 %, landings up to ±8 % H off, leaning ±0.2 |
+//! | shaky | *not designed against*, added after the reader's last fit and only ever measured held out: a slow, trembling hand (an older hand, or an essential or rest tremor) drawing small. H 80–160 px, 0.9–2 H/s, a 3–6 Hz tremor of up to 2 px that goes on while the pen is held, the pace hesitating ±45 % over short stretches, gestures stretched ±8 % in x and ±10 % in y, landings up to ±5 % H off, leaning ±0.1 |
 //!
-//! Every hand draws characters of H from 100 to 230 px, facing either
+//! Every hand but the shaky one draws characters of H from 100 to 230 px
+//! ([`H_RANGE`]; the shaky hand draws smaller, [`HandParams::h`]), facing either
 //! way, and every kind in every legal direction. Sizes stay well inside
 //! their class after a stretch (see [`keep_in_class`]): the truth is what
 //! the person meant, so a stretch that would carry a gesture over a class
@@ -41,16 +43,26 @@ pub enum Style {
     Tablet,
     /// A hand the reader was not designed against (module docs).
     Trackpad,
+    /// A slow, trembling hand drawing small, added after the reader's
+    /// last fit as a generalization check: nothing is tuned to it.
+    Shaky,
 }
 
 impl Style {
-    pub const ALL: [Style; 5] = [
+    pub const ALL: [Style; 6] = [
         Style::Clean,
         Style::Hasty,
         Style::Mouse,
         Style::Tablet,
         Style::Trackpad,
+        Style::Shaky,
     ];
+
+    /// Whether the reader was ever tuned on this hand's tuning seeds (the
+    /// trackpad and shaky hands are only ever measured held back).
+    pub fn tuned_on(self) -> bool {
+        !matches!(self, Style::Trackpad | Style::Shaky)
+    }
 
     pub fn name(self) -> &'static str {
         match self {
@@ -59,12 +71,14 @@ impl Style {
             Style::Mouse => "mouse",
             Style::Tablet => "tablet",
             Style::Trackpad => "trackpad",
+            Style::Shaky => "shaky",
         }
     }
 
     /// The hand's parameter set.
     pub fn params(self) -> HandParams {
         let base = HandParams {
+            h: H_RANGE,
             speed: Speed::PerH(2.5, 6.0),
             rate: (120.0, 120.0),
             unsteadiness: 1.0,
@@ -137,6 +151,33 @@ impl Style {
                 loop_tilt: 0.8,
                 ..base
             },
+            // A slow hand that trembles: the tremor of an older hand or of
+            // essential and parkinsonian tremor is slower than a tense
+            // hand's (3-6 Hz, not 7-13) and goes on at rest; the pen
+            // moves slowly and hesitates (its pace swinging over a fifth
+            // to a half of H), and such a hand draws small, so the same
+            // tremor is a larger part of every gesture.
+            Style::Shaky => HandParams {
+                h: (80.0, 160.0),
+                speed: Speed::PerH(0.9, 2.0),
+                rate: (90.0, 120.0),
+                unsteadiness: 1.2,
+                drift: 0.03,
+                quirks: Quirks {
+                    shake: 2.0,
+                    shake_hz: (3.0, 6.0),
+                    swing: 0.45,
+                    swing_period: (0.2, 0.5),
+                    ..Quirks::NONE
+                },
+                stretch: (0.08, 0.10),
+                wander: 0.05,
+                lean: 0.1,
+                cross_chance: 0.2,
+                loop_aspect: 1.4,
+                loop_tilt: 0.5,
+                ..base
+            },
         }
     }
 }
@@ -153,6 +194,8 @@ pub enum Speed {
 /// A hand as a parameter set.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HandParams {
+    /// The range of H the hand draws characters at, px.
+    pub h: (f32, f32),
     pub speed: Speed,
     /// Steady event rate range, Hz (one rate drawn per doodle).
     pub rate: (f64, f64),
@@ -178,7 +221,7 @@ pub struct HandParams {
     pub loop_tilt: f32,
 }
 
-/// The H range every hand draws for.
+/// The H range every hand but the shaky one draws for.
 pub const H_RANGE: (f32, f32) = (100.0, 230.0);
 
 /// One corpus case: hand `style`, seed `seed`, either one gesture of the
@@ -203,7 +246,7 @@ pub fn case(style: Style, seed: u64, single: bool) -> (DoodleSpec, Doodle) {
         sequence(n, &mut rng)
     };
     let variety = Variety {
-        h: H_RANGE,
+        h: hp.h,
         speed: match hp.speed {
             Speed::PerH(lo, hi) => (lo, hi),
             Speed::Px(..) => (1.0, 1.0),
@@ -342,6 +385,18 @@ mod tests {
             (lo.min(g), hi.max(g))
         });
         assert!(lo < 1.0 / 100.0 && hi > 1.0 / 70.0, "{lo} {hi}");
+    }
+
+    #[test]
+    fn the_shaky_hand_draws_small_and_slow() {
+        for seed in 0..16 {
+            let (spec, d) = case(Style::Shaky, seed, false);
+            assert!((80.0..=160.0).contains(&spec.h), "{}", spec.h);
+            let pts = &d.strokes[0].points;
+            let (a, b) = (pts[0], pts[pts.len() - 1]);
+            let pace = (b.x - a.x).abs() as f64 / (b.t - a.t).max(1e-9) / spec.h as f64;
+            assert!(pace < 2.0, "{pace} H/s");
+        }
     }
 
     #[test]
