@@ -13,7 +13,8 @@
 //!   TABLE=1        the confusion table
 //!   TIME=1         the 60 s doodle's read time instead
 //!   HELD=1         the held-back seeds: for the figures reported, never
-//!                  for fitting (SHOW refuses them)
+//!                  for fitting (SHOW refuses them); the trackpad and
+//!                  shaky hands are only ever run with it
 //! ```
 
 use doodle_segment::{Params, Reader, Reading};
