@@ -13,7 +13,8 @@
 //!   TABLE=1        the confusion table
 //!   TIME=1         the 60 s doodle's read time instead
 //!   HELD=1         the held-back seeds: for the figures reported, never
-//!                  for fitting (SHOW refuses them)
+//!                  for fitting (SHOW refuses them); the trackpad and
+//!                  shaky hands are only ever run with it
 //! ```
 
 use doodle_segment::{Params, Reader, Reading};
@@ -163,8 +164,8 @@ fn main() {
     let hands = Style::ALL
         .into_iter()
         .filter(|s| var("HANDS").is_empty() || var("HANDS").split(',').any(|h| h == s.name()))
-        // The trackpad hand is never looked at while tuning.
-        .filter(|s| held || *s != Style::Trackpad);
+        // The trackpad and shaky hands are never looked at while tuning.
+        .filter(|s| held || s.tuned_on());
     for style in hands {
         let mut t = Tally::default();
         for seed in first..first + n {
