@@ -442,35 +442,60 @@ proptest! {
             let s = table.length() * k as f64 / n as f64;
             let t = cursor.param_at(s);
             prop_assert_eq!(t, table.param_at(s));
-            // Independent reference: Gauss–Legendre on 2000 equal pieces.
-            let truth = reference_length(&c, t, 2000);
+            // Independent reference: adaptive Gauss–Legendre to 1e-12.
+            let truth = reference_length(&c, t);
             prop_assert!((truth - s).abs() <= accuracy, "s = {}, reached {} (err {:e}, acc {:e})", s, truth, (truth - s).abs(), accuracy);
         }
     }
 }
 
-/// Arc length of `c` over `[0, t]` by 5-point Gauss–Legendre on `n` equal
-/// pieces (uniform, so independent of the table's adaptive cuts).
-fn reference_length(c: &CubicBez<DVec2>, t: f64, n: usize) -> f64 {
+/// Arc length of `c` over `[0, t]` by 5-point Gauss–Legendre, adaptive on
+/// its own error: a piece is split until its halves agree with it to its
+/// share of 1e-12 (independent of the table's cuts and of its error
+/// estimate). Equal pieces were not enough: near a tight turn the speed
+/// `|C'|` has a kink about 1e-4 wide, and 2000 equal pieces misread it by
+/// up to 5e-9, more than the 1e-9 this test asks of the table (a fresh
+/// seed found one; it is in the regression file).
+fn reference_length(c: &CubicBez<DVec2>, t: f64) -> f64 {
     const X: [f64; 3] = [0.0, 0.538_469_310_105_683, 0.906_179_845_938_664];
     const W: [f64; 3] = [
         0.568_888_888_888_889,
         0.478_628_670_499_366,
         0.236_926_885_056_189,
     ];
-    let h = t / n as f64;
     let f = |x: f64| c.deriv(x).length();
-    (0..n)
+    let gl = |a: f64, b: f64| {
+        let (m, r) = (0.5 * (a + b), 0.5 * (b - a));
+        (W[0] * f(m)
+            + W[1] * (f(m - r * X[1]) + f(m + r * X[1]))
+            + W[2] * (f(m - r * X[2]) + f(m + r * X[2])))
+            * r
+    };
+    fn split(
+        gl: &dyn Fn(f64, f64) -> f64,
+        a: f64,
+        b: f64,
+        whole: f64,
+        tol: f64,
+        depth: u32,
+    ) -> f64 {
+        let m = 0.5 * (a + b);
+        let (left, right) = (gl(a, m), gl(m, b));
+        if depth >= 40 || (left + right - whole).abs() <= tol {
+            left + right
+        } else {
+            split(gl, a, m, left, 0.5 * tol, depth + 1)
+                + split(gl, m, b, right, 0.5 * tol, depth + 1)
+        }
+    }
+    const PIECES: usize = 16;
+    let h = t / PIECES as f64;
+    (0..PIECES)
         .map(|i| {
-            let m = (i as f64 + 0.5) * h;
-            let r = 0.5 * h;
-            W[0] * f(m)
-                + W[1] * (f(m - r * X[1]) + f(m + r * X[1]))
-                + W[2] * (f(m - r * X[2]) + f(m + r * X[2]))
+            let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
+            split(&gl, a, b, gl(a, b), 1e-12 / PIECES as f64, 0)
         })
-        .sum::<f64>()
-        * 0.5
-        * h
+        .sum()
 }
 
 #[test]
@@ -515,7 +540,7 @@ fn arc_length_accuracy_figures() {
         let mut worst = 0.0_f64;
         for k in 0..=500 {
             let s = table.length() * k as f64 / 500.0;
-            worst = worst.max((reference_length(&c, table.param_at(s), 4000) - s).abs());
+            worst = worst.max((reference_length(&c, table.param_at(s)) - s).abs());
         }
         println!(
             "accuracy {acc:e}: {} intervals, worst error {worst:e}",
