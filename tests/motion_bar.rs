@@ -241,16 +241,7 @@ fn held_out_doodles_move_within_the_human_range() {
 
 #[test]
 fn tuning_doodles_move_within_the_human_range() {
-    let mut cases: Vec<(String, Sketch)> = Vec::new();
-    for (i, g) in doodle::vocabulary().into_iter().enumerate() {
-        for k in 0..3 {
-            let seed = 1000 + 10 * i as u64 + k;
-            cases.push((format!("seed {seed}"), samples::generated(seed, Some(g))));
-        }
-    }
-    for seed in 0..150 {
-        cases.push((format!("seed {seed}"), samples::generated(seed, None)));
-    }
+    let cases = samples::tuning_corpus();
     let t = report("tuning", &cases);
     assert_bar(&t);
 }

@@ -2,7 +2,8 @@
 //! for any finite numbers, times, links and edits (proptest).
 
 use motion_doodle::sketch::{
-    Canvas, Direction, Edit, Link, Links, MotionKind, Sample, Sketch, Stroke, parse, write_ron,
+    Canvas, Direction, Edit, Link, Links, MotionKind, Sample, Sketch, Stroke, bounds, parse,
+    write_ron,
 };
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -69,7 +70,9 @@ prop_compose! {
         ground_at in 0.0f32..=1.0,
         character in strokes(10),
         motion in strokes(4),
-        speed in prop_oneof![Just(1.0), 0.01f64..10.0],
+        // Every speed a file may hold (bounds.rs; the bound came after this
+        // strategy, and a fresh seed drew 0.01, which files now refuse).
+        speed in prop_oneof![Just(1.0), bounds::MIN_SPEED..=bounds::MAX_SPEED],
         links in any::<bool>(),
         edits in prop::collection::vec(edit(), 0..3),
         start in 0.0f64..1e5,

@@ -3,8 +3,7 @@
 //! feet above the ground, landings where the doodle lands, apex heights,
 //! flips through their loops, durations, determinism. Prints each figure.
 
-use doodle_testkit::doodle;
-use doodle_testkit::samples;
+use doodle_testkit::{samples, spikes};
 use glam::Vec2;
 use motion_doodle::character::{Character, Joint};
 use motion_doodle::export::{Baked, bake};
@@ -27,30 +26,15 @@ struct Case {
     sketch: Sketch,
 }
 
-fn generated(seed: u64, single: Option<(MotionKind, Direction)>) -> Case {
-    Case {
-        name: format!("seed {seed}"),
-        sketch: samples::generated(seed, single),
-    }
-}
-
+/// The samples, then the test kit's tuning doodles.
 fn cases() -> Vec<Case> {
-    let mut out: Vec<Case> = samples::doodle_samples()
+    let samples = samples::doodle_samples()
         .into_iter()
-        .map(|s| Case {
-            name: s.name.to_string(),
-            sketch: s.sketch,
-        })
-        .collect();
-    for (i, g) in doodle::vocabulary().into_iter().enumerate() {
-        for k in 0..3 {
-            out.push(generated(1000 + 10 * i as u64 + k, Some(g)));
-        }
-    }
-    for seed in 0..150 {
-        out.push(generated(seed, None));
-    }
-    out
+        .map(|s| (s.name.to_string(), s.sketch));
+    samples
+        .chain(samples::tuning_corpus())
+        .map(|(name, sketch)| Case { name, sketch })
+        .collect()
 }
 
 struct Run {
@@ -302,7 +286,7 @@ fn no_angle_track_jumps_between_consecutive_keys() {
     use motion_doodle::curves::AnyTrack;
     let mut worst = (0.0f32, String::new());
     let mut bad = Vec::new();
-    let mut spikes = Vec::new();
+    let mut found = Vec::new();
     let cases = cases();
     for case in &cases {
         let mut case_worst = (0.0f32, String::new());
@@ -313,31 +297,25 @@ fn no_angle_track_jumps_between_consecutive_keys() {
         let synth = synthesize(&character, settings, &motions);
         let spans = synth.spans().to_vec();
         let clip = synth.clip();
+        for spike in spikes::spikes(&clip, &spans) {
+            let at = spike.span.map_or("gap".into(), |i| {
+                let s = &spans[i];
+                format!(
+                    "{:?} u={:.1}",
+                    s.kind,
+                    (spike.time - s.start) / (s.end - s.start)
+                )
+            });
+            found.push(format!(
+                "{:.0}° {}: {} at t = {:.3} s ({at})",
+                spike.steps[1], case.name, spike.track, spike.time
+            ));
+        }
         for (name, track) in &clip.tracks {
             let AnyTrack::Scalar(track) = track else {
                 continue;
             };
             let keys = track.keys();
-            let steps: Vec<f32> = keys
-                .windows(2)
-                .map(|w| (w[1].value - w[0].value).abs().to_degrees())
-                .collect();
-            // A spike: one key step far larger than the steps on either side
-            // (a snap, not a fast but smooth turn).
-            for k in 1..steps.len().saturating_sub(1) {
-                if steps[k] > 30.0 && steps[k] > 2.5 * steps[k - 1].max(steps[k + 1]) {
-                    let t = keys[k].time;
-                    let at = spans
-                        .iter()
-                        .find(|s| t >= s.start - 1e-4 && t <= s.end + 1e-4)
-                        .map(|s| format!("{:?} u={:.1}", s.kind, (t - s.start) / (s.end - s.start)))
-                        .unwrap_or("gap".into());
-                    spikes.push(format!(
-                        "{:.0}° {}: {name} at t = {t:.3} s ({at})",
-                        steps[k], case.name
-                    ));
-                }
-            }
             for w in keys.windows(2) {
                 let step = (w[1].value - w[0].value).abs().to_degrees();
                 worse(&mut case_worst, step, || {
@@ -357,9 +335,11 @@ fn no_angle_track_jumps_between_consecutive_keys() {
         bad.join("\n  ")
     );
     println!(
-        "{} spikes (a key step over 30° and 2.5× both neighbours):\n  {}",
-        spikes.len(),
-        spikes.join("\n  ")
+        "{} spikes (a key step over {}° and {}× both neighbours):\n  {}",
+        found.len(),
+        spikes::MIN_STEP_DEG,
+        spikes::RATIO,
+        found.join("\n  ")
     );
     // A ratchet on the snaps that remain (1204 before the fixes of the
     // export issue; see its note): fewer is better, more is a regression.
@@ -368,9 +348,9 @@ fn no_angle_track_jumps_between_consecutive_keys() {
     // foot became a planted one). This ratchet holds what the synthesizer
     // reaches now (docs/motion.md, "What is left").
     assert!(
-        spikes.len() <= SPIKE_RATCHET,
+        found.len() <= SPIKE_RATCHET,
         "{} spikes, more than the {SPIKE_RATCHET} allowed",
-        spikes.len()
+        found.len()
     );
     assert!(
         worst.0 < 180.0,

@@ -59,20 +59,10 @@ fn check() {
 }
 
 fn corpus() -> Vec<(String, Sketch)> {
-    let mut cases: Vec<(String, Sketch)> = samples::doodle_samples()
+    let samples = samples::doodle_samples()
         .into_iter()
-        .map(|s| (s.name.to_string(), s.sketch))
-        .collect();
-    for (i, g) in doodle::vocabulary().into_iter().enumerate() {
-        for k in 0..3 {
-            let seed = 1000 + 10 * i as u64 + k;
-            cases.push((format!("seed {seed}"), samples::generated(seed, Some(g))));
-        }
-    }
-    for seed in 0..150 {
-        cases.push((format!("seed {seed}"), samples::generated(seed, None)));
-    }
-    cases
+        .map(|s| (s.name.to_string(), s.sketch));
+    samples.chain(samples::tuning_corpus()).collect()
 }
 
 /// `doodle check`'s figures over the bar's corpus: frames outside the
@@ -126,49 +116,35 @@ fn spikes(list: bool) {
         let synth = synthesize(&character, settings, &motions);
         let spans = synth.spans().to_vec();
         let clip = synth.clip();
-        for (track_name, track) in &clip.tracks {
-            let AnyTrack::Scalar(track) = track else {
-                continue;
-            };
-            let keys = track.keys();
-            let steps: Vec<f32> = keys
-                .windows(2)
-                .map(|w| (w[1].value - w[0].value).abs().to_degrees())
-                .collect();
-            for k in 1..steps.len().saturating_sub(1) {
-                if steps[k] > 30.0 && steps[k] > 2.5 * steps[k - 1].max(steps[k + 1]) {
-                    let t = keys[k].time;
-                    let found = spans
-                        .iter()
-                        .enumerate()
-                        .find(|(_, s)| t >= s.start - 1e-4 && t <= s.end + 1e-4);
-                    let (kind, u, prev, next) = match found {
-                        Some((i, s)) => (
-                            format!("{:?}", s.kind),
-                            (t - s.start) / (s.end - s.start),
-                            i.checked_sub(1)
-                                .map_or("-".to_string(), |j| format!("{:?}", spans[j].kind)),
-                            spans
-                                .get(i + 1)
-                                .map_or("-".to_string(), |n| format!("{:?}", n.kind)),
-                        ),
-                        None => ("gap".into(), 0.0, "-".into(), "-".into()),
-                    };
-                    total += 1;
-                    *by_kind.entry(kind.clone()).or_default() += 1;
-                    let tr = track_name.to_string();
-                    let joint = tr.trim_start_matches("near_").trim_start_matches("far_");
-                    *by_track.entry(joint.to_string()).or_default() += 1;
-                    let bucket = (u * 10.0).floor().min(9.0) as i32;
-                    *by_kind_track_u
-                        .entry(format!("{kind:>10} {joint:<14} u{bucket}"))
-                        .or_default() += 1;
-                    lines.push(format!(
-                        "{:.0}° {name}: {tr} at t = {t:.3} ({prev} > {kind} u={u:.2} > {next}) steps {:.0} [{:.0}] {:.0}",
-                        steps[k], steps[k - 1], steps[k], steps[k + 1]
-                    ));
+        for spike in doodle_testkit::spikes::spikes(&clip, &spans) {
+            let (t, [before, step, after]) = (spike.time, spike.steps);
+            let (kind, u, prev, next) = match spike.span {
+                Some(i) => {
+                    let s = &spans[i];
+                    (
+                        format!("{:?}", s.kind),
+                        (t - s.start) / (s.end - s.start),
+                        i.checked_sub(1)
+                            .map_or("-".to_string(), |j| format!("{:?}", spans[j].kind)),
+                        spans
+                            .get(i + 1)
+                            .map_or("-".to_string(), |n| format!("{:?}", n.kind)),
+                    )
                 }
-            }
+                None => ("gap".into(), 0.0, "-".into(), "-".into()),
+            };
+            total += 1;
+            *by_kind.entry(kind.clone()).or_default() += 1;
+            let tr = &spike.track;
+            let joint = tr.trim_start_matches("near_").trim_start_matches("far_");
+            *by_track.entry(joint.to_string()).or_default() += 1;
+            let bucket = (u * 10.0).floor().min(9.0) as i32;
+            *by_kind_track_u
+                .entry(format!("{kind:>10} {joint:<14} u{bucket}"))
+                .or_default() += 1;
+            lines.push(format!(
+                "{step:.0}° {name}: {tr} at t = {t:.3} ({prev} > {kind} u={u:.2} > {next}) steps {before:.0} [{step:.0}] {after:.0}"
+            ));
         }
     }
     if list {

@@ -24,6 +24,7 @@ pub mod quirks;
 pub mod rng;
 pub mod samples;
 pub mod score;
+pub mod spikes;
 pub mod tally;
 
 pub use character::{

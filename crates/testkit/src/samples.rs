@@ -245,3 +245,21 @@ pub fn generated_with(
     sketch.motion = doodle::draw(&spec, &mut rng).strokes;
     sketch
 }
+
+/// The synthesizer's tuning doodles, named: three single gestures of each
+/// (kind, direction) of the vocabulary (seeds 1000 + 10·i + k) and 150
+/// mixed doodles (seeds 0–149). The synthesizer bar adds the samples in
+/// front; the motion bar's held-out doodles are elsewhere.
+pub fn tuning_corpus() -> Vec<(String, Sketch)> {
+    let mut cases = Vec::new();
+    for (i, g) in doodle::vocabulary().into_iter().enumerate() {
+        for k in 0..3 {
+            let seed = 1000 + 10 * i as u64 + k;
+            cases.push((format!("seed {seed}"), generated(seed, Some(g))));
+        }
+    }
+    for seed in 0..150 {
+        cases.push((format!("seed {seed}"), generated(seed, None)));
+    }
+    cases
+}
