@@ -321,12 +321,7 @@ impl<T: TrackValue> Track<T> {
             .map(|w| Segment::between(&w[0], &w[1]))
             .collect();
         let times = keys.iter().map(|k| k.time).collect();
-        let uniform = uniform_step(&keys).map(|u| Uniform {
-            cubic: segments
-                .iter()
-                .all(|s: &Segment<T>| s.kind == SegKind::Cubic),
-            ..u
-        });
+        let uniform = uniform_step(&keys, &segments);
         let (a, b) = (&keys[0], &keys[keys.len() - 1]);
         Ok(Self {
             first: (a.time, a.value),
@@ -547,7 +542,7 @@ impl<T: TrackValue> CurveDeriv for Track<T> {
 
 /// Uniform step detection: the O(1) lookup if every key is within
 /// [`UNIFORM_TOLERANCE`] steps of `t₀ + i·Δt`.
-fn uniform_step<T>(keys: &[Key<T>]) -> Option<Uniform> {
+fn uniform_step<T: TrackValue>(keys: &[Key<T>], segments: &[Segment<T>]) -> Option<Uniform> {
     let n = keys.len();
     if !(2..=MAX_UNIFORM_KEYS).contains(&n) {
         return None;
@@ -562,7 +557,7 @@ fn uniform_step<T>(keys: &[Key<T>]) -> Option<Uniform> {
             t0: keys[0].time,
             inv_dt: (1.0 / dt) as f32,
             last: (n - 2) as f32,
-            cubic: false,
+            cubic: segments.iter().all(|s| s.kind == SegKind::Cubic),
         })
 }
 
