@@ -70,6 +70,7 @@ prop_compose! {
         ground_at in 0.0f32..=1.0,
         character in strokes(10),
         motion in strokes(4),
+        terrain in prop_oneof![Just(Vec::new()), strokes(3)],
         // Every speed a file may hold (bounds.rs; the bound came after this
         // strategy, and a fresh seed drew 0.01, which files now refuse).
         speed in prop_oneof![Just(1.0), bounds::MIN_SPEED..=bounds::MAX_SPEED],
@@ -80,6 +81,7 @@ prop_compose! {
         let mut clock = start;
         let character = timed(character, &mut clock);
         let motion = timed(motion, &mut clock);
+        let terrain = timed(terrain, &mut clock);
         let links = (links && character.len() >= 7).then(|| {
             let mut l = Links([0; 7]);
             for (i, link) in Link::ALL.into_iter().enumerate() {
@@ -92,6 +94,7 @@ prop_compose! {
             ground: (height * ground_at).min(height),
             character,
             motion,
+            terrain,
             speed,
             links,
             edits,
@@ -116,7 +119,11 @@ proptest! {
         // Bit for bit, not only ==: -0.0 and 0.0 must stay apart.
         let bits = |s: &Sketch| s.strokes().flat_map(|st| st.points.iter().map(|p| (p.x.to_bits(), p.y.to_bits(), p.t.to_bits()))).collect::<Vec<_>>();
         prop_assert_eq!(bits(&back), bits(&s));
-        prop_assert_eq!(write_ron(&back), text);
+        prop_assert_eq!(&write_ron(&back), &text);
+        // Version 2 only with terrain: a flat sketch stays readable by a
+        // version-1 reader.
+        let version = if s.terrain.is_empty() { "version: 1," } else { "version: 2," };
+        prop_assert!(text.contains(version), "{}", &text[..text.len().min(80)]);
     }
 
     #[test]

@@ -244,6 +244,14 @@ pub struct Motion {
     pub x1: f32,
     /// |x1 − x0|.
     pub distance: f32,
+    /// Over terrain (`docs/terrain.md`), the y of the surfaces under the
+    /// take-off and the landing, canvas px, y down; `None` on a sketch
+    /// without terrain, where the ground line is under every motion (and
+    /// `doodle parse --json` leaves them out).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub y0: Option<f32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub y1: Option<f32>,
     /// The apex above the gesture's baseline (0 for shuffle,
     /// stomp_in_place and pause); for flips the top of the loop.
     pub height: f32,

@@ -6,7 +6,7 @@
 //! Saving is atomic ([`crate::atomic`]) and round-trips exactly: floats are
 //! written in their shortest form that reads back to the same bits.
 
-use super::{Canvas, Edit, FORMAT_VERSION, Links, Sketch, Stroke, Violation};
+use super::{Canvas, Edit, FORMAT_VERSION, FORMAT_VERSION_FLAT, Links, Sketch, Stroke, Violation};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::io::Read;
@@ -24,6 +24,10 @@ struct SketchFile {
     ground: f32,
     character: Vec<Stroke>,
     motion: Vec<Stroke>,
+    /// Version 2 only; left out of a file without terrain, which is then
+    /// written as version 1 byte for byte as before.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    terrain: Vec<Stroke>,
     #[serde(default = "default_speed")]
     speed: f64,
     #[serde(default)]
@@ -186,7 +190,7 @@ pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
         }
     };
     match file.version {
-        FORMAT_VERSION => {}
+        FORMAT_VERSION_FLAT..=FORMAT_VERSION => {}
         v if v > FORMAT_VERSION => return Err(error(None, LoadProblem::NewerVersion(v))),
         v => return Err(error(None, LoadProblem::UnknownVersion(v))),
     }
@@ -195,6 +199,7 @@ pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
         ground: file.ground,
         character: file.character,
         motion: file.motion,
+        terrain: file.terrain,
         speed: file.speed,
         links: file.links,
         edits: file.edits,
@@ -208,11 +213,12 @@ pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Sketch, LoadError> {
 fn fast_path(text: &str) -> Option<SketchFile> {
     let (reduced, mut lists) = super::fast::split(text)?;
     let mut file: SketchFile = ron::from_str(&reduced).ok()?;
-    let strokes = file.character.len() + file.motion.len();
+    let strokes = file.character.len() + file.motion.len() + file.terrain.len();
     if strokes != lists.len() {
         return None;
     }
-    for stroke in file.character.iter_mut().chain(file.motion.iter_mut()) {
+    let all = file.character.iter_mut().chain(file.motion.iter_mut());
+    for stroke in all.chain(file.terrain.iter_mut()) {
         // The placeholder (0,0,K) stands for list K; each is used once.
         let [only] = stroke.points[..] else {
             return None;
@@ -266,11 +272,16 @@ fn ron_message(code: &ron::Error) -> String {
 /// The sketch as RON text, one stroke per line.
 pub fn write_ron(sketch: &Sketch) -> String {
     let file = SketchFile {
-        version: FORMAT_VERSION,
+        version: if sketch.terrain.is_empty() {
+            FORMAT_VERSION_FLAT
+        } else {
+            FORMAT_VERSION
+        },
         canvas: sketch.canvas,
         ground: sketch.ground,
         character: sketch.character.clone(),
         motion: sketch.motion.clone(),
+        terrain: sketch.terrain.clone(),
         speed: sketch.speed,
         links: sketch.links,
         edits: sketch.edits.clone(),

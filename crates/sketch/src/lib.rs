@@ -13,6 +13,7 @@
 pub mod bounds;
 mod fast;
 mod file;
+pub mod terrain;
 mod validate;
 mod vocab;
 
@@ -20,14 +21,20 @@ pub mod atomic;
 pub mod written;
 
 pub use file::{LoadError, LoadProblem, MAX_FILE_BYTES, SaveError, parse, parse_bytes, write_ron};
+pub use terrain::{Surface, SurfaceKind};
 pub use validate::{Layer, MAX_SAMPLES, Place, Violation};
 pub use vocab::{Direction, Facing, Link, MotionKind};
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-/// The format version this build reads and writes.
-pub const FORMAT_VERSION: u32 = 1;
+/// The newest format version this build reads and writes. Version 2 adds
+/// `terrain`; a sketch without terrain is still written as version 1, so
+/// every file a version-1 reader could open stays one it can open.
+pub const FORMAT_VERSION: u32 = 2;
+
+/// The version a sketch without terrain is written as.
+pub const FORMAT_VERSION_FLAT: u32 = 1;
 
 /// One pen sample: a position in canvas pixels and the time it was taken.
 ///
@@ -200,6 +207,10 @@ pub struct Sketch {
     pub character: Vec<Stroke>,
     /// The motion doodle's strokes in the order drawn.
     pub motion: Vec<Stroke>,
+    /// The world's strokes (format version 2): surfaces seen from the side,
+    /// each read as a height function over its x-span ([`Surface`]). Empty:
+    /// the ground line is the whole floor.
+    pub terrain: Vec<Stroke>,
     /// A factor on all motion durations.
     pub speed: f64,
     pub links: Option<Links>,
@@ -218,6 +229,7 @@ impl Default for Sketch {
             ground: 600.0,
             character: Vec::new(),
             motion: Vec::new(),
+            terrain: Vec::new(),
             speed: 1.0,
             links: None,
             edits: Vec::new(),
@@ -226,9 +238,18 @@ impl Default for Sketch {
 }
 
 impl Sketch {
-    /// All strokes, character then motion.
+    /// All strokes, character, motion, then terrain.
     pub fn strokes(&self) -> impl Iterator<Item = &Stroke> {
-        self.character.iter().chain(&self.motion)
+        self.character
+            .iter()
+            .chain(&self.motion)
+            .chain(&self.terrain)
+    }
+
+    /// The floor the character stands on: the terrain's surfaces over the
+    /// ground line.
+    pub fn surface(&self) -> Surface {
+        Surface::new(&self.terrain, self.ground)
     }
 
     /// Total number of samples in the sketch.

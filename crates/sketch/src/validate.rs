@@ -23,6 +23,7 @@ use std::fmt;
 pub enum Layer {
     Character,
     Motion,
+    Terrain,
 }
 
 impl fmt::Display for Layer {
@@ -30,6 +31,7 @@ impl fmt::Display for Layer {
         f.write_str(match self {
             Layer::Character => "character",
             Layer::Motion => "motion",
+            Layer::Terrain => "terrain",
         })
     }
 }
@@ -222,7 +224,12 @@ fn layered(sketch: &Sketch) -> impl Iterator<Item = (Layer, usize, &Stroke)> {
         .iter()
         .enumerate()
         .map(|(i, s)| (Layer::Motion, i, s));
-    character.chain(motion)
+    let terrain = sketch
+        .terrain
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (Layer::Terrain, i, s));
+    character.chain(motion).chain(terrain)
 }
 
 fn check_strokes(sketch: &Sketch) -> Result<(), Violation> {
@@ -250,7 +257,7 @@ fn check_strokes(sketch: &Sketch) -> Result<(), Violation> {
             ));
         }
     }
-    // Across all strokes, character and motion together, a stroke starts no
+    // Across all strokes, character, motion and terrain together, a stroke starts no
     // earlier than the one drawn before it ended: strokes order by time.
     // The order drawn is the order of the start times, so sort by those.
     let mut by_start: Vec<_> = layered(sketch).collect();

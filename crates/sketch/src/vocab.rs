@@ -62,7 +62,8 @@ impl fmt::Display for Link {
     }
 }
 
-/// The twelve motion kinds of the gesture vocabulary (`gestures.md`).
+/// The thirteen motion kinds of the gesture vocabulary (`gestures.md`); the
+/// last, `fall`, is read only over terrain (`docs/terrain.md`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MotionKind {
@@ -78,10 +79,11 @@ pub enum MotionKind {
     JumpInPlace,
     StompInPlace,
     Pause,
+    Fall,
 }
 
 impl MotionKind {
-    pub const ALL: [MotionKind; 12] = [
+    pub const ALL: [MotionKind; 13] = [
         MotionKind::Walk,
         MotionKind::Tiptoe,
         MotionKind::Stomp,
@@ -94,6 +96,7 @@ impl MotionKind {
         MotionKind::JumpInPlace,
         MotionKind::StompInPlace,
         MotionKind::Pause,
+        MotionKind::Fall,
     ];
 
     pub const fn as_str(self) -> &'static str {
@@ -110,6 +113,7 @@ impl MotionKind {
             MotionKind::JumpInPlace => "jump_in_place",
             MotionKind::StompInPlace => "stomp_in_place",
             MotionKind::Pause => "pause",
+            MotionKind::Fall => "fall",
         }
     }
 
@@ -125,17 +129,24 @@ impl MotionKind {
         match self {
             JumpInPlace | StompInPlace | Pause => matches!(direction, Direction::InPlace),
             FrontFlip | BackFlip => true,
-            Walk | Tiptoe | Stomp | Shuffle | Hop | Jump | Leap => {
+            Walk | Tiptoe | Stomp | Shuffle | Hop | Jump | Leap | Fall => {
                 !matches!(direction, Direction::InPlace)
             }
         }
     }
 
     /// Whether the character leaves the ground (the take-off, flight and
-    /// landing kinds).
+    /// landing kinds). A fall leaves it too, but without a take-off: see
+    /// [`MotionKind::leaves_the_ground`].
     pub const fn is_airborne(self) -> bool {
         use MotionKind::*;
         matches!(self, Hop | Jump | Leap | FrontFlip | BackFlip | JumpInPlace)
+    }
+
+    /// Whether the character is in the air for part of the motion: the
+    /// airborne kinds and a fall off an edge.
+    pub const fn leaves_the_ground(self) -> bool {
+        self.is_airborne() || matches!(self, MotionKind::Fall)
     }
 }
 

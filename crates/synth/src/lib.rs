@@ -423,6 +423,8 @@ static STANDING: std::sync::LazyLock<Motion> = std::sync::LazyLock::new(|| Motio
     x0: 0.0,
     x1: 0.0,
     distance: 0.0,
+    y0: None,
+    y1: None,
     height: 0.0,
     loops: 0,
     edited: false,

@@ -583,7 +583,7 @@ impl<'a> Plan<'a> {
             Walk | Tiptoe | Stomp | StompInPlace => self.step(u, t),
             Shuffle => self.shuffle(u, t),
             Pause => self.hold(t),
-            Hop | Jump | Leap | JumpInPlace => self.flight(u, t),
+            Hop | Jump | Leap | JumpInPlace | Fall => self.flight(u, t),
             FrontFlip | BackFlip => self.flip(u, t),
         }
     }

@@ -113,12 +113,18 @@ pub struct Doodle {
     pub truth: Vec<GestureTruth>,
 }
 
+/// Where along a fall's length the pen goes over the edge.
+pub const FALL_EDGE: f32 = 0.3;
+
 /// The kinds with the directions they may be drawn in: every gesture of the
-/// vocabulary, forward and backward where it travels.
+/// vocabulary on level ground, forward and backward where it travels. A
+/// fall needs an edge to fall from, so it is drawn only in terrain scenes
+/// ([`crate::scene`]).
 pub fn vocabulary() -> Vec<(MotionKind, Direction)> {
     let dirs = [Direction::Forward, Direction::Backward, Direction::InPlace];
     MotionKind::ALL
         .into_iter()
+        .filter(|k| *k != MotionKind::Fall)
         .flat_map(|k| dirs.into_iter().map(move |d| (k, d)))
         .filter(|(k, d)| k.allows(*d))
         .collect()
@@ -194,6 +200,9 @@ impl Gesture {
                 g.dip = h * rng.range(0.13, 0.22);
             }
             Pause => g.hold = rng.range(0.4, 0.8) as f64,
+            // Off an edge: a run along the top, then down (the drop is the
+            // terrain's: `rise`, set by the scene).
+            Fall => g.length = h * rng.range(0.5, 0.9),
         }
         g
     }
@@ -258,13 +267,23 @@ impl Gesture {
             }
             Pause => (vec![Vec2::ZERO], None),
             FrontFlip | BackFlip => self.flip_path(loop_left_turn, n),
+            // Along the top to the edge at `FALL_EDGE` of the way, then down
+            // as a thrown ball falls, to `rise` (negative) at the end. It is
+            // drawn with its drop, so [`Gesture::wander`] leaves it be.
+            Fall => (
+                along(&|s| {
+                    let k = ((s - FALL_EDGE) / (1.0 - FALL_EDGE)).max(0.0);
+                    Vec2::new(l * s, self.rise * k * k)
+                }),
+                None,
+            ),
         }
     }
 
     /// Leans the path by `lean` and shears it vertically so that it lands
     /// `rise` above its take-off: both keep every height over the chord.
     fn wander(&self, path: &mut [Vec2], centre: &mut Option<Vec2>) {
-        if self.lean == 0.0 && self.rise == 0.0 {
+        if (self.lean == 0.0 && self.rise == 0.0) || self.kind == MotionKind::Fall {
             return;
         }
         let n = path.len();
