@@ -32,10 +32,11 @@ pub mod prep;
 mod reader;
 mod shape;
 pub mod still;
+mod terrain;
 pub mod tokens;
 
 pub use edits::{EditReport, apply_edits};
-pub use reader::{Reader, Reading, read_sketch, read_strokes};
+pub use reader::{Reader, Reading, read_sketch, read_strokes, read_strokes_over};
 pub use tokens::{Token, TokenKind};
 
 use doodle_sketch::{Direction, MotionKind};

@@ -4,9 +4,10 @@ use super::grammar::{self, Context, Gesture, Step};
 use super::ground::Label;
 use super::ground::{GroundLine, Seen};
 use super::prep::{Point, Prep};
+use super::terrain::{self, Flatten};
 use super::tokens::{self, Token};
 use super::{Motion, Params};
-use doodle_sketch::{Direction, Facing, MotionKind, Sample, Sketch, Stroke};
+use doodle_sketch::{Direction, Facing, MotionKind, Sample, Sketch, Stroke, Surface};
 use glam::Vec2;
 
 /// What has been read so far: the final motions with their tokens, and the
@@ -45,6 +46,9 @@ pub struct Reader {
     stroke: Option<Current>,
     /// Where and when the last stroke ended.
     last_end: Option<(Vec2, f64)>,
+    /// Over terrain: the pen's samples against the surfaces under them
+    /// (`terrain`); `None` on the ground line alone.
+    flatten: Option<Flatten>,
 }
 
 /// The stroke being drawn.
@@ -130,7 +134,18 @@ impl Reader {
             reading: Reading::default(),
             stroke: None,
             last_end: None,
+            flatten: None,
         }
+    }
+
+    /// A reader over `surface`: the ground line and the terrain on it
+    /// (`docs/terrain.md`). Without terrain it is [`Reader::new`] exactly.
+    pub fn over(h: f32, facing: Facing, surface: Surface) -> Self {
+        let mut reader = Reader::new(h, facing, surface.ground());
+        if !surface.is_flat() {
+            reader.flatten = Some(Flatten::new(surface, reader.h));
+        }
+        reader
     }
 
     /// The next sample of the stroke being drawn; the first sample after a
@@ -139,6 +154,18 @@ impl Reader {
         if !(s.x.is_finite() && s.y.is_finite() && s.t.is_finite()) {
             return;
         }
+        match self.flatten.as_mut() {
+            None => self.push_flat(s),
+            Some(f) => {
+                let mut out = Vec::new();
+                f.push(s, &mut out);
+                out.into_iter().for_each(|s| self.push_flat(s));
+            }
+        }
+    }
+
+    /// The next sample as read against the ground line.
+    fn push_flat(&mut self, s: Sample) {
         if self.stroke.is_none() {
             self.start_stroke(s);
         }
@@ -150,6 +177,11 @@ impl Reader {
 
     /// The pen lifts: the stroke ends and everything in it is final.
     pub fn lift(&mut self) {
+        if let Some(f) = self.flatten.as_mut() {
+            let mut out = Vec::new();
+            f.lift(&mut out);
+            out.into_iter().for_each(|s| self.push_flat(s));
+        }
         let Some(cur) = self.stroke.as_mut() else {
             return;
         };
@@ -187,6 +219,7 @@ impl Reader {
         let h = self.h;
         // The pen up between two strokes is a pause; a stroke that starts
         // further away is walked to in that time (sketch-format.md).
+        let before = self.reading.motions.len();
         if let Some((end, t_end)) = self.last_end {
             let gap = (s.t - t_end).max(0.0);
             let d = s.x - end.x;
@@ -196,6 +229,11 @@ impl Reader {
                 let mut m = Motion::pause(end.x, t_end, s.t.max(t_end));
                 m.height = 0.0;
                 self.reading.motions.push(m);
+            }
+        }
+        if let Some(f) = &self.flatten {
+            for m in &mut self.reading.motions[before..] {
+                terrain::settle(m, f, h);
             }
         }
         let prep = Prep::new(
@@ -290,6 +328,9 @@ impl Reader {
                     }
                     self.reading.tokens.extend(tokens::of(pts, &g, h, &p));
                     let mut m = motion(pts, &g);
+                    if let Some(f) = &self.flatten {
+                        terrain::settle(&mut m, f, h);
+                    }
                     // A motion starts no earlier than the last one ended
                     // (a pause's end falls between resampled points).
                     if let Some(prev) = self.reading.motions.last() {
@@ -323,7 +364,13 @@ impl Reader {
         let first = cur.prep.points.first()?;
         let cx = context(cur, self.h, self.facing, &self.params, true);
         match cx.next(cur.from, cur.base.unwrap_or(first.pos.y)) {
-            Step::Pending(Some(g)) | Step::Final(g) => Some(motion(&cur.prep.points, &g)),
+            Step::Pending(Some(g)) | Step::Final(g) => {
+                let mut m = motion(&cur.prep.points, &g);
+                if let Some(f) = &self.flatten {
+                    terrain::settle(&mut m, f, self.h);
+                }
+                Some(m)
+            }
             Step::Pending(None) => None,
         }
     }
@@ -423,13 +470,19 @@ fn motion(pts: &[Point], g: &Gesture) -> Motion {
 /// Reads motion strokes as one doodle, in time order; one-sample strokes
 /// (taps) are ignored.
 pub fn read_strokes(strokes: &[Stroke], h: f32, facing: Facing, ground: f32) -> Reading {
+    read_strokes_over(strokes, h, facing, Surface::flat(ground))
+}
+
+/// Reads motion strokes over `surface` (the ground line and its terrain) as
+/// one doodle, as [`read_strokes`] does.
+pub fn read_strokes_over(strokes: &[Stroke], h: f32, facing: Facing, surface: Surface) -> Reading {
     let mut order: Vec<&Stroke> = strokes.iter().filter(|s| s.points.len() > 1).collect();
     order.sort_by(|a, b| {
         a.start()
             .unwrap_or(0.0)
             .total_cmp(&b.start().unwrap_or(0.0))
     });
-    let mut reader = Reader::new(h, facing, ground);
+    let mut reader = Reader::over(h, facing, surface);
     for stroke in order {
         for &s in &stroke.points {
             reader.push(s);
@@ -441,5 +494,5 @@ pub fn read_strokes(strokes: &[Stroke], h: f32, facing: Facing, ground: f32) -> 
 
 /// Reads a sketch's doodle for a character of height `h` facing `facing`.
 pub fn read_sketch(sketch: &Sketch, h: f32, facing: Facing) -> Reading {
-    read_strokes(&sketch.motion, h, facing, sketch.ground)
+    read_strokes_over(&sketch.motion, h, facing, sketch.surface())
 }

@@ -124,7 +124,7 @@ impl Pipeline {
     /// nothing of its doodle read yet (see [`feed`](Pipeline::feed)).
     pub fn new(sketch: &Sketch) -> Result<Pipeline, CharacterError> {
         let character = Character::from_sketch(sketch)?;
-        let reader = Reader::new(character.height, character.facing, sketch.ground);
+        let reader = Reader::over(character.height, character.facing, sketch.surface());
         Ok(Pipeline {
             settings: Settings::for_sketch(sketch, &character),
             started: sketch.doodle_start().is_some(),

@@ -53,8 +53,13 @@ pub struct Gesture {
     pub cross: f32,
     /// A stomp in place drawn after an arc: the pen first runs this far
     /// along the ground (too short for a shuffle), so that the V is not the
-    /// arc's own. Its take-off is at the end of the run.
+    /// arc's own. Its take-off is at the end of the run. A fall runs this
+    /// far along the top before it goes over the edge, and takes off there.
     pub lead: f32,
+    /// Over terrain ([`crate::scene`]): a hop, jump or leap between two
+    /// levels, drawn through `rise` itself with its apex `height` above the
+    /// higher end (terrain.md), not sheared.
+    pub between: bool,
 }
 
 /// What a gesture is, as the reader should read it.
@@ -113,8 +118,25 @@ pub struct Doodle {
     pub truth: Vec<GestureTruth>,
 }
 
-/// Where along a fall's length the pen goes over the edge.
-pub const FALL_EDGE: f32 = 0.3;
+/// The bow c of the path v(s) = rise·s + 4c·s(1 − s) whose highest point
+/// is `top` (above its start, ≥ max(0, rise)): found by bisection, the top
+/// growing with c.
+fn bow_for(rise: f32, top: f32) -> f32 {
+    let peak = |c: f32| {
+        let s = if c > 0.0 {
+            (0.5 + rise / (8.0 * c)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        rise * s + 4.0 * c * s * (1.0 - s)
+    };
+    let (mut lo, mut hi) = (0.0f32, 4.0 * (rise.abs() + top.abs()) + 1.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if peak(mid) < top { lo = mid } else { hi = mid }
+    }
+    0.5 * (lo + hi)
+}
 
 /// The kinds with the directions they may be drawn in: every gesture of the
 /// vocabulary on level ground, forward and backward where it travels. A
@@ -150,6 +172,7 @@ impl Gesture {
             loop_tilt: 0.0,
             cross: 0.0,
             lead: 0.0,
+            between: false,
         };
         let in_place = direction == Direction::InPlace;
         match kind {
@@ -249,6 +272,11 @@ impl Gesture {
                     None,
                 )
             }
+            Hop | Jump | Leap if self.between => {
+                let c = bow_for(self.rise, self.rise.max(0.0) + h);
+                let v = |s: f32| self.rise * s + 4.0 * c * s * (1.0 - s);
+                (along(&|s| Vec2::new(l * s, v(s))), None)
+            }
             // Tall and long arcs: parabolas.
             Hop | Jump | Leap => (along(&|s| Vec2::new(l * s, 4.0 * h * s * (1.0 - s))), None),
             JumpInPlace if self.cross > 0.0 => (self.crossed_spike(), None),
@@ -267,23 +295,25 @@ impl Gesture {
             }
             Pause => (vec![Vec2::ZERO], None),
             FrontFlip | BackFlip => self.flip_path(loop_left_turn, n),
-            // Along the top to the edge at `FALL_EDGE` of the way, then down
-            // as a thrown ball falls, to `rise` (negative) at the end. It is
-            // drawn with its drop, so [`Gesture::wander`] leaves it be.
-            Fall => (
-                along(&|s| {
-                    let k = ((s - FALL_EDGE) / (1.0 - FALL_EDGE)).max(0.0);
-                    Vec2::new(l * s, self.rise * k * k)
-                }),
-                None,
-            ),
+            // Along the top for `lead`, over the edge, then down as a thrown
+            // ball falls, to `rise` (negative) at the end. It is drawn with
+            // its drop, so [`Gesture::wander`] leaves it be.
+            Fall => {
+                let run = self.lead.clamp(0.0, l);
+                let mut v = vec![Vec2::ZERO];
+                v.extend(along(&|s| {
+                    let u = run + (l - run) * s;
+                    Vec2::new(u, self.rise * s * s)
+                }));
+                (v, None)
+            }
         }
     }
 
     /// Leans the path by `lean` and shears it vertically so that it lands
     /// `rise` above its take-off: both keep every height over the chord.
     fn wander(&self, path: &mut [Vec2], centre: &mut Option<Vec2>) {
-        if (self.lean == 0.0 && self.rise == 0.0) || self.kind == MotionKind::Fall {
+        if (self.lean == 0.0 && self.rise == 0.0) || self.kind == MotionKind::Fall || self.between {
             return;
         }
         let n = path.len();

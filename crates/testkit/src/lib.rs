@@ -23,6 +23,7 @@ pub mod pipeline_case;
 pub mod quirks;
 pub mod rng;
 pub mod samples;
+pub mod scene;
 pub mod score;
 pub mod spikes;
 pub mod tally;

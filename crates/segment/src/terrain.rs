@@ -1,0 +1,304 @@
+//! Reading a doodle drawn over terrain (`docs/terrain.md`).
+//!
+//! The reader of `gestures.md` reads heights over a ground line that moves
+//! only slowly. Over terrain each gesture is read against its own *chord*,
+//! from its touch-down to its landing, each on the surface under it. So the
+//! pen's samples are first **flattened**: where the pen is on a surface (a
+//! *contact*), its y is taken relative to that surface; between two
+//! contacts, relative to the straight line between them. The flattened
+//! doodle runs along a level ground line wherever the pen touches down,
+//! and the reader reads it as it reads any doodle: a walk along a slope, or
+//! up a step of 0.2 H, reads as a walk on level ground.
+//!
+//! The flattening needs the next contact before it can place the samples
+//! since the last: samples in the air wait in [`Flatten`] until the pen
+//! touches down again (or lifts). A gesture is final only once the pen has
+//! gone past its landing anyway, so nothing is read later than before; the
+//! gesture under the pen shows once it has landed.
+//!
+//! What the chord cannot tell is then settled on the raw pen ([`settle`]):
+//! a gesture between heights that no foot could walk (a chord steeper than
+//! 35°, or ends more than 0.2 H apart across a step face) is a hop, jump or
+//! leap by its apex above the higher end, or, if the pen went over an edge
+//! without rising, a **fall**.
+
+use super::Motion;
+use doodle_sketch::terrain::{UNDER_TOLERANCE, WALKABLE_DEG};
+use doodle_sketch::{MotionKind, Sample, Surface};
+use glam::Vec2;
+
+/// The pen is on a surface within this many H of it. A clean hand lands
+/// within a few px (2–3 % H); the smallest arc that is a gesture rises
+/// 0.07 H (`Params::min_arc`), so a walk's samples leave the band well
+/// before its apex.
+const CONTACT: f32 = 0.04;
+
+/// A step face between take-off and landing makes a gesture airborne once
+/// the two ends differ by more than this many H (terrain.md: a walk goes up
+/// and down steps of at most 0.2 H).
+const MAX_STEP: f32 = 0.2;
+
+/// A pen not yet on a surface comes onto it only if it rises less than
+/// this fraction of the contact band from one sample to the next: a hand
+/// touching down comes down or runs along, a tremor's wiggle rises less.
+const RISING: f32 = 0.25;
+
+/// A pen on a surface that goes down into it by up to this many H is still
+/// on it: a stomp's V digs 0.08 to 0.22 H (gestures.md, the test kit).
+const DIG: f32 = 0.3;
+
+/// A fall rises at most this many H above its take-off (terrain.md).
+const FALL_RISE: f32 = 0.05;
+
+/// A fall lands at least this many H lower than it took off (terrain.md).
+const FALL_DROP: f32 = 0.2;
+
+/// The class boundaries of `gestures.md` on L and h, in H and L: hop up to
+/// 0.6 H long, leap over 1.2 H, and tall arcs (hop, jump) rise at least
+/// 0.6 L.
+const HOP_MAX: f32 = 0.6;
+const LEAP_MIN: f32 = 1.2;
+const TALL: f32 = 0.6;
+
+/// The pen's samples relative to the surfaces under it, released once the
+/// baseline under them is known.
+#[derive(Clone, Debug)]
+pub(crate) struct Flatten {
+    surface: Surface,
+    /// Contact band and the surface-under tolerance, px.
+    band: f32,
+    tolerance: f32,
+    /// Samples since the last contact, waiting for the next.
+    pending: Vec<Sample>,
+    /// The last contact: its x and surface y.
+    last: Option<(f32, f32)>,
+    /// The sample before the newest, and whether it was on a surface.
+    prev: Option<Sample>,
+    on: bool,
+    /// The surface of the last contact (`None`: the ground line), and how
+    /// deep a pen may go into it and stay on it, px.
+    last_stroke: Option<usize>,
+    dig: f32,
+    /// Every released sample: time, raw position, baseline y under it.
+    history: Vec<(f64, Vec2, f32)>,
+}
+
+impl Flatten {
+    pub fn new(surface: Surface, h: f32) -> Flatten {
+        Flatten {
+            surface,
+            band: CONTACT * h,
+            tolerance: UNDER_TOLERANCE * h,
+            pending: Vec::new(),
+            last: None,
+            prev: None,
+            on: false,
+            last_stroke: None,
+            dig: DIG * h,
+            history: Vec::new(),
+        }
+    }
+
+    /// The surfaces read against.
+    pub fn surface(&self) -> &Surface {
+        &self.surface
+    }
+
+    /// The surface y under `s` if the pen is on it there, and which
+    /// surface it is (`None`: the ground line). Surfaces are solid from
+    /// above only: a pen comes onto one by coming down to it or running
+    /// along it, so a pen rising through a surface's level (up a step face,
+    /// or up through a platform) is passing it, not on it. A pen that goes
+    /// down *into* the surface it is on (a stomp's V) stays on it.
+    fn contact(&self, s: Sample) -> Option<(f32, Option<usize>)> {
+        let under = self.surface.under(s.pos(), self.tolerance);
+        if (s.y - under.y).abs() > self.band {
+            return self.dug(s);
+        }
+        let Some(q) = self.prev else {
+            return Some((under.y, under.stroke));
+        };
+        if self.on {
+            return Some((under.y, under.stroke));
+        }
+        let rising = q.y - s.y > RISING * self.band;
+        let from_below = q.y > under.y + self.band;
+        if rising || from_below {
+            return self.dug(s);
+        }
+        Some((under.y, under.stroke))
+    }
+
+    /// While on a surface, a pen below it by up to [`DIG`] H is in it (a
+    /// stomp's V), read against it.
+    fn dug(&self, s: Sample) -> Option<(f32, Option<usize>)> {
+        if !self.on {
+            return None;
+        }
+        let stroke = self.last_stroke;
+        let top = match stroke {
+            None => self.surface.ground(),
+            Some(i) => self.surface.top(i, s.x)?,
+        };
+        let depth = s.y - top;
+        (depth > -self.band && depth <= self.dig).then_some((top, stroke))
+    }
+
+    /// The next raw sample; the samples whose baseline is now known are
+    /// appended to `out`, flattened.
+    pub fn push(&mut self, s: Sample, out: &mut Vec<Sample>) {
+        let contact = self.contact(s);
+        self.prev = Some(s);
+        self.on = contact.is_some();
+        let Some((y, stroke)) = contact else {
+            self.pending.push(s);
+            return;
+        };
+        self.last_stroke = stroke;
+        let (xa, ya) = self.last.unwrap_or((s.x, y));
+        self.release(out, |p| {
+            // Along the chord by x; in place (or looping back past its
+            // ends), clamped to the chord's ends.
+            let dx = s.x - xa;
+            let k = if dx.abs() > f32::EPSILON {
+                ((p.x - xa) / dx).clamp(0.0, 1.0)
+            } else {
+                0.5
+            };
+            ya + (y - ya) * k
+        });
+        self.last = Some((s.x, y));
+        self.emit(s, y, out);
+    }
+
+    /// The pen lifts: the samples since the last contact are read against
+    /// that contact's surface.
+    pub fn lift(&mut self, out: &mut Vec<Sample>) {
+        let base = self.last.map(|l| l.1).or_else(|| {
+            self.pending
+                .first()
+                .map(|s| self.surface.y_under(s.pos(), self.tolerance))
+        });
+        if let Some(b) = base {
+            self.release(out, |_| b);
+        }
+        self.last = None;
+        self.prev = None;
+        self.on = false;
+    }
+
+    fn release(&mut self, out: &mut Vec<Sample>, base: impl Fn(Sample) -> f32) {
+        let pending = std::mem::take(&mut self.pending);
+        for p in pending {
+            let b = base(p);
+            self.emit(p, b, out);
+        }
+    }
+
+    /// `s` with its baseline `b` mapped onto the ground line.
+    fn emit(&mut self, s: Sample, b: f32, out: &mut Vec<Sample>) {
+        self.history.push((s.t, s.pos(), b));
+        out.push(Sample::new(s.x, s.y - b + self.surface.ground(), s.t));
+    }
+
+    /// The released samples from sketch time t0 to t1.
+    fn between(&self, t0: f64, t1: f64) -> &[(f64, Vec2, f32)] {
+        let a = self.history.partition_point(|e| e.0 < t0);
+        let b = self.history.partition_point(|e| e.0 <= t1);
+        &self.history[a..b.max(a)]
+    }
+
+    /// The baseline under the pen at sketch time t (the nearest released
+    /// sample's), if any sample is released.
+    fn base_at(&self, t: f64) -> Option<(Vec2, f32)> {
+        let i = self.history.partition_point(|e| e.0 < t);
+        let i = i.min(self.history.len().checked_sub(1)?);
+        let e = self.history[i];
+        Some((e.1, e.2))
+    }
+
+    /// The surface under x at (or just below) the baseline y `b`, and
+    /// which stroke it is.
+    fn surface_at(&self, x: f32, b: f32) -> doodle_sketch::terrain::Under {
+        self.surface.under(Vec2::new(x, b), self.tolerance)
+    }
+}
+
+/// Settles a motion read from flattened samples against the raw pen: the
+/// surfaces under its ends (`y0`, `y1`), and, where the chord is no ground
+/// a foot can walk, its kind and its height above the higher end.
+pub(crate) fn settle(m: &mut Motion, f: &Flatten, h: f32) {
+    let (Some(b0), Some(b1)) = (f.base_at(m.t0), f.base_at(m.t1)) else {
+        return;
+    };
+    // The baseline is the surface itself where the pen was on it; the
+    // surface found at that height names which one it is (a pen may touch
+    // down a hair past a stroke's end, where only the baseline knows).
+    let (s0, s1) = (f.surface_at(m.x0, b0.1), f.surface_at(m.x1, b1.1));
+    let named = |under: doodle_sketch::terrain::Under, b: f32| {
+        let near = (under.y - b).abs() <= f.band;
+        (b, near.then_some(under.stroke).flatten(), near)
+    };
+    let (y0, stroke0, known0) = named(s0, b0.1);
+    let (y1, stroke1, known1) = named(s1, b1.1);
+    m.y0 = Some(y0);
+    m.y1 = Some(y1);
+    use MotionKind::*;
+    let settled = matches!(m.kind, Walk | Tiptoe | Stomp | Shuffle | Hop | Jump | Leap);
+    if !settled || m.edited {
+        return;
+    }
+    let drop = y1 - y0;
+    let steep = drop.abs() > m.distance.max(1e-3) * WALKABLE_DEG.to_radians().tan();
+    // Two surfaces are one where either runs on to the other's end at its
+    // height (a ramp drawn from the floor, on the ground line); a stroke's
+    // own step faces and steep runs count as faces.
+    let surface = f.surface();
+    let height = |s: Option<usize>, x: f32| match s {
+        None => Some(surface.ground()),
+        Some(i) => surface.top(i, x),
+    };
+    let runs_on =
+        |s: Option<usize>, x: f32, y: f32| height(s, x).is_some_and(|v| (v - y).abs() <= f.band);
+    let one_surface = known0
+        && known1
+        && (stroke0 == stroke1 || runs_on(stroke0, m.x1, y1) || runs_on(stroke1, m.x0, y0));
+    let faced = |s: Option<usize>| s.is_some_and(|i| surface.face_between(i, m.x0, m.x1) > 0.0);
+    let across_face = !one_surface || faced(stroke0) || faced(stroke1);
+    let climbs = drop.abs() > MAX_STEP * h && across_face;
+    if !(steep || climbs) {
+        // Ground a foot can walk: the reading over the chord stands.
+        return;
+    }
+    // The pen's highest point over the gesture, raw: (time, position).
+    let Some((t_apex, apex)) = f
+        .between(m.t0, m.t1)
+        .iter()
+        .map(|e| (e.0, e.1))
+        .reduce(|a, b| if b.1.y < a.1.y { b } else { a })
+    else {
+        return;
+    };
+    m.dip = 0.0;
+    if drop >= FALL_DROP * h && y0 - apex.y <= FALL_RISE * h {
+        m.kind = Fall;
+        m.height = 0.0;
+        return;
+    }
+    // Between heights: by the apex above the higher end, with the sizes of
+    // gestures.md. A low arc too short to leap is the airborne kind its
+    // length is (no foot can walk this).
+    let height = (y0.min(y1) - apex.y).max(0.0);
+    let l = m.distance;
+    m.kind = if height >= TALL * l {
+        if l <= HOP_MAX * h { Hop } else { Jump }
+    } else if l > LEAP_MIN * h {
+        Leap
+    } else if l <= HOP_MAX * h {
+        Hop
+    } else {
+        Jump
+    };
+    m.height = height;
+    m.apex = (t_apex, apex.x);
+}

@@ -1,0 +1,87 @@
+//! The reader over terrain (issue 17, `docs/terrain.md`): ramps of 10° to
+//! 30°, stairs with risers of 0.05 to 0.2 H, platforms 0.3 to 1 H up, with
+//! walks up and down them, jumps between heights and falls off edges, drawn
+//! by the test kit's hands (`testkit::scene`).
+//!
+//! Every figure is on the **held-back** seeds (`hands::HELD_OUT` on); the
+//! terrain reader's few numbers (`segment::terrain`) are the spec's, and
+//! were looked at on the tuning seeds below it only.
+
+use doodle_testkit::hands::{HELD_OUT, Style};
+use doodle_testkit::scene::{self, Layout};
+use doodle_testkit::tally::{Tally, side_by_side};
+use motion_doodle::segment::read_strokes_over;
+use motion_doodle::sketch::Surface;
+
+/// Scenes per layout and hand.
+const SCENES: u64 = 60;
+
+fn read(style: Style, layout: Layout, first: u64, n: u64) -> (Tally, Vec<String>) {
+    let mut t = Tally::default();
+    let mut shown = Vec::new();
+    for seed in first..first + n {
+        let s = scene::case(style, layout, seed);
+        let surface = Surface::new(&s.terrain, s.ground);
+        let reading = read_strokes_over(&s.drawn.strokes, s.h, s.facing, surface);
+        let before = t.errors;
+        t.add(&s.drawn.truth, &reading.motions, s.h);
+        if t.errors > before && shown.len() < 6 {
+            let surfaces: Vec<String> = reading
+                .motions
+                .iter()
+                .map(|m| format!("{} {:?}→{:?}", m.kind, m.y0, m.y1))
+                .collect();
+            shown.push(format!(
+                "{} seed {seed} (H {:.0}):\n{}  read surfaces: {}",
+                layout.name(),
+                s.h,
+                side_by_side(&s.drawn.truth, &reading.motions),
+                surfaces.join(", ")
+            ));
+        }
+    }
+    (t, shown)
+}
+
+#[test]
+fn terrain_scenes_read_right() {
+    let mut failures = Vec::new();
+    for style in [Style::Clean, Style::Tablet, Style::Mouse, Style::Hasty] {
+        let mut all = Tally::default();
+        for layout in Layout::ALL {
+            let (t, shown) = read(style, layout, HELD_OUT, SCENES);
+            println!("{} {}", style.name(), t.report(layout.name()));
+            for s in &shown {
+                println!("{s}");
+            }
+            all.gestures += t.gestures;
+            all.errors += t.errors;
+        }
+        let acc = all.accuracy();
+        println!("{}: all layouts {:.2}%", style.name(), 100.0 * acc);
+        // Issue 17's bar is the clean hand's 95 %.
+        if style == Style::Clean && acc < 0.95 {
+            failures.push(format!("clean hand {:.2}% < 95%", 100.0 * acc));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// The tuning seeds' confusions, case by case (`--ignored --nocapture`):
+/// what the terrain reader was looked at on. The figures of
+/// [`terrain_scenes_read_right`] are on other seeds.
+#[test]
+#[ignore]
+fn tuning_report() {
+    let style = std::env::var("HAND")
+        .ok()
+        .and_then(|n| Style::ALL.into_iter().find(|s| s.name() == n))
+        .unwrap_or(Style::Clean);
+    for layout in Layout::ALL {
+        let (t, shown) = read(style, layout, 0, SCENES);
+        println!("{} {}", style.name(), t.report(layout.name()));
+        for s in &shown {
+            println!("{s}");
+        }
+    }
+}
