@@ -47,6 +47,13 @@ const RISING: f32 = 0.25;
 /// on it: a stomp's V digs 0.08 to 0.22 H (gestures.md, the test kit).
 const DIG: f32 = 0.3;
 
+/// A pen near a surface has touched down once it has run along it this many
+/// H (a shuffle's run, a take-off rolling along), or stayed this many s
+/// (a pause): longer than a steep pass through the band, which crosses its
+/// 0.08 H in a few px.
+const RUN_ALONG: f32 = 0.05;
+const RUN_TIME: f64 = 0.1;
+
 /// A fall rises at most this many H above its take-off (terrain.md).
 const FALL_RISE: f32 = 0.05;
 
@@ -59,6 +66,17 @@ const FALL_DROP: f32 = 0.2;
 const HOP_MAX: f32 = 0.6;
 const LEAP_MIN: f32 = 1.2;
 const TALL: f32 = 0.6;
+
+/// A pen near a surface that may be touching down: where the run starts in
+/// `pending`, its first sample, its lowest y so far, and the surface under
+/// each of its samples.
+#[derive(Clone, Debug)]
+struct Run {
+    from: usize,
+    start: Sample,
+    low: f32,
+    at: Vec<(f32, Option<usize>)>,
+}
 
 /// The pen's samples relative to the surfaces under it, released once the
 /// baseline under them is known.
@@ -79,6 +97,9 @@ pub(crate) struct Flatten {
     /// deep a pen may go into it and stay on it, px.
     last_stroke: Option<usize>,
     dig: f32,
+    /// The samples at the end of `pending` that may be touching down.
+    run: Option<Run>,
+    run_along: f32,
     /// Every released sample: time, raw position, baseline y under it.
     history: Vec<(f64, Vec2, f32)>,
 }
@@ -95,6 +116,8 @@ impl Flatten {
             on: false,
             last_stroke: None,
             dig: DIG * h,
+            run: None,
+            run_along: RUN_ALONG * h,
             history: Vec::new(),
         }
     }
@@ -104,37 +127,34 @@ impl Flatten {
         &self.surface
     }
 
-    /// The surface y under `s` if the pen is on it there, and which
-    /// surface it is (`None`: the ground line). Surfaces are solid from
-    /// above only: a pen comes onto one by coming down to it or running
-    /// along it, so a pen rising through a surface's level (up a step face,
-    /// or up through a platform) is passing it, not on it. A pen that goes
-    /// down *into* the surface it is on (a stomp's V) stays on it.
-    fn contact(&self, s: Sample) -> Option<(f32, Option<usize>)> {
+    /// Whether the pen, on a surface at its last sample, is still on one:
+    /// at the surface under it, or in the one it was on (a stomp's V dug
+    /// toward a tread below lands on neither).
+    fn staying(&self, s: Sample) -> Option<(f32, Option<usize>)> {
+        if let Some(on) = self.dug(s) {
+            return Some(on);
+        }
+        let under = self.surface.under(s.pos(), self.tolerance);
+        ((s.y - under.y).abs() <= self.band).then_some((under.y, under.stroke))
+    }
+
+    /// Whether the pen, not on a surface, may be touching down on one:
+    /// near the surface under it, and not rising to it. Surfaces are solid
+    /// from above only: a pen rising through a surface's level (up a step
+    /// face, or up through a platform) is passing it.
+    fn touching(&self, s: Sample, prev: Option<Sample>) -> Option<(f32, Option<usize>)> {
         let under = self.surface.under(s.pos(), self.tolerance);
         if (s.y - under.y).abs() > self.band {
-            return self.dug(s);
+            return None;
         }
-        let Some(q) = self.prev else {
-            return Some((under.y, under.stroke));
-        };
-        if self.on {
-            return Some((under.y, under.stroke));
-        }
-        let rising = q.y - s.y > RISING * self.band;
-        let from_below = q.y > under.y + self.band;
-        if rising || from_below {
-            return self.dug(s);
-        }
-        Some((under.y, under.stroke))
+        let passing =
+            prev.is_some_and(|q| q.y - s.y > RISING * self.band || q.y > under.y + self.band);
+        (!passing).then_some((under.y, under.stroke))
     }
 
     /// While on a surface, a pen below it by up to [`DIG`] H is in it (a
     /// stomp's V), read against it.
     fn dug(&self, s: Sample) -> Option<(f32, Option<usize>)> {
-        if !self.on {
-            return None;
-        }
         let stroke = self.last_stroke;
         let top = match stroke {
             None => self.surface.ground(),
@@ -146,20 +166,87 @@ impl Flatten {
 
     /// The next raw sample; the samples whose baseline is now known are
     /// appended to `out`, flattened.
+    ///
+    /// A pen near a surface has touched down on it only once it settles
+    /// there: it comes to its lowest point and rises again within the band,
+    /// or runs along it for [`RUN_ALONG`] H, or stays [`RUN_TIME`] s. A pen
+    /// that passes through the band on its way down (walking down a step,
+    /// past the upper tread's level) has not.
     pub fn push(&mut self, s: Sample, out: &mut Vec<Sample>) {
-        let contact = self.contact(s);
-        self.prev = Some(s);
-        self.on = contact.is_some();
-        let Some((y, stroke)) = contact else {
+        let prev = self.prev.replace(s);
+        if self.on {
+            if let Some((y, stroke)) = self.staying(s) {
+                self.place(s, y, stroke, out);
+                return;
+            }
+            self.on = false;
             self.pending.push(s);
             return;
+        }
+        let rise = RISING * self.band;
+        match self.touching(s, prev) {
+            Some(at) => {
+                let first = prev.is_none();
+                let from = self.pending.len();
+                let run = self.run.get_or_insert(Run {
+                    from,
+                    low: s.y,
+                    start: s,
+                    at: Vec::new(),
+                });
+                run.low = run.low.max(s.y);
+                run.at.push(at);
+                self.pending.push(s);
+                let settled = first
+                    || (s.x - run.start.x).abs() >= self.run_along
+                    || s.t - run.start.t >= RUN_TIME
+                    || s.y < run.low - rise;
+                if settled {
+                    self.confirm(out);
+                }
+            }
+            None => {
+                // Out of the band: down into the surface the run was on is
+                // a touch-down into a V; up out of it after its lowest point
+                // a touch-down and take-off; down past it, where the surface
+                // ends (over a step's edge), none.
+                if let Some(r) = &self.run {
+                    let rose = s.y < r.low - rise;
+                    let stroke = r.at.last().and_then(|a| a.1);
+                    let top = match stroke {
+                        None => Some(self.surface.ground()),
+                        Some(i) => self.surface.top(i, s.x),
+                    };
+                    let into = top.is_some_and(|top| s.y > top && s.y - top <= self.dig);
+                    if into || rose {
+                        self.confirm(out);
+                    }
+                    if let (true, Some((y, stroke))) = (into, self.dug(s)) {
+                        self.place(s, y, stroke, out);
+                        return;
+                    }
+                    self.on = false;
+                }
+                self.run = None;
+                self.pending.push(s);
+            }
+        }
+    }
+
+    /// The candidate run has touched down: the samples before it are
+    /// placed on the chord to it, and its own on the surfaces under them.
+    fn confirm(&mut self, out: &mut Vec<Sample>) {
+        let Some(run) = self.run.take() else {
+            return;
         };
-        self.last_stroke = stroke;
-        let (xa, ya) = self.last.unwrap_or((s.x, y));
+        let mut rest = self.pending.split_off(run.from);
+        let (y, _) = run.at[0];
+        let (x, _) = (rest[0].x, ());
+        let (xa, ya) = self.last.unwrap_or((x, y));
         self.release(out, |p| {
             // Along the chord by x; in place (or looping back past its
             // ends), clamped to the chord's ends.
-            let dx = s.x - xa;
+            let dx = x - xa;
             let k = if dx.abs() > f32::EPSILON {
                 ((p.x - xa) / dx).clamp(0.0, 1.0)
             } else {
@@ -167,6 +254,15 @@ impl Flatten {
             };
             ya + (y - ya) * k
         });
+        for (p, (y, stroke)) in rest.drain(..).zip(run.at) {
+            self.place(p, y, stroke, out);
+        }
+        self.on = true;
+    }
+
+    /// `s` on the surface at y.
+    fn place(&mut self, s: Sample, y: f32, stroke: Option<usize>, out: &mut Vec<Sample>) {
+        self.last_stroke = stroke;
         self.last = Some((s.x, y));
         self.emit(s, y, out);
     }
@@ -174,6 +270,8 @@ impl Flatten {
     /// The pen lifts: the samples since the last contact are read against
     /// that contact's surface.
     pub fn lift(&mut self, out: &mut Vec<Sample>) {
+        // A pen lifted near a surface ends on it.
+        self.confirm(out);
         let base = self.last.map(|l| l.1).or_else(|| {
             self.pending
                 .first()
