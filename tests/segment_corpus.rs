@@ -94,7 +94,9 @@ fn every_gesture_alone_reads_right_per_kind() {
         if style != Style::Clean {
             continue;
         }
-        for kind in MotionKind::ALL {
+        // A fall needs an edge to fall from: it is read in
+        // tests/terrain_reading.rs, over terrain.
+        for kind in MotionKind::ALL.into_iter().filter(|&k| k != MotionKind::Fall) {
             let acc = t.kind_accuracy(kind).unwrap_or(0.0);
             if acc < 1.0 {
                 failures.push(format!("{} {kind}: {:.1}%", style.name(), acc * 100.0));
