@@ -5,6 +5,7 @@
 use super::character::{CharacterSpec, Details, DrawnCharacter};
 use super::doodle::{self, Doodle, Variety};
 use super::hand::Rng;
+use super::scene::{self, Layout};
 use doodle_sketch::{Direction, Facing, MotionKind, Sketch};
 use glam::Vec2;
 
@@ -191,7 +192,32 @@ pub fn doodle_samples() -> Vec<Sample> {
                 (Shuffle, Backward),
             ],
         ),
+        // Over terrain (docs/terrain.md): the seed of each picked, among
+        // the first 40, for what it shows.
+        scene("ramp", Layout::Ramp, 34),
+        scene("stairs", Layout::Stairs, 5),
+        scene("platform", Layout::Platform, 8),
+        scene("fall", Layout::Platform, 0),
     ]
+}
+
+/// A terrain scene of [`scene::sample`]: a ramp walked up (seed 34), stairs
+/// climbed and leapt from (5), a platform leapt onto and jumped from (8),
+/// and one fallen from (0).
+fn scene(name: &'static str, layout: Layout, seed: u64) -> Sample {
+    let s = scene::sample(layout, seed);
+    let sketch = Sketch {
+        ground: s.ground,
+        terrain: s.terrain,
+        motion: s.drawn.strokes.clone(),
+        ..Sketch::default()
+    };
+    Sample {
+        name,
+        sketch,
+        doodle: s.drawn,
+        character: None,
+    }
 }
 
 /// A generated sketch for the synthesizer's and renderer's tests: a drawn

@@ -209,20 +209,54 @@ const ON_GROUND: [MotionKind; 12] = {
 
 /// A scene of `layout` drawn by `style`'s hand from `seed`.
 pub fn case(style: Style, layout: Layout, seed: u64) -> Scene {
-    let hp = style.params();
     let mut rng = Rng::new(seed ^ ((style as u64 + 1) << 52) ^ ((layout as u64 + 1) << 44));
     let facing = if rng.chance(0.5) {
         Facing::Right
     } else {
         Facing::Left
     };
+    let hp = style.params();
     let h = rng.range(hp.h.0, hp.h.1);
     let world = match layout {
         Layout::Ramp => ramp(&mut rng, h),
         Layout::Stairs => stairs(&mut rng, h),
         Layout::Platform => platform(&mut rng, h),
     };
-    let gestures = plan(&world, h, &hp, &mut rng);
+    drawn(style, layout, world, h, facing, START.x, &mut rng)
+}
+
+/// A scene for `sketches/`: the built-in character's H (160 px), facing
+/// right, a clean hand, across a 1280 px canvas from x = 120.
+pub fn sample(layout: Layout, seed: u64) -> Scene {
+    let mut rng = Rng::new(seed);
+    let h = 160.0;
+    let mut world = match layout {
+        Layout::Ramp => ramp(&mut rng, h),
+        Layout::Stairs => stairs(&mut rng, h),
+        Layout::Platform => platform(&mut rng, h),
+    };
+    // What fits the canvas: the world cut at 7.2 H (1150 px) past the start.
+    let end = 7.2 * h;
+    world.end = world.end.min(end);
+    for stroke in &mut world.strokes {
+        stroke.retain(|p| p.x <= end + WIDER * h);
+    }
+    world.faces.retain(|&f| f < end);
+    drawn(Style::Clean, layout, world, h, Facing::Right, 120.0, &mut rng)
+}
+
+fn drawn(
+    style: Style,
+    layout: Layout,
+    world: World,
+    h: f32,
+    facing: Facing,
+    x0: f32,
+    rng: &mut Rng,
+) -> Scene {
+    let hp = style.params();
+    let rng = &mut *rng;
+    let gestures = plan(&world, h, &hp, rng);
     let variety = doodle::Variety {
         h: (h, h),
         speed: match hp.speed {
@@ -235,18 +269,11 @@ pub fn case(style: Style, layout: Layout, seed: u64) -> Scene {
         lift_chance: 0.0,
     };
     let sign = facing.sign();
-    let start = START - Vec2::new(0.0, world.top(0.0));
-    let start = Vec2::new(
-        if sign > 0.0 {
-            start.x
-        } else {
-            START.x + world.end
-        },
-        start.y,
-    );
+    let y = START.y - world.top(0.0);
+    let start = Vec2::new(if sign > 0.0 { x0 } else { x0 + world.end }, y);
     let seq: Vec<(MotionKind, Direction)> =
         gestures.iter().map(|g| (g.kind, g.direction)).collect();
-    let mut spec = doodle::spec_for(&seq, facing, start, 2.0, &variety, &mut rng);
+    let mut spec = doodle::spec_for(&seq, facing, start, 2.0, &variety, rng);
     spec.start = start;
     spec.gestures = gestures;
     if let hands::Speed::Px(lo, hi) = hp.speed {
@@ -257,7 +284,7 @@ pub fn case(style: Style, layout: Layout, seed: u64) -> Scene {
         swing_period: (hp.quirks.swing_period.0 * h, hp.quirks.swing_period.1 * h),
         ..hp.quirks
     };
-    let drawn = doodle::draw_with(&spec, quirks, &mut rng);
+    let drawn = doodle::draw_with(&spec, quirks, rng);
     let to_canvas = |p: Vec2| Vec2::new(start.x + sign * p.x, START.y - p.y);
     // The world is drawn first, from t = 0, a stroke a second.
     let terrain = world
