@@ -10,7 +10,7 @@
 use doodle_testkit::hands::{HELD_OUT, Style};
 use doodle_testkit::scene::{self, Layout};
 use doodle_testkit::tally::{Tally, side_by_side};
-use motion_doodle::segment::read_strokes_over;
+use motion_doodle::segment::{Reader, read_strokes_over};
 use motion_doodle::sketch::Surface;
 
 /// Scenes per layout and hand.
@@ -83,5 +83,30 @@ fn tuning_report() {
         for s in &shown {
             println!("{s}");
         }
+    }
+}
+
+/// Fed sample by sample, as the window feeds it, the reader over terrain
+/// reads what it reads from the file, and shows the gesture under the pen
+/// while it is in the air (its samples wait for the touch-down).
+#[test]
+fn the_live_reading_is_the_file_reading() {
+    for (layout, seed) in [(Layout::Platform, 3), (Layout::Stairs, 7), (Layout::Ramp, 11)] {
+        let s = scene::case(Style::Clean, layout, HELD_OUT + seed);
+        let surface = Surface::new(&s.terrain, s.ground);
+        let whole = read_strokes_over(&s.drawn.strokes, s.h, s.facing, surface.clone());
+        let mut live = Reader::over(s.h, s.facing, surface);
+        let mut shown_in_air = 0;
+        for stroke in &s.drawn.strokes {
+            for &p in &stroke.points {
+                live.push(p);
+                let now = live.reading();
+                let airborne = now.tentative.as_ref().is_some_and(|m| m.kind.leaves_the_ground());
+                shown_in_air += usize::from(airborne);
+            }
+            live.lift();
+        }
+        assert_eq!(live.finish().motions, whole.motions, "{}", layout.name());
+        assert!(shown_in_air > 0, "{}: nothing shown in the air", layout.name());
     }
 }

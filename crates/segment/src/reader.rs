@@ -359,7 +359,26 @@ impl Reader {
     }
 
     /// The gesture under the pen as it reads now; it may still change.
+    ///
+    /// Over terrain the samples since the pen last touched down wait for
+    /// the next touch-down (`terrain`); the gesture under the pen is read
+    /// from a copy of the reader given them now, against the surface the
+    /// pen last stood on, so the window shows it while it is drawn.
     pub fn tentative(&self) -> Option<Motion> {
+        let Some(f) = self.flatten.as_ref().filter(|f| f.waiting()) else {
+            return self.tentative_here();
+        };
+        let mut ahead = self.clone();
+        let mut out = Vec::new();
+        let mut provisional = f.clone();
+        provisional.lift(&mut out);
+        ahead.flatten = Some(provisional);
+        out.into_iter().for_each(|s| ahead.push_flat(s));
+        let newly = ahead.reading.motions.get(self.reading.motions.len()).cloned();
+        ahead.tentative_here().or(newly)
+    }
+
+    fn tentative_here(&self) -> Option<Motion> {
         let cur = self.stroke.as_ref()?;
         let first = cur.prep.points.first()?;
         let cx = context(cur, self.h, self.facing, &self.params, true);

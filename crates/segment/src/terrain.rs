@@ -122,6 +122,11 @@ impl Flatten {
         }
     }
 
+    /// Whether samples wait for the pen to touch down.
+    pub fn waiting(&self) -> bool {
+        !self.pending.is_empty()
+    }
+
     /// The surfaces read against.
     pub fn surface(&self) -> &Surface {
         &self.surface
