@@ -96,7 +96,10 @@ fn every_gesture_alone_reads_right_per_kind() {
         }
         // A fall needs an edge to fall from: it is read in
         // tests/terrain_reading.rs, over terrain.
-        for kind in MotionKind::ALL.into_iter().filter(|&k| k != MotionKind::Fall) {
+        for kind in MotionKind::ALL
+            .into_iter()
+            .filter(|&k| k != MotionKind::Fall)
+        {
             let acc = t.kind_accuracy(kind).unwrap_or(0.0);
             if acc < 1.0 {
                 failures.push(format!("{} {kind}: {:.1}%", style.name(), acc * 100.0));

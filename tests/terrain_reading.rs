@@ -14,7 +14,7 @@ use motion_doodle::segment::{Reader, read_strokes_over};
 use motion_doodle::sketch::Surface;
 
 /// Scenes per layout and hand.
-const SCENES: u64 = 60;
+const SCENES: u64 = 120;
 
 fn read(style: Style, layout: Layout, first: u64, n: u64) -> (Tally, Vec<String>) {
     let mut t = Tally::default();
@@ -59,9 +59,21 @@ fn terrain_scenes_read_right() {
         }
         let acc = all.accuracy();
         println!("{}: all layouts {:.2}%", style.name(), 100.0 * acc);
-        // Issue 17's bar is the clean hand's 95 %.
-        if style == Style::Clean && acc < 0.95 {
-            failures.push(format!("clean hand {:.2}% < 95%", 100.0 * acc));
+        // Issue 17's bar is the clean hand's 95 %; the other hands hold
+        // a floor a little under what they read now (a change for the
+        // worse fails, not noise).
+        let floor = match style {
+            Style::Clean => 0.95,
+            Style::Tablet | Style::Mouse => 0.95,
+            _ => 0.85,
+        };
+        if acc < floor {
+            failures.push(format!(
+                "{} {:.2}% < {:.0}%",
+                style.name(),
+                100.0 * acc,
+                100.0 * floor
+            ));
         }
     }
     assert!(failures.is_empty(), "{failures:?}");
@@ -78,7 +90,11 @@ fn tuning_report() {
         .and_then(|n| Style::ALL.into_iter().find(|s| s.name() == n))
         .unwrap_or(Style::Clean);
     for layout in Layout::ALL {
-        let (t, shown) = read(style, layout, 0, SCENES);
+        let n = std::env::var("SCENES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(SCENES);
+        let (t, shown) = read(style, layout, 0, n);
         println!("{} {}", style.name(), t.report(layout.name()));
         for s in &shown {
             println!("{s}");
@@ -91,7 +107,11 @@ fn tuning_report() {
 /// while it is in the air (its samples wait for the touch-down).
 #[test]
 fn the_live_reading_is_the_file_reading() {
-    for (layout, seed) in [(Layout::Platform, 3), (Layout::Stairs, 7), (Layout::Ramp, 11)] {
+    for (layout, seed) in [
+        (Layout::Platform, 3),
+        (Layout::Stairs, 7),
+        (Layout::Ramp, 11),
+    ] {
         let s = scene::case(Style::Clean, layout, HELD_OUT + seed);
         let surface = Surface::new(&s.terrain, s.ground);
         let whole = read_strokes_over(&s.drawn.strokes, s.h, s.facing, surface.clone());
@@ -101,12 +121,19 @@ fn the_live_reading_is_the_file_reading() {
             for &p in &stroke.points {
                 live.push(p);
                 let now = live.reading();
-                let airborne = now.tentative.as_ref().is_some_and(|m| m.kind.leaves_the_ground());
+                let airborne = now
+                    .tentative
+                    .as_ref()
+                    .is_some_and(|m| m.kind.leaves_the_ground());
                 shown_in_air += usize::from(airborne);
             }
             live.lift();
         }
         assert_eq!(live.finish().motions, whole.motions, "{}", layout.name());
-        assert!(shown_in_air > 0, "{}: nothing shown in the air", layout.name());
+        assert!(
+            shown_in_air > 0,
+            "{}: nothing shown in the air",
+            layout.name()
+        );
     }
 }

@@ -374,7 +374,11 @@ impl Reader {
         provisional.lift(&mut out);
         ahead.flatten = Some(provisional);
         out.into_iter().for_each(|s| ahead.push_flat(s));
-        let newly = ahead.reading.motions.get(self.reading.motions.len()).cloned();
+        let newly = ahead
+            .reading
+            .motions
+            .get(self.reading.motions.len())
+            .cloned();
         ahead.tentative_here().or(newly)
     }
 

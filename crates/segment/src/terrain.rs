@@ -31,7 +31,7 @@ use glam::Vec2;
 /// within a few px (2–3 % H); the smallest arc that is a gesture rises
 /// 0.07 H (`Params::min_arc`), so a walk's samples leave the band well
 /// before its apex.
-const CONTACT: f32 = 0.04;
+const CONTACT: f32 = 0.05;
 
 /// A step face between take-off and landing makes a gesture airborne once
 /// the two ends differ by more than this many H (terrain.md: a walk goes up
@@ -54,6 +54,21 @@ const DIG: f32 = 0.3;
 const RUN_ALONG: f32 = 0.05;
 const RUN_TIME: f64 = 0.1;
 
+/// A stroke that starts within this many H of a surface starts on it, the
+/// pen drawing the surface's line that far off (the flat reader takes the
+/// pen's first y as its ground line for the same reason).
+const CAPTURE: f32 = 0.12;
+
+/// At each touch-down the pen's offset from the line moves this fraction of
+/// the way to the touch-down's, so that a hand whose landings wander (up
+/// to 0.08 H off the line, `testkit::hands`) is followed, as the flat
+/// reader's ground line follows the pen (`ground`).
+const FOLLOW: f32 = 0.5;
+
+/// The pen took off from the last sample of a contact within this fraction
+/// of the band of the line.
+const AT_LINE: f32 = 0.5;
+
 /// A fall rises at most this many H above its take-off (terrain.md).
 const FALL_RISE: f32 = 0.05;
 
@@ -73,8 +88,11 @@ const TALL: f32 = 0.6;
 #[derive(Clone, Debug)]
 struct Run {
     from: usize,
-    start: Sample,
+    /// Where its samples began to run along the line itself.
+    level: Option<Sample>,
     low: f32,
+    /// The surface's y under the lowest sample.
+    low_surface: f32,
     at: Vec<(f32, Option<usize>)>,
 }
 
@@ -88,6 +106,9 @@ pub(crate) struct Flatten {
     tolerance: f32,
     /// Samples since the last contact, waiting for the next.
     pending: Vec<Sample>,
+    /// The samples on a surface since the pen came onto it, with the
+    /// surface under each: released when it leaves (`take_off`).
+    held: Vec<(Sample, f32, Option<usize>)>,
     /// The last contact: its x and surface y.
     last: Option<(f32, f32)>,
     /// The sample before the newest, and whether it was on a surface.
@@ -97,6 +118,12 @@ pub(crate) struct Flatten {
     /// deep a pen may go into it and stay on it, px.
     last_stroke: Option<usize>,
     dig: f32,
+    /// How far above (−) or below the surfaces the pen draws their line,
+    /// px: a hand rarely draws exactly on it. Taken where each stroke
+    /// starts (within `capture` of a surface), then followed along the
+    /// surfaces the pen runs on.
+    offset: f32,
+    capture: f32,
     /// The samples at the end of `pending` that may be touching down.
     run: Option<Run>,
     run_along: f32,
@@ -111,6 +138,7 @@ impl Flatten {
             band: CONTACT * h,
             tolerance: UNDER_TOLERANCE * h,
             pending: Vec::new(),
+            held: Vec::new(),
             last: None,
             prev: None,
             on: false,
@@ -118,13 +146,15 @@ impl Flatten {
             dig: DIG * h,
             run: None,
             run_along: RUN_ALONG * h,
+            offset: 0.0,
+            capture: CAPTURE * h,
             history: Vec::new(),
         }
     }
 
     /// Whether samples wait for the pen to touch down.
     pub fn waiting(&self) -> bool {
-        !self.pending.is_empty()
+        !self.pending.is_empty() || !self.held.is_empty()
     }
 
     /// The surfaces read against.
@@ -178,6 +208,13 @@ impl Flatten {
     /// that passes through the band on its way down (walking down a step,
     /// past the upper tread's level) has not.
     pub fn push(&mut self, s: Sample, out: &mut Vec<Sample>) {
+        if self.prev.is_none() {
+            // A stroke starts on the ground, as near it as the hand draws.
+            let off = s.y - self.surface.y_under(s.pos(), self.tolerance);
+            self.offset = if off.abs() <= self.capture { off } else { 0.0 };
+        }
+        // Everything below reads the pen as if it drew on the line.
+        let s = Sample::new(s.x, s.y - self.offset, s.t);
         let prev = self.prev.replace(s);
         if self.on {
             if let Some((y, stroke)) = self.staying(s) {
@@ -185,6 +222,7 @@ impl Flatten {
                 return;
             }
             self.on = false;
+            self.take_off(out);
             self.pending.push(s);
             return;
         }
@@ -196,16 +234,28 @@ impl Flatten {
                 let run = self.run.get_or_insert(Run {
                     from,
                     low: s.y,
-                    start: s,
+                    low_surface: at.0,
+                    level: None,
                     at: Vec::new(),
                 });
-                run.low = run.low.max(s.y);
+                if s.y >= run.low {
+                    run.low = s.y;
+                    run.low_surface = at.0;
+                }
                 run.at.push(at);
                 self.pending.push(s);
-                let settled = first
-                    || (s.x - run.start.x).abs() >= self.run_along
-                    || s.t - run.start.t >= RUN_TIME
-                    || s.y < run.low - rise;
+                // Running along (or staying) counts at the line itself,
+                // within half the band: an arc's low top in the band is no
+                // run along the ground.
+                if (s.y - at.0).abs() > AT_LINE * self.band {
+                    run.level = None;
+                } else if run.level.is_none() {
+                    run.level = Some(s);
+                }
+                let along = run
+                    .level
+                    .is_some_and(|l| (s.x - l.x).abs() >= self.run_along || s.t - l.t >= RUN_TIME);
+                let settled = first || along || s.y < run.low - rise;
                 if settled {
                     self.confirm(out);
                 }
@@ -231,6 +281,7 @@ impl Flatten {
                         return;
                     }
                     self.on = false;
+                    self.take_off(out);
                 }
                 self.run = None;
                 self.pending.push(s);
@@ -244,6 +295,11 @@ impl Flatten {
         let Some(run) = self.run.take() else {
             return;
         };
+        // The hand's offset from the line follows its touch-downs.
+        let dev = run.low - run.low_surface;
+        if dev.abs() <= self.band {
+            self.offset += FOLLOW * dev;
+        }
         let mut rest = self.pending.split_off(run.from);
         let (y, _) = run.at[0];
         let (x, _) = (rest[0].x, ());
@@ -265,11 +321,44 @@ impl Flatten {
         self.on = true;
     }
 
-    /// `s` on the surface at y.
-    fn place(&mut self, s: Sample, y: f32, stroke: Option<usize>, out: &mut Vec<Sample>) {
+    /// `s` on the surface at y: held until the pen leaves the surface,
+    /// when [`Flatten::take_off`] places it.
+    fn place(&mut self, s: Sample, y: f32, stroke: Option<usize>, _out: &mut Vec<Sample>) {
         self.last_stroke = stroke;
-        self.last = Some((s.x, y));
-        self.emit(s, y, out);
+        self.held.push((s, y, stroke));
+    }
+
+    /// The pen has left the surface: it took off from the last of its
+    /// samples at the line (within half the band); those up to it are
+    /// released on their surfaces, the rest wait with the samples in the
+    /// air for the chord to the next touch-down. A walk down a step that
+    /// barely leaves the upper tread (0.05 H above it) before it drops past
+    /// the edge took off where it left the line, not at the edge.
+    fn take_off(&mut self, out: &mut Vec<Sample>) {
+        let held = std::mem::take(&mut self.held);
+        let at_line = held
+            .iter()
+            .rposition(|(s, y, _)| (s.y - y).abs() <= AT_LINE * self.band)
+            .unwrap_or(held.len().saturating_sub(1));
+        let mut rest = Vec::new();
+        for (i, (s, y, _)) in held.into_iter().enumerate() {
+            if i <= at_line {
+                self.last = Some((s.x, y));
+                self.emit(s, y, out);
+            } else {
+                rest.push(s);
+            }
+        }
+        rest.append(&mut self.pending);
+        self.pending = rest;
+    }
+
+    /// Releases every held sample on its surface.
+    fn land_all(&mut self, out: &mut Vec<Sample>) {
+        for (s, y, _) in std::mem::take(&mut self.held) {
+            self.last = Some((s.x, y));
+            self.emit(s, y, out);
+        }
     }
 
     /// The pen lifts: the samples since the last contact are read against
@@ -277,6 +366,7 @@ impl Flatten {
     pub fn lift(&mut self, out: &mut Vec<Sample>) {
         // A pen lifted near a surface ends on it.
         self.confirm(out);
+        self.land_all(out);
         let base = self.last.map(|l| l.1).or_else(|| {
             self.pending
                 .first()
@@ -337,13 +427,19 @@ pub(crate) fn settle(m: &mut Motion, f: &Flatten, h: f32) {
     // The baseline is the surface itself where the pen was on it; the
     // surface found at that height names which one it is (a pen may touch
     // down a hair past a stroke's end, where only the baseline knows).
-    let (s0, s1) = (f.surface_at(m.x0, b0.1), f.surface_at(m.x1, b1.1));
-    let named = |under: doodle_sketch::terrain::Under, b: f32| {
-        let near = (under.y - b).abs() <= f.band;
-        (b, near.then_some(under.stroke).flatten(), near)
+    // Where the pen touched down off the band (a landing the reader found
+    // above the line, `ground`), the baseline is the chord to the next
+    // contact, and the surface is the one under the pen.
+    let end = |x: f32, (pos, b): (Vec2, f32)| {
+        let at = f.surface_at(x, b);
+        if (at.y - b).abs() <= f.band {
+            return (b, at.stroke, true);
+        }
+        let under = f.surface.under(Vec2::new(x, pos.y), f.tolerance);
+        (under.y, under.stroke, true)
     };
-    let (y0, stroke0, known0) = named(s0, b0.1);
-    let (y1, stroke1, known1) = named(s1, b1.1);
+    let (y0, stroke0, known0) = end(m.x0, b0);
+    let (y1, stroke1, known1) = end(m.x1, b1);
     m.y0 = Some(y0);
     m.y1 = Some(y1);
     use MotionKind::*;

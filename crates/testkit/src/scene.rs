@@ -242,7 +242,15 @@ pub fn sample(layout: Layout, seed: u64) -> Scene {
         stroke.retain(|p| p.x <= end + WIDER * h);
     }
     world.faces.retain(|&f| f < end);
-    drawn(Style::Clean, layout, world, h, Facing::Right, 120.0, &mut rng)
+    drawn(
+        Style::Clean,
+        layout,
+        world,
+        h,
+        Facing::Right,
+        120.0,
+        &mut rng,
+    )
 }
 
 fn drawn(
@@ -325,6 +333,8 @@ fn drawn_stroke(pts: &[Vec2], t0: f64, to_canvas: impl Fn(Vec2) -> Vec2) -> Stro
 fn plan(world: &World, h: f32, hp: &hands::HandParams, rng: &mut Rng) -> Vec<Gesture> {
     let mut out: Vec<Gesture> = Vec::new();
     let mut u = 0.0f32;
+    // The pen's height off the surface, px (the hand's wander).
+    let mut off = 0.0f32;
     let fwd = Direction::Forward;
     while u < world.end - 2.5 * h && out.len() < 12 {
         let kind = ON_GROUND[rng.below(ON_GROUND.len())];
@@ -351,6 +361,7 @@ fn plan(world: &World, h: f32, hp: &hands::HandParams, rng: &mut Rng) -> Vec<Ges
                 continue;
             }
             g.rise = world.top(u + g.length) - world.top(u);
+            wander(&mut g, hp, h, &mut off, rng);
             out.push(g);
             u += g.length;
             continue;
@@ -368,6 +379,7 @@ fn plan(world: &World, h: f32, hp: &hands::HandParams, rng: &mut Rng) -> Vec<Ges
                 continue;
             }
             g.rise = world.top(land) - world.top(u);
+            wander(&mut g, hp, h, &mut off, rng);
             out.push(g);
             u = land;
             continue;
@@ -389,6 +401,7 @@ fn plan(world: &World, h: f32, hp: &hands::HandParams, rng: &mut Rng) -> Vec<Ges
                     .face_near(u + fall.length)
                     .is_none_or(|(_, d)| d >= FACE_CLEAR * h)
             {
+                wander(&mut fall, hp, h, &mut off, rng);
                 out.push(fall);
                 u += fall.length;
                 continue;
@@ -405,6 +418,7 @@ fn plan(world: &World, h: f32, hp: &hands::HandParams, rng: &mut Rng) -> Vec<Ges
             if (0.35 * h..=0.95 * h).contains(&walk.length) {
                 walk.height = walk.height.min(0.4 * walk.length).max(0.12 * h);
                 walk.rise = 0.0;
+                wander(&mut walk, hp, h, &mut off, rng);
                 out.push(walk);
                 u += walk.length;
                 continue;
@@ -426,10 +440,24 @@ fn plan(world: &World, h: f32, hp: &hands::HandParams, rng: &mut Rng) -> Vec<Ges
         // the ground, sheared onto its chord.
         g.between = !world.walkable(u, land, h);
         g.rise = world.top(land) - world.top(u);
+        wander(&mut g, hp, h, &mut off, rng);
         out.push(g);
         u = land;
     }
     out
+}
+
+/// The hand's wander off the surface (as [`hands`] draws it off the ground
+/// line): each landing up to `wander` H above or below the surface, the
+/// gesture sheared to reach it. The clean hand does not wander.
+fn wander(g: &mut Gesture, hp: &hands::HandParams, h: f32, off: &mut f32, rng: &mut Rng) {
+    if hp.wander <= 0.0 || g.kind == MotionKind::Pause {
+        return;
+    }
+    let max = hp.wander * h;
+    let next = (*off + rng.range(-max, max) * 5.0 / 6.0).clamp(-max, max);
+    g.rise += next - *off;
+    *off = next;
 }
 
 /// The hand's stretch of a gesture, kept in its class (as [`hands`] does
