@@ -242,8 +242,12 @@ pub enum TrackError {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Track<T: TrackValue> {
     keys: Vec<Key<T>>,
-    /// One record per segment (one fewer than the keys).
+    /// One record per segment (one fewer than the keys), and one more at
+    /// the last key where the last segment ends: segment `i` holds
+    /// `[segments[i].t0, segments[i + 1].t0)`.
     segments: Vec<Segment<T>>,
+    /// Each segment's kind (one fewer than the keys).
+    kinds: Vec<SegKind>,
     /// Key times alone, for the binary search on uneven keys (4 bytes a
     /// key, so a search touches few cache lines).
     times: Vec<f32>,
@@ -316,18 +320,20 @@ impl<T: TrackValue> Track<T> {
             keys[i].value = keys[i].value.align(prev);
         }
         fill_tangents(&mut keys);
-        let segments: Vec<Segment<T>> = keys
+        let (mut segments, kinds): (Vec<Segment<T>>, Vec<SegKind>) = keys
             .windows(2)
             .map(|w| Segment::between(&w[0], &w[1]))
-            .collect();
+            .unzip();
+        segments.push(Segment::end(&keys[keys.len() - 1]));
         let times = keys.iter().map(|k| k.time).collect();
-        let uniform = uniform_step(&keys, &segments);
+        let uniform = uniform_step(&keys, &kinds);
         let (a, b) = (&keys[0], &keys[keys.len() - 1]);
         Ok(Self {
             first: (a.time, a.value),
             last: (b.time, b.value),
             keys,
             segments,
+            kinds,
             times,
             uniform,
         })
@@ -380,15 +386,27 @@ impl<T: TrackValue> Track<T> {
         TrackCursor::new(self)
     }
 
+    /// Whether segment `i` (one that exists) holds `t`: `[t0, t1)`, false
+    /// for NaN.
+    #[inline(always)]
+    fn holds(&self, i: usize, t: f32) -> bool {
+        t >= self.segments[i].t0 && t < self.segments[i + 1].t0
+    }
+
+    /// The number of segments.
+    #[inline(always)]
+    fn segment_count(&self) -> usize {
+        self.kinds.len()
+    }
+
     /// The segment containing `t` and its index, or `None` outside the
     /// keys (and at NaN, which fails every comparison here).
     #[inline(always)]
     fn find(&self, t: f32) -> Option<(usize, &Segment<T>)> {
         if let Some(inv) = &self.uniform {
             let i = inv.guess(t);
-            let s = &self.segments[i];
-            if s.holds(t) {
-                return Some((i, s));
+            if self.holds(i, t) {
+                return Some((i, &self.segments[i]));
             }
             return self.beside(i, t);
         }
@@ -450,11 +468,17 @@ impl<T: TrackValue> Track<T> {
     pub(super) fn sample_uniform(&self, t: f32) -> Option<T> {
         let u = self.uniform.as_ref().filter(|u| u.cubic)?;
         let i = u.guess(t);
-        debug_assert!(i < self.segments.len());
-        // SAFETY: `guess` clamps its index to the last segment's.
-        let s = unsafe { self.segments.get_unchecked(i) };
-        debug_assert_eq!(s.kind, SegKind::Cubic);
-        s.holds(t).then(|| T::cubic(&s.c, s.u(t)).finish())
+        debug_assert!(i < self.segment_count());
+        debug_assert_eq!(self.kinds[i], SegKind::Cubic);
+        // SAFETY: `guess` clamps its index to the last segment's, and the
+        // record after it (its end) exists.
+        let (s, end) = unsafe {
+            (
+                self.segments.get_unchecked(i),
+                self.segments.get_unchecked(i + 1),
+            )
+        };
+        (t >= s.t0 && t < end.t0).then(|| T::cubic(&s.c, s.u(t)).finish())
     }
 
     /// The value at `t`, by any path: outside the keys, at NaN, on uneven
@@ -471,10 +495,11 @@ impl<T: TrackValue> Track<T> {
     #[inline(always)]
     fn eval(&self, i: usize, s: &Segment<T>, t: f32) -> T {
         let u = s.u(t);
-        if s.kind == SegKind::Cubic {
+        let kind = self.kinds[i];
+        if kind == SegKind::Cubic {
             T::cubic(&s.c, u).finish()
         } else {
-            self.eval_kind(s.kind, &s.c, i, u)
+            self.eval_kind(kind, &s.c, i, u)
         }
     }
 
@@ -530,19 +555,20 @@ impl<T: TrackValue> CurveDeriv for Track<T> {
         };
         let u = s.u(t);
         let c = &s.c;
-        if T::LINEAR_IS_LERP && s.kind == SegKind::Cubic {
+        let kind = self.kinds[i];
+        if T::LINEAR_IS_LERP && kind == SegKind::Cubic {
             let two = 2.0;
             return (c[1] + (c[2] * two + c[3] * (3.0 * u)) * u) * s.inv_dt;
         }
         let (lo, hi) = ((u - DERIV_STEP).max(0.0), (u + DERIV_STEP).min(1.0));
-        let at = |u: f32| self.eval_kind(s.kind, c, i, u);
+        let at = |u: f32| self.eval_kind(kind, c, i, u);
         (at(hi) - at(lo)) * (s.inv_dt / (hi - lo))
     }
 }
 
 /// Uniform step detection: the O(1) lookup if every key is within
 /// [`UNIFORM_TOLERANCE`] steps of `t₀ + i·Δt`.
-fn uniform_step<T: TrackValue>(keys: &[Key<T>], segments: &[Segment<T>]) -> Option<Uniform> {
+fn uniform_step<T: TrackValue>(keys: &[Key<T>], kinds: &[SegKind]) -> Option<Uniform> {
     let n = keys.len();
     if !(2..=MAX_UNIFORM_KEYS).contains(&n) {
         return None;
@@ -557,7 +583,7 @@ fn uniform_step<T: TrackValue>(keys: &[Key<T>], segments: &[Segment<T>]) -> Opti
             t0: keys[0].time,
             inv_dt: (1.0 / dt) as f32,
             last: (n - 2) as f32,
-            cubic: segments.iter().all(|s| s.kind == SegKind::Cubic),
+            cubic: kinds.iter().all(|&k| k == SegKind::Cubic),
         })
 }
 

@@ -64,17 +64,14 @@ impl<'a, T: TrackValue> TrackCursor<'a, T> {
     #[inline]
     fn step(&mut self, t: f32) -> T {
         let (i, track) = (self.index, self.track);
-        if let Some(s) = track.segments.get(i)
-            && s.holds(t)
-        {
-            return track.eval(i, s, t);
+        let n = track.segment_count();
+        if i < n && track.holds(i, t) {
+            return track.eval(i, &track.segments[i], t);
         }
         // Playback's usual case on uneven keys: the next segment.
-        if let Some(s) = track.segments.get(i + 1)
-            && s.holds(t)
-        {
+        if i + 1 < n && track.holds(i + 1, t) {
             self.index = i + 1;
-            return track.eval(i + 1, s, t);
+            return track.eval(i + 1, &track.segments[i + 1], t);
         }
         let (j, v) = track.seek_from(i, t);
         self.index = j;
@@ -104,7 +101,7 @@ impl<T: TrackValue> Track<T> {
     /// O(log gap); otherwise search the whole track.
     fn gallop(&self, from: usize, t: f32) -> Option<(usize, &super::segment::Segment<T>)> {
         let times = &self.times;
-        let n = self.segments.len();
+        let n = self.segment_count();
         if !(t >= self.first.0 && t < self.last.0 && times[from] <= t) {
             return self.find(t);
         }

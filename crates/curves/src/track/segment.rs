@@ -14,27 +14,24 @@ pub(super) enum SegKind {
     Ease,
 }
 
-/// One segment as sampling reads it: its power-basis coefficients in
-/// `u = (t − t0)·inv_dt ∈ [0, 1)` and its span `[t0, t1)`, in one record,
-/// so that finding and evaluating a segment touches one cache line (two
-/// at most), where separate arrays of times and coefficients cost a load
-/// in each.
+/// One segment as sampling reads it: where it starts, `1/Δt`, and its
+/// power-basis coefficients in `u = (t − t0)·inv_dt ∈ [0, 1)`, in one
+/// record, so that finding and evaluating a segment touches one cache
+/// line (two at most), where separate arrays of times and coefficients
+/// cost a load in each. It ends where the next record starts (the track
+/// keeps one more record, at the last key, for the last segment's end), and
+/// its kind is kept apart (`Track::kinds`): both are needed only off the
+/// hot path or, for the end, one load away. 40 bytes for a `Vec2` track,
+/// so 10,000 of them and a frame's worth of times stay in a 512 KB L2
+/// (48 bytes with the end and kind inside did not).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Segment<T> {
-    pub(super) c: [T; 4],
     pub(super) t0: f32,
-    pub(super) t1: f32,
     pub(super) inv_dt: f32,
-    pub(super) kind: SegKind,
+    pub(super) c: [T; 4],
 }
 
 impl<T: TrackValue> Segment<T> {
-    /// Whether `t` is in `[t0, t1)` (false for NaN).
-    #[inline(always)]
-    pub(super) fn holds(&self, t: f32) -> bool {
-        t >= self.t0 && t < self.t1
-    }
-
     /// `u` at `t`, exactly `(t − t0)·inv_dt` (the exports' bytes depend on
     /// this arithmetic, so every path computes it the same way).
     #[inline(always)]
@@ -42,15 +39,24 @@ impl<T: TrackValue> Segment<T> {
         (t - self.t0) * self.inv_dt
     }
 
-    /// The segment from key `a` to key `b` (their tangents already filled).
-    pub(super) fn between(a: &Key<T>, b: &Key<T>) -> Self {
+    /// The segment from key `a` to key `b` (their tangents already filled),
+    /// and its kind.
+    pub(super) fn between(a: &Key<T>, b: &Key<T>) -> (Self, SegKind) {
         let (kind, c) = coefficients(a, b);
-        Segment {
-            c,
+        let segment = Segment {
             t0: a.time,
-            t1: b.time,
             inv_dt: 1.0 / (b.time - a.time),
-            kind,
+            c,
+        };
+        (segment, kind)
+    }
+
+    /// The record after the last segment: where it ends.
+    pub(super) fn end(key: &Key<T>) -> Self {
+        Segment {
+            t0: key.time,
+            inv_dt: 0.0,
+            c: [key.value, T::ZERO, T::ZERO, T::ZERO],
         }
     }
 }
