@@ -54,6 +54,7 @@ fn cpu(c: &mut Criterion) {
                         view,
                         background: Background::Paper,
                         ground: Some(600.0),
+                        terrain: None,
                         trail: None,
                         figures: &figures,
                     };
@@ -120,6 +121,7 @@ fn gpu(c: &mut Criterion) {
         view,
         background: Background::Paper,
         ground: Some(ground),
+        terrain: None,
         trail: Some(TrailDraw {
             mesh: trail,
             until: f32::INFINITY,
@@ -128,6 +130,7 @@ fn gpu(c: &mut Criterion) {
     };
     let clear = Frame {
         ground: None,
+        terrain: None,
         trail: None,
         figures: &[],
         ..full

@@ -53,6 +53,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         view: View::fit(440.0, 140.0),
         background: Background::Paper,
         ground: None,
+        terrain: None,
         trail: None,
         figures: &figures,
     };
@@ -97,6 +98,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         view: View::fit(480.0, 260.0),
         background: Background::Paper,
         ground: Some(ground),
+        terrain: None,
         trail: Some(TrailDraw {
             mesh: trail,
             until: now,

@@ -187,7 +187,13 @@ fn describe(path: &Path, s: &Sketch) -> String {
             format!("{n} {word}s")
         }
     };
-    let _ = writeln!(out, "{}: sketch, format version 1", path.display());
+    // A sketch is written as version 2 only when it has terrain.
+    let version = if s.terrain.is_empty() {
+        motion_doodle::sketch::FORMAT_VERSION_FLAT
+    } else {
+        motion_doodle::sketch::FORMAT_VERSION
+    };
+    let _ = writeln!(out, "{}: sketch, format version {version}", path.display());
     let _ = writeln!(
         out,
         "  canvas     {} × {} px, ground at y = {}",
@@ -234,6 +240,16 @@ fn describe(path: &Path, s: &Sketch) -> String {
         plural(s.motion.len(), "stroke"),
         plural(samples(&s.motion), "sample"),
     );
+    // Only a sketch with terrain says so: the lines of one without stay
+    // as they were.
+    if !s.terrain.is_empty() {
+        let _ = writeln!(
+            out,
+            "  terrain    {}, {}",
+            plural(s.terrain.len(), "stroke"),
+            plural(samples(&s.terrain), "sample"),
+        );
+    }
     let duration = match (s.first_time(), s.last_time()) {
         (Some(a), Some(b)) => format!("{:.2} s", b - a),
         _ => "empty".into(),
@@ -241,7 +257,10 @@ fn describe(path: &Path, s: &Sketch) -> String {
     let _ = writeln!(
         out,
         "  in all     {}, {}, drawn over {duration}",
-        plural(s.character.len() + s.motion.len(), "stroke"),
+        plural(
+            s.character.len() + s.motion.len() + s.terrain.len(),
+            "stroke"
+        ),
         plural(s.sample_count(), "sample"),
     );
     let _ = writeln!(out, "  speed      {}", s.speed);
@@ -379,7 +398,7 @@ fn export(path: &Path, output: &Path, options: &ExportOptions) -> Result<Written
     export::check_fps(options.fps).map_err(Failure::bad_input)?;
     let sketch = Sketch::load(path)?;
     let anim = animate(path, &sketch)?;
-    export::write_file(output, &anim, options).map_err(|e| Failure {
+    export::write_file_with_terrain(output, &anim, &sketch.terrain, options).map_err(|e| Failure {
         status: if e.is_bad_input() { 2 } else { 1 },
         message: e.to_string(),
     })

@@ -162,3 +162,105 @@ fn export_refuses_what_it_does_not_write_and_leaves_no_half_file() {
             .starts_with("HIERARCHY\nROOT pelvis\n")
     );
 }
+
+#[test]
+fn terrain_is_a_node_of_line_strips_the_validator_passes() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    assert!(
+        root.join("node_modules/gltf-validator").is_dir(),
+        "run `npm ci` first (gltf-validator from package.json)"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let sketch = common::terrain_sketch();
+    let file = dir.path().join("terrain.ron");
+    sketch.save(&file).unwrap();
+    let mut files = Vec::new();
+    for (name, extra) in [
+        ("terrain.glb", "--fps=30"),
+        ("terrain.gltf", "--fps=24"),
+        ("terrain-cubic.glb", "--cubic"),
+    ] {
+        let out = dir.path().join(name);
+        let (code, _, err) = doodle(&[
+            "export",
+            file.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            extra,
+        ]);
+        assert_eq!(code, 0, "{name}: {err}");
+        files.push(out);
+    }
+    let run = Command::new("node")
+        .arg(root.join("tests/js/validate.mjs"))
+        .args(&files)
+        .output()
+        .expect("node runs");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let reports: Vec<serde_json::Value> = String::from_utf8_lossy(&run.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON report per line"))
+        .collect();
+    assert_eq!(reports.len(), files.len(), "a report per file");
+    for r in &reports {
+        assert_eq!(r["errors"], 0, "{r:#}");
+        assert_eq!(r["warnings"], 0, "{r:#}");
+        assert_eq!(r["animations"], 1, "{r:#}");
+        assert_eq!(r["skins"], true, "{r:#}");
+    }
+
+    // The node: one line strip a stroke, every sample a vertex, in the
+    // character's space (x from the doodle's first sample, y up from the
+    // ground line, metres).
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&files[1]).unwrap()).unwrap();
+    let nodes = json["nodes"].as_array().unwrap();
+    let at = nodes
+        .iter()
+        .position(|n| n["name"] == "terrain")
+        .expect("a terrain node");
+    assert!(
+        json["scenes"][0]["nodes"]
+            .as_array()
+            .unwrap()
+            .contains(&serde_json::json!(at)),
+        "the terrain node is in the scene"
+    );
+    assert!(nodes.iter().any(|n| n["name"] == "character"));
+    let mesh = &json["meshes"][nodes[at]["mesh"].as_u64().unwrap() as usize];
+    let primitives = mesh["primitives"].as_array().unwrap();
+    assert_eq!(primitives.len(), sketch.terrain.len());
+    let x0 = sketch.doodle_start().unwrap().x;
+    for (p, stroke) in primitives.iter().zip(&sketch.terrain) {
+        assert_eq!(p["mode"], 3, "a line strip");
+        let accessor = &json["accessors"][p["attributes"]["POSITION"].as_u64().unwrap() as usize];
+        assert_eq!(accessor["count"], stroke.points.len());
+        let (lo, hi) = stroke.bounds().unwrap();
+        let want_min = [(lo.x - x0) * 0.01, (sketch.ground - hi.y) * 0.01, 0.0];
+        let want_max = [(hi.x - x0) * 0.01, (sketch.ground - lo.y) * 0.01, 0.0];
+        for c in 0..3 {
+            let min = accessor["min"][c].as_f64().unwrap() as f32;
+            let max = accessor["max"][c].as_f64().unwrap() as f32;
+            assert!((min - want_min[c]).abs() < 1e-4, "{accessor}");
+            assert!((max - want_max[c]).abs() < 1e-4, "{accessor}");
+        }
+    }
+
+    // The skeleton's formats carry no terrain: the same bytes with it as
+    // without it.
+    let anim = motion_doodle::synth::animate(&sketch).unwrap();
+    let options = motion_doodle::export::ExportOptions::default();
+    for ext in ["csv", "bvh", "clip.ron", "clip.json", "glb"] {
+        let with = dir.path().join(format!("with.{ext}"));
+        let without = dir.path().join(format!("without.{ext}"));
+        motion_doodle::export::write_file_with_terrain(&with, &anim, &sketch.terrain, &options)
+            .unwrap();
+        motion_doodle::export::write_file(&without, &anim, &options).unwrap();
+        let same = std::fs::read(&with).unwrap() == std::fs::read(&without).unwrap();
+        assert_eq!(same, ext != "glb", "{ext}");
+    }
+}

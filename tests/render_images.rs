@@ -42,6 +42,7 @@ fn frame<'a>(view: View, figures: &'a [Figure<'a>]) -> Frame<'a> {
         view,
         background: Background::Paper,
         ground: None,
+        terrain: None,
         trail: None,
         figures,
     }
@@ -272,6 +273,7 @@ fn the_ground_line_is_at_its_y() {
     ] {
         let f = Frame {
             ground: Some(ground),
+            terrain: None,
             ..frame(
                 View {
                     canvas,
@@ -299,6 +301,7 @@ fn letterbox_bars_stay_paper() {
     let Some(mut off) = gpu(320, 120) else { return };
     let f = Frame {
         ground: Some(120.0),
+        terrain: None,
         ..frame(View::fit(320.0, 240.0), &[])
     };
     let img = off.render(&f).unwrap();
@@ -476,6 +479,7 @@ fn bad_frames_are_errors_not_panics() {
     }];
     let odd = Frame {
         ground: Some(f32::NAN),
+        terrain: None,
         ..frame(View::fit(f32::NAN, -1.0), &figures)
     };
     off.render(&odd).unwrap();
@@ -503,6 +507,7 @@ fn matches_the_reference_picture() {
     let figures = onion_skin(handle, &before, &now, &after, Skinning::Dqs, 0.35);
     let f = Frame {
         ground: Some(GROUND),
+        terrain: None,
         trail: Some(TrailDraw {
             mesh: trail,
             until: 1.5,

@@ -268,7 +268,8 @@ pub fn export(sketch: &Sketch, path: &std::path::Path) -> Result<Written, String
             fps: 30.0,
             cubic: false,
         };
-        crate::export::write_file(path, &anim, &options).map_err(|e| e.to_string())
+        crate::export::write_file_with_terrain(path, &anim, &sketch.terrain, &options)
+            .map_err(|e| e.to_string())
     } else {
         job::render_file(path, sketch, &anim, &RenderJob::default(), &mut |_, _| {})
             .map_err(|e| e.to_string())

@@ -668,6 +668,7 @@ impl EmptyCanvas {
             view: View::fit(self.canvas.0, self.canvas.1),
             background: Background::Paper,
             ground: Some(self.ground),
+            terrain: None,
             trail: None,
             figures: &[],
         }

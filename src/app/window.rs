@@ -606,7 +606,8 @@ impl App {
                 fps: 30.0,
                 cubic: false,
             };
-            if let Err(e) = crate::export::write_file(&out, &anim, &options) {
+            let terrain = &self.session.sketch().terrain;
+            if let Err(e) = crate::export::write_file_with_terrain(&out, &anim, terrain, &options) {
                 self.status = e.to_string();
             }
         }

@@ -93,3 +93,54 @@ pub fn gpu_skipped(test: &str) -> bool {
     }
     skip
 }
+
+/// A sketch with terrain (format version 2): a ramp from the ground up to
+/// a ledge, a staircase of four steps and a platform, drawn before a short
+/// doodle of two steps from the built-in character's feet (which stays
+/// clear of the terrain, so every terrain stroke's ink shows).
+pub fn terrain_sketch() -> motion_doodle::sketch::Sketch {
+    use motion_doodle::sketch::{Sample, Sketch, Stroke};
+    let stroke = |points: &[(f32, f32)], t0: f64| {
+        Stroke::new(
+            points
+                .iter()
+                .enumerate()
+                .map(|(i, &(x, y))| Sample::new(x, y, t0 + 0.1 * i as f64))
+                .collect(),
+        )
+    };
+    let ramp = stroke(&[(520.0, 600.0), (700.0, 480.0), (780.0, 480.0)], 1.0);
+    let stairs = stroke(
+        &[
+            (820.0, 600.0),
+            (820.0, 570.0),
+            (860.0, 570.0),
+            (860.0, 540.0),
+            (900.0, 540.0),
+            (900.0, 510.0),
+            (940.0, 510.0),
+            (940.0, 480.0),
+            (980.0, 480.0),
+        ],
+        2.0,
+    );
+    let platform = stroke(&[(1020.0, 380.0), (1200.0, 380.0)], 3.5);
+    // Two steps forward from x = 192: arcs 20 px high, 120 Hz.
+    let doodle = Stroke::new(
+        (0..=240)
+            .map(|i| {
+                let u = i as f32 / 240.0;
+                let x = 192.0 + 200.0 * u;
+                let y = 600.0 - 20.0 * (std::f32::consts::PI * 2.0 * u).sin().abs();
+                Sample::new(x, y, 5.0 + i as f64 / 120.0)
+            })
+            .collect(),
+    );
+    let sketch = Sketch {
+        motion: vec![doodle],
+        terrain: vec![ramp, stairs, platform],
+        ..Sketch::default()
+    };
+    sketch.validate().expect("the terrain sketch is valid");
+    sketch
+}

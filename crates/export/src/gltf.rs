@@ -2,7 +2,10 @@
 //! with a skin ([`super::hierarchy`]), the character's strokes as a skinned
 //! triangle mesh (the renderer's own tessellation, [`Mesh::from_rig`]) in
 //! two unlit materials (near side dark, far side light, the renderer's
-//! palette), and one animation.
+//! palette), and one animation. A sketch with terrain adds a `terrain`
+//! node: its strokes as drawn, one line strip (mode 3) each, in the same
+//! space as the character and in its ink, so a viewer shows the character
+//! on its ground. Without terrain the document is exactly as before.
 //!
 //! Keys are baked LINEAR at the frame rate by default, as Blender's
 //! importer drops cubic tangents. With `cubic`, a track whose keys are all
@@ -24,6 +27,7 @@ use doodle_curves::planar::{MAX_KEY_STEP, split_turns};
 use doodle_curves::{AnyTrack, Clip, Interp, Track};
 use doodle_figure::rig_of;
 use doodle_figure::{Mesh, MeshOptions, Palette, Shade};
+use doodle_sketch::Stroke;
 use doodle_synth::{Animation, Sampler, angle_track, pose_at, tracks};
 use glam::Vec2;
 use serde_json::{Value, json};
@@ -173,8 +177,22 @@ impl Gltf {
     }
 }
 
-/// Builds the glTF of `anim`.
+/// glTF's primitive mode for a line strip.
+const LINE_STRIP: u32 = 3;
+
+/// Builds the glTF of `anim`, without terrain.
 pub fn document(anim: &Animation, options: &ExportOptions) -> Result<Gltf, ExportError> {
+    document_with_terrain(anim, &[], options)
+}
+
+/// Builds the glTF of `anim` over `terrain` (the sketch's terrain strokes):
+/// with terrain, a `terrain` node holds them as line strips; with none, the
+/// document is [`document`]'s, byte for byte.
+pub fn document_with_terrain(
+    anim: &Animation,
+    terrain: &[Stroke],
+    options: &ExportOptions,
+) -> Result<Gltf, ExportError> {
     let character = &anim.character;
     let hierarchy = Hierarchy::new(&character.skeleton, space_of(anim));
     let mut bin = Bin::default();
@@ -226,11 +244,21 @@ pub fn document(anim: &Animation, options: &ExportOptions) -> Result<Gltf, Expor
             "extensions": { "KHR_materials_unlit": {} },
         })
     };
+    let mut scene_nodes = vec![Joint::Pelvis as usize, mesh_node];
+    let mut meshes = vec![mesh];
+    let mut materials = vec![material("near", palette.ink), material("far", palette.far)];
+    // After everything else, so a document without terrain is unchanged.
+    if let Some(lines) = terrain_mesh(&mut bin, terrain, &hierarchy, materials.len()) {
+        scene_nodes.push(nodes.len());
+        nodes.push(json!({ "name": "terrain", "mesh": meshes.len() }));
+        meshes.push(lines);
+        materials.push(material("terrain", palette.ink));
+    }
     let json = json!({
         "asset": { "version": "2.0", "generator": concat!("motion-doodle ", env!("CARGO_PKG_VERSION")) },
         "extensionsUsed": ["KHR_materials_unlit"],
         "scene": 0,
-        "scenes": [{ "name": "doodle", "nodes": [Joint::Pelvis as usize, mesh_node] }],
+        "scenes": [{ "name": "doodle", "nodes": scene_nodes }],
         "nodes": nodes,
         "skins": [{
             "name": "skeleton",
@@ -238,8 +266,8 @@ pub fn document(anim: &Animation, options: &ExportOptions) -> Result<Gltf, Expor
             "skeleton": Joint::Pelvis as usize,
             "inverseBindMatrices": ibm,
         }],
-        "meshes": [mesh],
-        "materials": [material("near", palette.ink), material("far", palette.far)],
+        "meshes": meshes,
+        "materials": materials,
         "animations": [animation],
         "accessors": bin.accessors,
         "bufferViews": bin.views,
@@ -335,6 +363,40 @@ fn skinned_mesh(
         }));
     }
     Ok(json!({ "name": "strokes", "primitives": primitives }))
+}
+
+/// The terrain strokes as drawn, one line strip each, in the picture plane
+/// (z = 0) of the export's space, or `None` when no stroke has two
+/// distinct finite points (a line strip needs two; a tap is left out).
+fn terrain_mesh(
+    bin: &mut Bin,
+    terrain: &[Stroke],
+    hierarchy: &Hierarchy,
+    material: usize,
+) -> Option<Value> {
+    let mut primitives = Vec::new();
+    for stroke in terrain {
+        let points: Vec<Vec2> = stroke
+            .points
+            .iter()
+            .map(|s| s.pos())
+            .filter(|p| p.is_finite())
+            .collect();
+        if points.iter().all(|&p| p == points[0]) {
+            continue;
+        }
+        let positions: Vec<f32> = points
+            .iter()
+            .flat_map(|&p| (hierarchy.space.point(p, 0.0) * M).to_array())
+            .collect();
+        let position = bin.floats(&positions, 3, Some(ARRAY_BUFFER), true);
+        primitives.push(json!({
+            "attributes": { "POSITION": position },
+            "mode": LINE_STRIP,
+            "material": material,
+        }));
+    }
+    (!primitives.is_empty()).then(|| json!({ "name": "terrain", "primitives": primitives }))
 }
 
 /// The baked keys, each pose sampled once: every frame, with an interval

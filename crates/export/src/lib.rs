@@ -13,6 +13,7 @@ pub use clip_file::{ClipFileError, load_clip};
 pub use csv::{Baked, bake, write_csv};
 
 use doodle_character::Joint;
+use doodle_sketch::Stroke;
 use doodle_sketch::bounds::{self, OutOfBounds};
 use doodle_sketch::written::{Holds, Written};
 use doodle_synth::Animation;
@@ -124,10 +125,23 @@ pub fn check_fps(fps: f64) -> Result<(), ExportError> {
 
 /// Writes `anim` to `output` in the format its name asks for, atomically,
 /// and says what it wrote. A clip longer than [`bounds::MAX_CLIP_SECONDS`]
-/// is refused before any work.
+/// is refused before any work. Without terrain: [`write_file_with_terrain`]
+/// for a sketch that has some.
 pub fn write_file(
     output: &Path,
     anim: &Animation,
+    options: &ExportOptions,
+) -> Result<Written, ExportError> {
+    write_file_with_terrain(output, anim, &[], options)
+}
+
+/// [`write_file`] for a sketch with `terrain` (its terrain strokes): glTF
+/// carries them as a `terrain` node; the clip, CSV and BVH carry only the
+/// skeleton, as without terrain.
+pub fn write_file_with_terrain(
+    output: &Path,
+    anim: &Animation,
+    terrain: &[Stroke],
     options: &ExportOptions,
 ) -> Result<Written, ExportError> {
     let format = format_of(output)?;
@@ -149,8 +163,10 @@ pub fn write_file(
             .map_err(|e| encode(e.to_string()))?
             .into(),
         Format::Csv => write_csv(&bake(&anim.clip, &anim.character.skeleton, options.fps)).into(),
-        Format::Glb => gltf::document(anim, options)?.to_glb(),
-        Format::Gltf => gltf::document(anim, options)?.to_gltf().into(),
+        Format::Glb => gltf::document_with_terrain(anim, terrain, options)?.to_glb(),
+        Format::Gltf => gltf::document_with_terrain(anim, terrain, options)?
+            .to_gltf()
+            .into(),
         Format::Bvh => write_bvh(anim, options).into(),
     };
     let seconds = anim.clip.duration;

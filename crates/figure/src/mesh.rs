@@ -46,6 +46,8 @@ pub enum Shade {
     Trail = 2,
     /// The ground line.
     Ground = 3,
+    /// The light fill under a terrain stroke.
+    Fill = 4,
 }
 
 /// One mesh vertex, as the vertex buffer holds it (32 bytes).
@@ -77,6 +79,8 @@ pub struct MeshOptions {
     pub trail_width: f32,
     /// Thickness of the ground line.
     pub ground_width: f32,
+    /// Line width of the terrain strokes.
+    pub terrain_width: f32,
     /// Half-width w of the blend zone at a joint; 0 binds each vertex to
     /// one bone.
     pub blend_zone: f32,
@@ -91,6 +95,7 @@ impl Default for MeshOptions {
             detail_width: 2.4,
             trail_width: 2.0,
             ground_width: 1.5,
+            terrain_width: 2.4,
             blend_zone: 6.0,
             tolerance: 0.05,
         }
@@ -206,6 +211,42 @@ impl Mesh {
         finish(buffers, 0, vec![Rigid2::IDENTITY])
     }
 
+    /// The world's strokes (format version 2) as every picture draws them:
+    /// a light fill ([`Shade::Fill`]) from each terrain stroke's top down to
+    /// the next surface below it (another terrain stroke's top or the ground
+    /// line) or to `bottom` (the canvas bottom), then each stroke as drawn,
+    /// in ink ([`Shade::Ink`], `terrain_width` wide). One bone (the
+    /// identity). The fill is [`Mesh::far`] and the ink [`Mesh::front`]:
+    /// the renderer draws the fill under the ground line and the ink over
+    /// it. The ground line itself gets no fill. Non-finite samples are
+    /// skipped.
+    pub fn terrain(
+        strokes: &[Stroke],
+        ground: f32,
+        bottom: f32,
+        options: &MeshOptions,
+    ) -> Result<Mesh, MeshError> {
+        let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
+        fill_under(strokes, ground, bottom, &mut buffers)?;
+        let far_end = buffers.indices.len();
+        let mut tessellator = StrokeTessellator::new();
+        for (i, stroke) in strokes.iter().enumerate() {
+            let Some(path) = polyline(stroke.points.iter().map(|s| (s.pos(), 0.0)), false) else {
+                continue;
+            };
+            tessellate(
+                &mut tessellator,
+                &path,
+                options.terrain_width,
+                options,
+                &mut buffers,
+                Flat(Shade::Ink),
+                i,
+            )?;
+        }
+        finish(buffers, far_end, vec![Rigid2::IDENTITY])
+    }
+
     /// A horizontal line through y = 0, wide enough for any view (±100 000
     /// px), `width` thick: the renderer moves it to the ground's y.
     pub fn ground(width: f32) -> Mesh {
@@ -265,6 +306,123 @@ fn finish(
         front: far_end..count,
         rest_inverse,
     })
+}
+
+/// Columns of the terrain fill are at most this wide (px): where the
+/// surface below changes inside a run (two strokes crossing), the fill's
+/// edge is off by at most a column.
+const FILL_COLUMN: f32 = 2.0;
+
+/// The terrain fill of [`Mesh::terrain`]: for each stroke, trapezoid
+/// columns from its top (the height function of `doodle_sketch::Surface`)
+/// down to the next surface strictly below, or to `bottom`.
+fn fill_under(
+    strokes: &[Stroke],
+    ground: f32,
+    bottom: f32,
+    buffers: &mut VertexBuffers<Vertex, u32>,
+) -> Result<(), MeshError> {
+    // Each stroke's pieces, left end first, finite only.
+    let profiles: Vec<Vec<(Vec2, Vec2)>> = strokes
+        .iter()
+        .map(|s| {
+            s.points
+                .windows(2)
+                .map(|w| (w[0].pos(), w[1].pos()))
+                .filter(|(a, b)| a.is_finite() && b.is_finite())
+                .map(|(a, b)| if a.x <= b.x { (a, b) } else { (b, a) })
+                .collect()
+        })
+        .collect();
+    // The top of `pieces` at x among those spanning [x0, x1] (their lines
+    // met inside the run, so a piece's line is its value there).
+    let top = |pieces: &[(Vec2, Vec2)], x0: f32, x1: f32, x: f32| -> Option<f32> {
+        pieces
+            .iter()
+            .filter(|(a, b)| a.x <= x0 && b.x >= x1 && b.x > a.x)
+            .map(|(a, b)| a.y + (b.y - a.y) * ((x - a.x) / (b.x - a.x)))
+            .reduce(f32::min)
+    };
+    let floor = if bottom.is_finite() { bottom } else { ground };
+    let vertex = |x: f32, y: f32| Vertex {
+        position: [x, y],
+        bones: [0, 0],
+        weights: [1.0, 0.0],
+        shade: Shade::Fill as u32,
+        along: 0.0,
+    };
+    for (i, pieces) in profiles.iter().enumerate() {
+        let Some(lo) = pieces.iter().map(|p| p.0.x).reduce(f32::min) else {
+            continue;
+        };
+        let hi = pieces.iter().map(|p| p.1.x).fold(lo, f32::max);
+        // Every end of every piece inside the span: between two of them,
+        // every surface is the lowest of a few straight lines.
+        let mut xs: Vec<f32> = profiles
+            .iter()
+            .flatten()
+            .flat_map(|(a, b)| [a.x, b.x])
+            .filter(|x| (lo..=hi).contains(x))
+            .collect();
+        xs.sort_by(f32::total_cmp);
+        xs.dedup();
+        for run in xs.windows(2) {
+            let (x0, x1) = (run[0], run[1]);
+            if x1 - x0 <= 1e-4 {
+                continue;
+            }
+            let n = ((x1 - x0) / FILL_COLUMN).ceil().clamp(1.0, 4096.0) as usize;
+            let mut column = Vec::with_capacity(n + 1);
+            for k in 0..=n {
+                let x = x0 + (x1 - x0) * (k as f32 / n as f32);
+                let Some(y) = top(pieces, x0, x1, x) else {
+                    break;
+                };
+                let mut below = floor.max(y);
+                // A stroke drawn along the ground line fills nothing.
+                if ground >= y {
+                    below = below.min(ground);
+                }
+                for (j, other) in profiles.iter().enumerate() {
+                    if j == i {
+                        continue;
+                    }
+                    if let Some(oy) = top(other, x0, x1, x)
+                        && oy > y + 1e-3
+                    {
+                        below = below.min(oy);
+                    }
+                }
+                column.push((x, y, below));
+            }
+            if column.len() != n + 1 {
+                continue;
+            }
+            for pair in column.windows(2) {
+                let (a, b) = (pair[0], pair[1]);
+                if a.2 - a.1 <= 0.0 && b.2 - b.1 <= 0.0 {
+                    continue;
+                }
+                let base =
+                    u32::try_from(buffers.vertices.len()).map_err(|_| MeshError::TooLarge)?;
+                buffers.vertices.extend_from_slice(&[
+                    vertex(a.0, a.1),
+                    vertex(b.0, b.1),
+                    vertex(b.0, b.2),
+                    vertex(a.0, a.2),
+                ]);
+                buffers.indices.extend_from_slice(&[
+                    base,
+                    base + 1,
+                    base + 2,
+                    base,
+                    base + 2,
+                    base + 3,
+                ]);
+            }
+        }
+    }
+    Ok(())
 }
 
 /// A lyon path through the finite points, each with one attribute (the
@@ -578,6 +736,56 @@ mod tests {
             Mesh::from_rig(&rig, &options),
             Err(MeshError::Rig(RigError::StrokeBone { .. }))
         ));
+    }
+
+    #[test]
+    fn terrain_fills_down_to_the_next_surface() {
+        let line = |pts: &[(f32, f32)]| {
+            Stroke::new(pts.iter().map(|&(x, y)| Sample::new(x, y, 0.0)).collect())
+        };
+        let platform = line(&[(100.0, 400.0), (300.0, 400.0)]);
+        // A shelf under the platform's right half, and a run on the ground.
+        let shelf = line(&[(200.0, 500.0), (400.0, 500.0)]);
+        let floor = line(&[(500.0, 600.0), (600.0, 600.0)]);
+        let mesh = Mesh::terrain(
+            &[platform, shelf, floor],
+            600.0,
+            720.0,
+            &MeshOptions::default(),
+        )
+        .unwrap();
+        assert!(!mesh.far.is_empty() && !mesh.front.is_empty());
+        let shade_of = |i: u32| mesh.vertices[mesh.indices[i as usize] as usize].shade;
+        assert!(mesh.far.clone().all(|i| shade_of(i) == Shade::Fill as u32));
+        assert!(mesh.front.clone().all(|i| shade_of(i) == Shade::Ink as u32));
+        // The fill's extent at x: (top, bottom) over its vertices there.
+        let fill_at = |x: f32| {
+            mesh.vertices
+                .iter()
+                .filter(|v| v.shade == Shade::Fill as u32 && (v.position[0] - x).abs() < 1e-3)
+                .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v.position[1]), hi.max(v.position[1]))
+                })
+        };
+        // Under the platform's left half: the ground; over the shelf: the
+        // shelf; under the shelf: the ground; on the ground: nothing.
+        assert_eq!(fill_at(150.0), (400.0, 600.0));
+        assert_eq!(fill_at(250.0), (400.0, 600.0));
+        assert_eq!(fill_at(350.0), (500.0, 600.0));
+        let platform_only = mesh
+            .vertices
+            .iter()
+            .filter(|v| {
+                v.shade == Shade::Fill as u32 && v.position[0] > 200.5 && v.position[0] < 299.5
+            })
+            .map(|v| v.position[1])
+            .filter(|&y| y > 400.0)
+            .fold(f32::INFINITY, f32::min);
+        assert_eq!(platform_only, 500.0, "the platform fills down to the shelf");
+        assert_eq!(fill_at(550.0), (f32::INFINITY, f32::NEG_INFINITY));
+        // Without terrain, nothing.
+        let empty = Mesh::terrain(&[], 600.0, 720.0, &MeshOptions::default()).unwrap();
+        assert!(empty.indices.is_empty());
     }
 
     #[test]

@@ -26,11 +26,21 @@ impl Default for Palette {
 
 impl Palette {
     /// The colour of each [`Shade`](crate::Shade), by its index.
-    pub fn by_shade(&self) -> [[u8; 4]; 4] {
-        [self.ink, self.far, self.trail, self.ground]
+    pub fn by_shade(&self) -> [[u8; 4]; 5] {
+        [self.ink, self.far, self.trail, self.ground, self.fill()]
     }
 
-    /// Every colour drawn, paper first.
+    /// The light fill under a terrain stroke: one eighth of the way from
+    /// the paper to the ground line's colour (a blend the GIF palette
+    /// already holds, so a GIF shows it exactly).
+    pub fn fill(&self) -> [u8; 4] {
+        let mix = |p: u8, g: u8| (f32::from(p) * 0.875 + f32::from(g) * 0.125).round() as u8;
+        let (p, g) = (self.paper, self.ground);
+        [mix(p[0], g[0]), mix(p[1], g[1]), mix(p[2], g[2]), p[3]]
+    }
+
+    /// Every colour drawn, paper first (the terrain's [`Palette::fill`] is
+    /// a blend of two of them).
     pub fn all(&self) -> [[u8; 4]; 5] {
         [self.paper, self.ink, self.far, self.trail, self.ground]
     }

@@ -1,6 +1,6 @@
 //! A sketch's animation as pictures: the character's strokes become a
 //! [`Rig`], the clip's poses become [`RigPose`]s, and each frame is the paper,
-//! the ground, the doodle's trail and the character (with onion-skin ghosts
+//! the terrain (when the sketch has any), the ground, the doodle's trail and the character (with onion-skin ghosts
 //! on request). `doodle render` and the window draw through this.
 
 use super::follow::Follow;
@@ -57,11 +57,13 @@ pub struct Film {
     ground: f32,
     figure: MeshHandle,
     trail: Option<MeshHandle>,
+    /// The world's strokes ([`Mesh::terrain`]), when the sketch has any.
+    terrain: Option<MeshHandle>,
     follow: Follow,
 }
 
 impl Film {
-    /// Uploads the character's mesh and the doodle's trail.
+    /// Uploads the character's mesh, the doodle's trail and the terrain.
     pub fn new(
         renderer: &mut Renderer,
         sketch: &Sketch,
@@ -79,7 +81,19 @@ impl Film {
             let mesh = Mesh::trail(&strokes, origin, &options)?;
             Some(renderer.upload_mesh(&mesh)?)
         };
+        let terrain = if sketch.terrain.is_empty() {
+            None
+        } else {
+            let mesh = Mesh::terrain(
+                &sketch.terrain,
+                sketch.ground,
+                sketch.canvas.height,
+                &options,
+            )?;
+            Some(renderer.upload_mesh(&mesh)?)
+        };
         Ok(Film {
+            terrain,
             skeleton: character.skeleton.clone(),
             follow: Follow::new(&clip, sketch.ground, character.height),
             clip,
@@ -96,6 +110,9 @@ impl Film {
         renderer.remove_mesh(self.figure);
         if let Some(trail) = self.trail {
             renderer.remove_mesh(trail);
+        }
+        if let Some(terrain) = self.terrain {
+            renderer.remove_mesh(terrain);
         }
     }
 
@@ -150,6 +167,7 @@ impl Film {
                 Background::Paper
             },
             ground: Some(self.ground),
+            terrain: self.terrain,
             trail: self.trail.map(|mesh| TrailDraw {
                 mesh,
                 until: trail_until,

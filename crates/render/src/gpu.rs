@@ -5,7 +5,8 @@
 //!
 //! # Layers without sorting
 //!
-//! Each draw (the ground, the trail, each figure) gets its own depth, every
+//! Each draw (the terrain's fill, the ground, the terrain's ink, the
+//! trail, each figure) gets its own depth, every
 //! one nearer than the draw before, and a figure's front strokes one step
 //! nearer than its far side. The depth test is `Less` with writes on, so a
 //! later draw always lands on top, while a second triangle of the *same*
@@ -102,6 +103,9 @@ pub struct Frame<'a> {
     pub background: Background,
     /// The ground line's y in canvas px.
     pub ground: Option<f32>,
+    /// The world's strokes, a mesh from [`Mesh::terrain`]: its fill is
+    /// drawn under the ground line, its ink over it, both under the trail.
+    pub terrain: Option<MeshHandle>,
     pub trail: Option<TrailDraw>,
     /// Drawn in order, each on top of the ones before.
     pub figures: &'a [Figure<'a>],
@@ -153,6 +157,9 @@ struct GpuMesh {
     buffers: Option<(wgpu::Buffer, wgpu::Buffer)>,
     /// Far side first, then the front: one call, in index order.
     index_count: u32,
+    /// The far side's indices, and the front's.
+    far: Range<u32>,
+    front: Range<u32>,
     rest_inverse: Vec<Rigid2>,
 }
 
@@ -193,9 +200,19 @@ impl GpuMesh {
         Ok(GpuMesh {
             buffers,
             index_count: len,
+            far: mesh.far.clone(),
+            front: mesh.front.clone(),
             rest_inverse: mesh.rest_inverse.clone(),
         })
     }
+}
+
+/// Which of a mesh's indices a call draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Part {
+    All,
+    Far,
+    Front,
 }
 
 /// One draw call of a frame, after [`Renderer::prepare`].
@@ -203,6 +220,7 @@ struct Call {
     /// `None`: the ground.
     mesh: Option<MeshHandle>,
     slot: u32,
+    part: Part,
 }
 
 struct DrawSlots {
@@ -449,7 +467,10 @@ impl Renderer {
         calls.clear();
         let mut staging = std::mem::take(&mut self.staging);
         staging.clear();
+        // The terrain is two draws: its fill, then (over the ground line)
+        // its ink. Without terrain the depths are what they always were.
         let count = usize::from(frame.ground.is_some_and(f32::is_finite))
+            + 2 * usize::from(frame.terrain.is_some())
             + usize::from(frame.trail.is_some())
             + frame.figures.len();
         // One slot a draw, in one buffer the device must be able to make.
@@ -464,6 +485,7 @@ impl Renderer {
         let step = 1.0 / (2 * count + 2) as f32;
         let result = (|| {
             let mut push = |mesh: Option<MeshHandle>,
+                            part: Part,
                             transforms: &mut dyn Iterator<Item = Rigid2>,
                             mode: Skinning,
                             until: f32,
@@ -482,13 +504,36 @@ impl Renderer {
                 calls.push(Call {
                     mesh,
                     slot: k as u32,
+                    part,
                 });
             };
+            if let Some(terrain) = frame.terrain {
+                self.mesh(terrain)?;
+                push(
+                    Some(terrain),
+                    Part::Far,
+                    &mut std::iter::once(Rigid2::IDENTITY),
+                    Skinning::Dqs,
+                    f32::INFINITY,
+                    1.0,
+                );
+            }
             if let Some(y) = frame.ground.filter(|y| y.is_finite()) {
                 let at = Rigid2::from_translation(glam::Vec2::new(0.0, y));
                 push(
                     None,
+                    Part::All,
                     &mut std::iter::once(at),
+                    Skinning::Dqs,
+                    f32::INFINITY,
+                    1.0,
+                );
+            }
+            if let Some(terrain) = frame.terrain {
+                push(
+                    Some(terrain),
+                    Part::Front,
+                    &mut std::iter::once(Rigid2::IDENTITY),
                     Skinning::Dqs,
                     f32::INFINITY,
                     1.0,
@@ -504,6 +549,7 @@ impl Renderer {
                 };
                 push(
                     Some(trail.mesh),
+                    Part::All,
                     &mut std::iter::once(Rigid2::IDENTITY),
                     Skinning::Dqs,
                     until,
@@ -529,6 +575,7 @@ impl Renderer {
                 };
                 push(
                     Some(figure.mesh),
+                    Part::All,
                     &mut figure.pose.skinning_transforms(&mesh.rest_inverse),
                     figure.skinning,
                     f32::INFINITY,
@@ -674,7 +721,15 @@ impl Renderer {
             pass.set_bind_group(0, &self.slots.bind_group, &[offset]);
             pass.set_vertex_buffer(0, vertices.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            let range = match call.part {
+                Part::All => 0..mesh.index_count,
+                Part::Far => mesh.far.clone(),
+                Part::Front => mesh.front.clone(),
+            };
+            if range.is_empty() {
+                continue;
+            }
+            pass.draw_indexed(range, 0, 0..1);
         }
         Ok(())
     }

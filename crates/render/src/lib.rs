@@ -1,4 +1,4 @@
-//! The renderer: the character's strokes skinned on the GPU, the ground,
+//! The renderer: the character's strokes skinned on the GPU, the terrain, the ground,
 //! the doodle's trail and onion skin, in a window or headless.
 //!
 //! The split follows lyon's `wgpu` example: CPU-side state that needs no
@@ -9,7 +9,7 @@
 //!
 //! ```text
 //! Rig ──Mesh::from_rig──► Mesh ──Renderer::upload_mesh──► MeshHandle
-//! RigPose (per frame) ──► Frame { view, ground, trail, figures } ──Renderer::draw──► pixels
+//! RigPose (per frame) ──► Frame { view, ground, terrain, trail, figures } ──Renderer::draw──► pixels
 //! ```
 
 pub mod film;
