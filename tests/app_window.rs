@@ -237,7 +237,24 @@ fn play_shows_what_render_replay_renders() {
     let Some(fx) = Fixture::new("play_shows_what_render_replay_renders") else {
         return;
     };
-    let file = sample("jump");
+    play_matches_the_command_line(&fx, &sample("jump"));
+}
+
+/// The same over terrain: the window draws the world as `doodle render`
+/// does, pixel for pixel.
+#[test]
+fn play_over_terrain_shows_what_render_replay_renders() {
+    let Some(fx) = Fixture::new("play_over_terrain_shows_what_render_replay_renders") else {
+        return;
+    };
+    let file = fx.path("terrain.ron");
+    common::terrain_sketch().save(&file).unwrap();
+    play_matches_the_command_line(&fx, &file);
+}
+
+/// `doodle play FILE`'s frames are `doodle render FILE --replay`'s, its
+/// motions `doodle parse`'s and its live clip `doodle export`'s.
+fn play_matches_the_command_line(fx: &Fixture, file: &Path) {
     let played = fx.path("played");
     let live = fx.path("live.clip.ron");
     let mut app = fx.start(
@@ -318,6 +335,62 @@ fn play_shows_what_render_replay_renders() {
         std::fs::read_to_string(&live).unwrap(),
         std::fs::read_to_string(&exported).unwrap()
     );
+}
+
+/// World mode (`W`): the strokes drawn are the file's terrain, where they
+/// were drawn, and undo takes one back like any stroke.
+#[test]
+fn world_strokes_drawn_in_the_window_are_the_files_terrain() {
+    let Some(fx) = Fixture::new("world_strokes_drawn_in_the_window_are_the_files_terrain") else {
+        return;
+    };
+    let file = fx.path("world.ron");
+    let mut app = fx.start(&[file.to_str().unwrap()], &[]);
+    app.key("w");
+    app.wait_line("mode world");
+    let line = |a: (f32, f32), b: (f32, f32)| -> Vec<motion_doodle::sketch::Sample> {
+        (0..=20)
+            .map(|i| {
+                let u = i as f32 / 20.0;
+                motion_doodle::sketch::Sample::new(
+                    a.0 + (b.0 - a.0) * u,
+                    a.1 + (b.1 - a.1) * u,
+                    i as f64 / 60.0,
+                )
+            })
+            .collect()
+    };
+    let strokes = [
+        line((700.0, 450.0), (950.0, 450.0)),
+        line((300.0, 600.0), (550.0, 500.0)),
+        line((1000.0, 320.0), (1200.0, 320.0)),
+    ];
+    for (k, stroke) in strokes.iter().enumerate() {
+        app.script(&app.stroke_script(stroke, true, true));
+        app.wait_nth("autosaved ", k + 1);
+    }
+    app.key("ctrl+z");
+    app.wait_nth("autosaved ", strokes.len() + 1);
+    app.save_and_quit();
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.contains("version: 2"), "{text}");
+    let saved = Sketch::load(&file).unwrap();
+    assert!(saved.motion.is_empty() && saved.character.is_empty());
+    assert_eq!(saved.terrain.len(), 2, "the third stroke undone");
+    for (drawn, kept) in strokes.iter().zip(&saved.terrain) {
+        let (a, b) = (drawn[0], drawn[drawn.len() - 1]);
+        let (p, q) = (kept.points[0], kept.points[kept.points.len() - 1]);
+        for (want, got) in [(a, p), (b, q)] {
+            assert!(
+                (want.x - got.x).abs() <= 2.0 && (want.y - got.y).abs() <= 2.0,
+                "drawn at ({}, {}), kept at ({}, {})",
+                want.x,
+                want.y,
+                got.x,
+                got.y
+            );
+        }
+    }
 }
 
 /// A file that does not load is refused before any window opens.

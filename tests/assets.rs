@@ -11,10 +11,27 @@ fn the_cheat_sheet_file_is_what_the_test_kit_draws() {
         "{} is stale: run `cargo run --example make_cheat_sheet`",
         path.display()
     );
-    // And it reads back as the window reads it: every gesture, with ink.
-    let pictures: Vec<(String, Vec<Vec<[f32; 2]>>)> = ron::from_str(&file).unwrap();
-    assert!(pictures.len() >= 12, "{} pictures", pictures.len());
-    for (name, strokes) in &pictures {
+    // And it reads back as the window reads it: every gesture, with ink,
+    // a fall over its ledge.
+    type Picture = (String, Vec<Vec<[f32; 2]>>, Vec<Vec<[f32; 2]>>);
+    let pictures: Vec<Picture> = ron::from_str(&file).unwrap();
+    assert!(pictures.len() >= 13, "{} pictures", pictures.len());
+    for kind in motion_doodle::sketch::MotionKind::ALL {
+        assert!(
+            pictures.iter().any(|(name, _, _)| name == kind.as_str()),
+            "no picture of {kind}"
+        );
+    }
+    let (_, _, ledge) = pictures.iter().find(|p| p.0 == "fall").unwrap();
+    assert_eq!(ledge.len(), 1, "a fall is drawn off a ledge");
+    for (name, strokes, world) in &pictures {
+        assert!(
+            world
+                .iter()
+                .flatten()
+                .all(|p| p.iter().all(|v| (-0.01..=1.01).contains(v))),
+            "{name}'s world leaves its picture"
+        );
         let points: usize = strokes.iter().map(Vec::len).sum();
         assert!(points > 10, "{name}: {points} points");
         assert!(

@@ -293,6 +293,13 @@ pub const TABLE: &[Entry] = &[
         "M",
         None,
     ),
+    entry(
+        Command::SetMode(Mode::World),
+        "World",
+        &[(NONE, Key::W)],
+        "W",
+        None,
+    ),
 ];
 
 const fn entry(

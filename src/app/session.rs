@@ -23,6 +23,9 @@ pub enum Mode {
     Character,
     /// The motion doodle.
     Motion,
+    /// The world: terrain strokes, surfaces seen from the side
+    /// (`docs/terrain.md`).
+    World,
 }
 
 /// The sketch's pipeline, or why its character cannot be read.
@@ -242,6 +245,11 @@ impl Session {
                 self.sketch.character.push(pen.stroke);
                 self.rebuild();
             }
+            Mode::World => {
+                // The doodle is read over the terrain: read it all again.
+                self.sketch.terrain.push(pen.stroke);
+                self.rebuild();
+            }
         }
         self.changed();
         true
@@ -255,7 +263,8 @@ impl Session {
         }
     }
 
-    /// Undoes the last change (a stroke, a cut, an edit, a link).
+    /// Undoes the last change (a stroke of any mode, a cut, an edit, a
+    /// link).
     pub fn undo(&mut self) -> bool {
         self.swap_history(true)
     }
@@ -613,6 +622,40 @@ mod tests {
         // The built-in character has no strokes to reassign.
         let mut builtin = Session::new(Sketch::default(), None);
         assert!(!builtin.assign_link(0, Link::Head));
+    }
+
+    #[test]
+    fn world_strokes_are_terrain_with_undo() {
+        let mut session = Session::new(Sketch::default(), None);
+        session.mode = Mode::World;
+        let platform = Stroke::new(vec![
+            Sample::new(700.0, 450.0, 0.0),
+            Sample::new(900.0, 450.0, 0.3),
+        ]);
+        let ramp = Stroke::new(vec![
+            Sample::new(300.0, 600.0, 1.0),
+            Sample::new(500.0, 500.0, 1.3),
+        ]);
+        draw_into(&mut session, &[platform.clone(), ramp.clone()]);
+        assert_eq!(session.sketch().terrain, vec![platform.clone(), ramp]);
+        assert!(session.sketch().motion.is_empty() && session.sketch().character.is_empty());
+        // A doodle drawn after the world is read over it, as the file is.
+        session.mode = Mode::Motion;
+        draw_into(&mut session, &doodle());
+        let anim = synth::animate(session.sketch()).unwrap();
+        assert_eq!(session.motions(), &anim.reading.motions[..]);
+        assert_eq!(session.clip(), &anim.clip);
+        // Undo takes back the doodle's strokes, then the ramp.
+        for _ in 0..doodle().len() {
+            assert!(session.undo());
+        }
+        assert!(session.undo());
+        assert_eq!(session.sketch().terrain, vec![platform]);
+        assert!(session.redo());
+        assert_eq!(session.sketch().terrain.len(), 2);
+        // Saved as format version 2.
+        let text = crate::sketch::write_ron(session.sketch());
+        assert!(text.contains("version: 2"), "{text}");
     }
 
     #[test]

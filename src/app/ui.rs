@@ -159,12 +159,15 @@ fn tools(ui: &mut Ui, shown: &Shown) -> Vec<Command> {
     let mut asked = Vec::new();
     let session = shown.session;
     ui.heading("Draw");
-    for mode in [Mode::Character, Mode::Motion] {
+    for mode in [Mode::Character, Mode::Motion, Mode::World] {
         let command = Command::SetMode(mode);
         let label = format!("{}  ({})", command.label(), command.keys_text());
         if ui.radio(session.mode == mode, label).clicked() {
             asked.push(command);
         }
+    }
+    if session.mode == Mode::World {
+        ui.small("Draw the ground itself: slopes, steps, platforms. Each stroke is a surface seen from the side, solid from above.");
     }
     if session.mode == Mode::Character {
         match session.character() {
@@ -520,7 +523,7 @@ fn labels(ui: &mut Ui, session: &Session, place: &Place) {
                 .read_motions()
                 .last()
                 .map_or(f64::NEG_INFINITY, |m| m.t1),
-            Mode::Character => f64::NEG_INFINITY,
+            Mode::Character | Mode::World => f64::NEG_INFINITY,
         };
         let points: Vec<Pos2> = stroke
             .points
@@ -529,7 +532,7 @@ fn labels(ui: &mut Ui, session: &Session, place: &Place) {
             .map(|s| place.to_screen(s.x, s.y))
             .collect();
         if points.len() > 1 {
-            let ink = if mode == Mode::Character {
+            let ink = if mode != Mode::Motion {
                 INK
             } else {
                 Color32::from_rgb(120, 150, 200)

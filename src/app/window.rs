@@ -671,6 +671,7 @@ impl App {
                     let name = match mode {
                         Mode::Character => "character",
                         Mode::Motion => "motion",
+                        Mode::World => "world",
                     };
                     self.hooks.log(format_args!("mode {name}"));
                 }
