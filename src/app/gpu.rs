@@ -656,10 +656,12 @@ impl Gpu {
     }
 }
 
-/// A canvas with no character to draw: paper and the ground line.
+/// A canvas with no character to draw: paper, the ground line and the
+/// terrain (a mesh from `Mesh::terrain`, when the sketch has any).
 pub struct EmptyCanvas {
     pub canvas: (f32, f32),
     pub ground: f32,
+    pub terrain: Option<crate::render::MeshHandle>,
 }
 
 impl EmptyCanvas {
@@ -668,7 +670,7 @@ impl EmptyCanvas {
             view: View::fit(self.canvas.0, self.canvas.1),
             background: Background::Paper,
             ground: Some(self.ground),
-            terrain: None,
+            terrain: self.terrain,
             trail: None,
             figures: &[],
         }

@@ -134,6 +134,9 @@ pub struct App {
     egui_ctx: egui::Context,
     egui_state: Option<egui_winit::State>,
     film: Option<Film>,
+    /// The terrain's mesh when there is no film (a character that cannot
+    /// be read yet): the world still shows while it is drawn.
+    bare_terrain: Option<crate::render::MeshHandle>,
     /// What the film was made from: the session's generation and the
     /// interpolation.
     film_generation: Option<(u64, super::curves::CurveView)>,
@@ -184,6 +187,7 @@ impl App {
             egui_ctx: egui::Context::default(),
             egui_state: None,
             film: None,
+            bare_terrain: None,
             film_generation: None,
             time_base,
             opened: now,
@@ -397,6 +401,7 @@ impl App {
         let empty = EmptyCanvas {
             canvas: (canvas.width, canvas.height),
             ground: self.session.sketch().ground,
+            terrain: self.bare_terrain,
         };
         // The canvas is drawn again only when what it shows changed: while
         // the pen moves the character often waits at the end of the clip.
@@ -531,6 +536,25 @@ impl App {
         };
         if let Some(old) = self.film.take() {
             old.release(gpu.canvas.renderer());
+        }
+        if let Some(old) = self.bare_terrain.take() {
+            gpu.canvas.renderer().remove_mesh(old);
+        }
+        let sketch = self.session.sketch();
+        if self.session.character().is_err() && !sketch.terrain.is_empty() {
+            let mesh = crate::figure::Mesh::terrain(
+                &sketch.terrain,
+                sketch.ground,
+                sketch.canvas.height,
+                &crate::figure::MeshOptions::default(),
+            )
+            .map_err(|e| AppError::Gpu(GpuError::Surface(e.to_string())))?;
+            let handle = gpu
+                .canvas
+                .renderer()
+                .upload_mesh(&mesh)
+                .map_err(|e| AppError::Gpu(GpuError::Surface(e.to_string())))?;
+            self.bare_terrain = Some(handle);
         }
         if let Ok(character) = self.session.character() {
             let film = Film::new(
