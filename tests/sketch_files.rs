@@ -134,17 +134,23 @@ fn missing_and_unknown_fields_are_refused() {
 
 #[test]
 fn a_newer_version_is_refused_by_name() {
-    refused(
+    // Version 2 (terrain) is this build's own; 3 is newer.
+    let (code, err) = info_of(
         "v2.ron",
-        &GOOD.replace("version: 1", "version: 2"),
-        "format version 2",
+        GOOD.replace("version: 1", "version: 2").as_bytes(),
+    );
+    assert_eq!(code, 0, "{err}");
+    refused(
+        "v3.ron",
+        &GOOD.replace("version: 1", "version: 3"),
+        "format version 3",
     );
     // A newer file with fields this build does not know is refused by its
     // version, not by the first unknown field.
-    let v2 = GOOD
-        .replace("version: 1", "version: 2")
+    let v3 = GOOD
+        .replace("version: 1", "version: 3")
         .replace("ground:", "layers: [], ground:");
-    refused("v2-fields.ron", &v2, "written by a newer Motion Doodle");
+    refused("v3-fields.ron", &v3, "written by a newer Motion Doodle");
     refused(
         "v0.ron",
         &GOOD.replace("version: 1", "version: 0"),
