@@ -346,8 +346,6 @@ fn world_strokes_drawn_in_the_window_are_the_files_terrain() {
     };
     let file = fx.path("world.ron");
     let mut app = fx.start(&[file.to_str().unwrap()], &[]);
-    app.key("w");
-    app.wait_line("mode world");
     let line = |a: (f32, f32), b: (f32, f32)| -> Vec<motion_doodle::sketch::Sample> {
         (0..=20)
             .map(|i| {
@@ -365,17 +363,68 @@ fn world_strokes_drawn_in_the_window_are_the_files_terrain() {
         line((300.0, 600.0), (550.0, 500.0)),
         line((1000.0, 320.0), (1200.0, 320.0)),
     ];
+    // One character stroke first: a character that cannot be read yet,
+    // so the canvas has no film and still shows the world.
+    app.key("c");
+    app.wait_line("mode character");
+    app.script(&app.stroke_script(&line((100.0, 150.0), (160.0, 150.0)), true, true));
+    app.wait_nth("autosaved ", 1);
+    app.key("w");
+    app.wait_line("mode world");
     for (k, stroke) in strokes.iter().enumerate() {
         app.script(&app.stroke_script(stroke, true, true));
-        app.wait_nth("autosaved ", k + 1);
+        app.wait_nth("autosaved ", k + 2);
     }
+    app.key("F12");
+    let shot = app.wait_line("screenshot ");
+    // Written in the app's folder, the fixture's, unless the path says.
+    let shot = fx.path(shot.trim_start_matches("screenshot "));
     app.key("ctrl+z");
-    app.wait_nth("autosaved ", strokes.len() + 1);
+    app.wait_nth("autosaved ", strokes.len() + 2);
     app.save_and_quit();
+
+    // On screen: ink along every terrain stroke, the fill under the first.
+    let img = image::open(&shot).unwrap().to_rgba8();
+    let (ox, oy) = app.origin;
+    let near = |x: f32, y: f32, rgb: [u8; 3], tolerance: u8| {
+        (-2..=2).any(|dy| {
+            (-2..=2).any(|dx| {
+                let px = ((x * app.zoom + ox).round() as i64 + dx).clamp(0, img.width() as i64 - 1);
+                let py =
+                    ((y * app.zoom + oy).round() as i64 + dy).clamp(0, img.height() as i64 - 1);
+                let p = img.get_pixel(px as u32, py as u32).0;
+                p[..3]
+                    .iter()
+                    .zip(rgb)
+                    .all(|(a, b)| a.abs_diff(b) <= tolerance)
+            })
+        })
+    };
+    let ink = motion_doodle::figure::Palette::default().ink;
+    let fill = motion_doodle::figure::Palette::default().fill();
+    for (i, stroke) in strokes.iter().enumerate() {
+        for p in stroke.iter().step_by(4) {
+            assert!(
+                near(p.x, p.y, [ink[0], ink[1], ink[2]], 12),
+                "no ink on terrain stroke {i} at ({}, {})",
+                p.x,
+                p.y
+            );
+        }
+    }
+    assert!(
+        near(825.0, 530.0, [fill[0], fill[1], fill[2]], 4),
+        "the fill under the first stroke"
+    );
+    let keep = Path::new(env!("CARGO_TARGET_TMPDIR")).join("app_window");
+    std::fs::create_dir_all(&keep).unwrap();
+    std::fs::copy(&shot, keep.join("world.png")).unwrap();
+
     let text = std::fs::read_to_string(&file).unwrap();
     assert!(text.contains("version: 2"), "{text}");
     let saved = Sketch::load(&file).unwrap();
-    assert!(saved.motion.is_empty() && saved.character.is_empty());
+    assert!(saved.motion.is_empty());
+    assert_eq!(saved.character.len(), 1);
     assert_eq!(saved.terrain.len(), 2, "the third stroke undone");
     for (drawn, kept) in strokes.iter().zip(&saved.terrain) {
         let (a, b) = (drawn[0], drawn[drawn.len() - 1]);

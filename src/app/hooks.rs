@@ -9,7 +9,7 @@
 //!   `lift latency_ms=…` (pen-up to the first frame presented with the
 //!   character performing what the lift made final), `saved PATH`,
 //!   `autosaved PATH`, `exported PATH: what it holds, its size` (or why not), `restore offered PATH`, `restored PATH`,
-//!   `recovery discarded PATH`, `mode character|motion`, `new asked`,
+//!   `recovery discarded PATH`, `mode character|motion|world`, `new asked`,
 //!   `open asked`, `quit asked` (a command that would discard unsaved work,
 //!   asking first), `cancelled` (a question or the file dialog closed),
 //!   `discarded` (the work dropped as asked), `new sketch`, `dialog
