@@ -167,3 +167,106 @@ fn three_js_plays_the_glb_where_the_csv_says() {
         }
     }
 }
+
+/// The terrain node in a real viewer: three.js draws the line strips on
+/// the character's ground, where the sketch has them, and still poses the
+/// joints where the CSV says.
+#[test]
+fn three_js_shows_the_terrain_under_the_character() {
+    if skip() {
+        common::say_skipped(
+            "three_js_shows_the_terrain_under_the_character",
+            "DOODLE_SKIP_BROWSER=1 (no Chromium on this machine)",
+        );
+        return;
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    assert!(
+        root.join("node_modules/three").is_dir()
+            && root.join("node_modules/playwright-core").is_dir(),
+        "run `npm ci` first (three and playwright-core from package.json)"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let sketch = common::terrain_sketch();
+    let file = dir.path().join("terrain.ron");
+    sketch.save(&file).unwrap();
+    let x0 = sketch.doodle_start().unwrap().x;
+    let (w, h) = (sketch.canvas.width as u32, sketch.canvas.height as u32);
+    let glb = dir.path().join("terrain.glb");
+    let csv_path = dir.path().join("terrain.csv");
+    for out in [&glb, &csv_path] {
+        let (code, _, err) = doodle(&[
+            "export",
+            file.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let csv = read_csv(&csv_path);
+    let k = csv.len() / 2;
+    let shots = root.join("target/export-browser/terrain");
+    let run = Command::new("node")
+        .arg(root.join("tests/js/browser.mjs"))
+        .arg(&glb)
+        .arg(&shots)
+        .args([
+            w.to_string(),
+            h.to_string(),
+            x0.to_string(),
+            sketch.ground.to_string(),
+            format!("{}", csv[k].0),
+        ])
+        .output()
+        .expect("node runs");
+    assert!(
+        run.status.success(),
+        "the browser run failed:\n{}\n{}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let result: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(shots.join("three.json")).unwrap()).unwrap();
+    let errors = result["errors"].as_array().unwrap();
+    assert!(errors.is_empty(), "the page reported {errors:?}");
+    let frame = &result["frames"][0];
+    for (joint, x, y) in csv[k].1.iter().filter(|(n, ..)| n != "com") {
+        let p = &frame["joints"][joint];
+        let (tx, ty) = (
+            p[0].as_f64().unwrap() as f32 * 100.0 + x0,
+            sketch.ground - p[1].as_f64().unwrap() as f32 * 100.0,
+        );
+        let d = ((tx - x).powi(2) + (ty - y).powi(2)).sqrt();
+        assert!(
+            d <= 0.5,
+            "three.js puts {joint} at ({tx:.2}, {ty:.2}), the CSV at ({x}, {y})"
+        );
+    }
+    let shot = image::open(frame["screenshot"].as_str().unwrap())
+        .unwrap()
+        .to_rgba8();
+    let inked = |cx: f32, cy: f32| {
+        (-2..=2).any(|dy: i32| {
+            (-2..=2).any(|dx: i32| {
+                let (px, py) = (cx.round() as i32 + dx, cy.round() as i32 + dy);
+                px >= 0
+                    && py >= 0
+                    && (px as u32) < w
+                    && (py as u32) < h
+                    && ink(shot.get_pixel(px as u32, py as u32))
+            })
+        })
+    };
+    for (i, stroke) in sketch.terrain.iter().enumerate() {
+        for pair in stroke.points.windows(2) {
+            let (a, b) = (pair[0].pos(), pair[1].pos());
+            let steps = (a.distance(b) / 4.0).ceil().max(1.0) as usize;
+            for s in 0..=steps {
+                let p = a.lerp(b, s as f32 / steps as f32);
+                assert!(inked(p.x, p.y), "no ink on terrain stroke {i} at {p}");
+            }
+        }
+    }
+    // And none where there is no terrain (above the platform).
+    assert!(!inked(1110.0, 300.0), "ink above the platform");
+}
