@@ -313,36 +313,48 @@ fn finish(
 /// edge is off by at most a column.
 const FILL_COLUMN: f32 = 2.0;
 
+/// The most work (pieces and surfaces weighed) and the most quads the fill
+/// of one mesh may take: far above any drawn world (a few thousand quads),
+/// so that a file of millions of terrain samples still renders in bounded
+/// time and memory, with part of its fill. Deterministic: the same terrain
+/// always gets the same fill.
+const FILL_WORK: u64 = 50_000_000;
+const FILL_QUADS: usize = 500_000;
+
 /// The terrain fill of [`Mesh::terrain`]: for each stroke, trapezoid
 /// columns from its top (the height function of `doodle_sketch::Surface`)
 /// down to the next surface strictly below, or to `bottom`.
+///
+/// One sweep over every piece end, left to right: between two ends every
+/// surface is the lowest of the few straight pieces spanning the run.
 fn fill_under(
     strokes: &[Stroke],
     ground: f32,
     bottom: f32,
     buffers: &mut VertexBuffers<Vertex, u32>,
 ) -> Result<(), MeshError> {
-    // Each stroke's pieces, left end first, finite only.
+    // Each stroke's pieces, left end first, finite only, by left end.
     let profiles: Vec<Vec<(Vec2, Vec2)>> = strokes
         .iter()
         .map(|s| {
-            s.points
+            let mut pieces: Vec<(Vec2, Vec2)> = s
+                .points
                 .windows(2)
                 .map(|w| (w[0].pos(), w[1].pos()))
                 .filter(|(a, b)| a.is_finite() && b.is_finite())
                 .map(|(a, b)| if a.x <= b.x { (a, b) } else { (b, a) })
-                .collect()
+                .collect();
+            pieces.sort_by(|p, q| p.0.x.total_cmp(&q.0.x));
+            pieces
         })
         .collect();
-    // The top of `pieces` at x among those spanning [x0, x1] (their lines
-    // met inside the run, so a piece's line is its value there).
-    let top = |pieces: &[(Vec2, Vec2)], x0: f32, x1: f32, x: f32| -> Option<f32> {
-        pieces
-            .iter()
-            .filter(|(a, b)| a.x <= x0 && b.x >= x1 && b.x > a.x)
-            .map(|(a, b)| a.y + (b.y - a.y) * ((x - a.x) / (b.x - a.x)))
-            .reduce(f32::min)
-    };
+    let mut xs: Vec<f32> = profiles
+        .iter()
+        .flatten()
+        .flat_map(|(a, b)| [a.x, b.x])
+        .collect();
+    xs.sort_by(f32::total_cmp);
+    xs.dedup();
     let floor = if bottom.is_finite() { bottom } else { ground };
     let vertex = |x: f32, y: f32| Vertex {
         position: [x, y],
@@ -351,57 +363,80 @@ fn fill_under(
         shade: Shade::Fill as u32,
         along: 0.0,
     };
-    for (i, pieces) in profiles.iter().enumerate() {
-        let Some(lo) = pieces.iter().map(|p| p.0.x).reduce(f32::min) else {
+    // Per stroke: the next piece to come in, and the pieces spanning the
+    // run (a vertical piece spans none).
+    let mut next = vec![0usize; profiles.len()];
+    let mut active: Vec<Vec<(Vec2, Vec2)>> = vec![Vec::new(); profiles.len()];
+    let mut work: u64 = 0;
+    let mut quads = 0usize;
+    // (stroke, its top at each column of the run)
+    let mut present: Vec<(usize, Vec<f32>)> = Vec::new();
+    for run in xs.windows(2) {
+        let (x0, x1) = (run[0], run[1]);
+        for (s, pieces) in profiles.iter().enumerate() {
+            while next[s] < pieces.len() && pieces[next[s]].0.x <= x0 {
+                active[s].push(pieces[next[s]]);
+                next[s] += 1;
+            }
+            work += 1 + active[s].len() as u64;
+            active[s].retain(|(a, b)| b.x >= x1 && b.x > a.x);
+        }
+        if work > FILL_WORK {
+            break;
+        }
+        if x1 - x0 <= 1e-4 {
             continue;
-        };
-        let hi = pieces.iter().map(|p| p.1.x).fold(lo, f32::max);
-        // Every end of every piece inside the span: between two of them,
-        // every surface is the lowest of a few straight lines.
-        let mut xs: Vec<f32> = profiles
-            .iter()
-            .flatten()
-            .flat_map(|(a, b)| [a.x, b.x])
-            .filter(|x| (lo..=hi).contains(x))
-            .collect();
-        xs.sort_by(f32::total_cmp);
-        xs.dedup();
-        for run in xs.windows(2) {
-            let (x0, x1) = (run[0], run[1]);
-            if x1 - x0 <= 1e-4 {
+        }
+        let n = ((x1 - x0) / FILL_COLUMN).ceil().clamp(1.0, 4096.0) as usize;
+        let at = |k: usize| x0 + (x1 - x0) * (k as f32 / n as f32);
+        present.clear();
+        for (s, pieces) in active.iter().enumerate() {
+            if pieces.is_empty() {
                 continue;
             }
-            let n = ((x1 - x0) / FILL_COLUMN).ceil().clamp(1.0, 4096.0) as usize;
-            let mut column = Vec::with_capacity(n + 1);
-            for k in 0..=n {
-                let x = x0 + (x1 - x0) * (k as f32 / n as f32);
-                let Some(y) = top(pieces, x0, x1, x) else {
-                    break;
-                };
+            work += (pieces.len() * (n + 1)) as u64;
+            let tops = (0..=n)
+                .map(|k| {
+                    let x = at(k);
+                    pieces
+                        .iter()
+                        .map(|(a, b)| a.y + (b.y - a.y) * ((x - a.x) / (b.x - a.x)))
+                        .fold(f32::INFINITY, f32::min)
+                })
+                .collect();
+            present.push((s, tops));
+        }
+        work += (present.len() * present.len() * (n + 1)) as u64;
+        if work > FILL_WORK {
+            break;
+        }
+        for (i, tops) in &present {
+            // The next surface strictly below at each column.
+            let below = |k: usize| {
+                let y = tops[k];
                 let mut below = floor.max(y);
                 // A stroke drawn along the ground line fills nothing.
                 if ground >= y {
                     below = below.min(ground);
                 }
-                for (j, other) in profiles.iter().enumerate() {
-                    if j == i {
-                        continue;
-                    }
-                    if let Some(oy) = top(other, x0, x1, x)
-                        && oy > y + 1e-3
-                    {
-                        below = below.min(oy);
+                for (j, other) in &present {
+                    if j != i && other[k] > y + 1e-3 {
+                        below = below.min(other[k]);
                     }
                 }
-                column.push((x, y, below));
-            }
-            if column.len() != n + 1 {
-                continue;
-            }
-            for pair in column.windows(2) {
-                let (a, b) = (pair[0], pair[1]);
+                below
+            };
+            for k in 0..n {
+                let (a, b) = (
+                    (at(k), tops[k], below(k)),
+                    (at(k + 1), tops[k + 1], below(k + 1)),
+                );
                 if a.2 - a.1 <= 0.0 && b.2 - b.1 <= 0.0 {
                     continue;
+                }
+                quads += 1;
+                if quads > FILL_QUADS {
+                    return Ok(());
                 }
                 let base =
                     u32::try_from(buffers.vertices.len()).map_err(|_| MeshError::TooLarge)?;
