@@ -10,7 +10,7 @@
 //! [`vocabulary`]; its picture comes last, drawn off a ledge (the picture's
 //! world), down to the ground.
 
-use crate::doodle::{DoodleSpec, FALL_EDGE, Gesture, draw, vocabulary};
+use crate::doodle::{DoodleSpec, Gesture, draw, vocabulary};
 use crate::hand::{Hand, Rng};
 use doodle_sketch::{Direction, Facing, MotionKind};
 
@@ -44,7 +44,9 @@ pub fn pictures() -> Vec<Picture> {
             let mut world = Vec::new();
             if kind == MotionKind::Fall {
                 gesture.rise = -FALL_DROP * h;
-                let edge = start.x + FALL_EDGE * gesture.length;
+                // The run along the top: under a shuffle's 0.3 H.
+                gesture.lead = 0.3 * gesture.length;
+                let edge = start.x + gesture.lead;
                 let landing = start.y + FALL_DROP * h;
                 world.push(vec![
                     glam::Vec2::new(start.x - 0.15 * h, start.y),
