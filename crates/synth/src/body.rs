@@ -8,6 +8,8 @@ use super::limits::Limits;
 use super::measure::{Angles, Gauge};
 use doodle_character::{Bone, Joint, Pose, Side, Skeleton, screen_angle, turn};
 use doodle_curves::planar::wrap_angle as wrap;
+use doodle_sketch::Surface;
+use doodle_sketch::terrain::{UNDER_TOLERANCE, WALKABLE_DEG};
 use glam::Vec2;
 use std::f32::consts::FRAC_PI_2;
 
@@ -20,6 +22,11 @@ const SOFT_REACH: f32 = 0.08;
 const PLANT_BISECTIONS: usize = 12;
 const PLANT_ROUNDS: usize = 4;
 
+/// The rounds of that correction over terrain: a foot pitched up a slope
+/// starts further past the ankle's dorsiflexion, and each round raising
+/// the heel bends the knee and tilts the shank back over part of it.
+const PLANT_ROUNDS_TERRAIN: usize = 16;
+
 /// How far above the floor a free foot's toe stays, px: just over what
 /// counts as on the ground (0.5 px), so a foot in the air never drags.
 const FREE_TOE_CLEARANCE: f32 = 0.6;
@@ -28,6 +35,22 @@ const FREE_TOE_CLEARANCE: f32 = 0.6;
 /// the toe is still below it, and the most it is raised, in H.
 const FREE_TOE_ROUNDS: usize = 12;
 const FREE_TOE_RAISE: f32 = 0.3;
+
+/// How far above the level a foot walks at a surface it walks onto may
+/// lie, in H (terrain.md: step faces of at most 0.2 H are walked up as on
+/// level ground), with a margin for a hand's waver: the level under a
+/// foot is looked for this far above where it was.
+pub const FOLLOW: f32 = 0.25;
+
+/// Points along a planted foot's sole checked against the surface under
+/// it, so a foot over a step edge rests on the edge (terrain.md: "on a
+/// step edge, the toe takes the edge") rather than through the tread.
+const SOLE_POINTS: usize = 6;
+
+/// How far behind the ankle the heel reaches, as a share of the
+/// ankle-to-toe length: the sole checked against the surface runs from the
+/// toe to there.
+const SOLE_BACK: f32 = 0.3;
 
 /// What one foot is doing.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -114,6 +137,12 @@ pub struct Anatomy {
     /// Heights above the ground when standing: pelvis, ankle.
     pub stand: f32,
     pub ankle_h: f32,
+    /// The toe's height above the floor at rest.
+    pub toe_h: f32,
+    /// The terrain under the character (`docs/terrain.md`), or `None` on a
+    /// sketch without terrain, where the ground line is the whole floor
+    /// and every use of it is the arithmetic of before terrain, exactly.
+    pub surface: Option<Surface>,
     /// The joint limits every pose keeps to.
     pub limits: &'static Limits,
     /// The rest pose's measured angles ([`Gauge`]): a pose angle `a` of a
@@ -143,6 +172,69 @@ impl Anatomy {
             pelvis_over_ankle: j(Joint::Pelvis) - j(Joint::NearAnkle),
             stand: ground - j(Joint::Pelvis).y,
             ankle_h: ground - j(Joint::NearAnkle).y,
+            toe_h: ground - j(Joint::NearToe).y,
+            surface: None,
+        }
+    }
+
+    /// The rig over `surface`: flat (no terrain) is [`Anatomy::new`]'s.
+    pub fn over(mut self, surface: &Surface) -> Anatomy {
+        self.surface = (!surface.is_flat()).then(|| surface.clone());
+        self
+    }
+
+    /// The surface under `p` (terrain.md: the highest at p's x at or below
+    /// p, within 0.1 H); the ground line without terrain.
+    pub fn floor_under(&self, p: Vec2) -> f32 {
+        match &self.surface {
+            None => self.ground,
+            Some(s) => s.y_under(p, UNDER_TOLERANCE * self.h),
+        }
+    }
+
+    /// The level a foot walking at `level` finds at x: the surface under
+    /// (x, level) looked for up to [`FOLLOW`] H above it, so a walkable
+    /// step up is found and a platform overhead is not.
+    pub fn level(&self, x: f32, level: f32) -> f32 {
+        match &self.surface {
+            None => self.ground,
+            Some(s) => s.y_under(Vec2::new(x, level), FOLLOW * self.h),
+        }
+    }
+
+    /// The heel lift that lays a foot on the surface under it, radians: a
+    /// planted foot's `heel` is counted from it. The foot lies along the
+    /// line from where its heel meets the surface to where its toe does,
+    /// so on a ramp it lies along the ramp and in the corner at a ramp's
+    /// foot it bridges the corner rather than tipping onto the ramp and
+    /// hovering over the floor behind it; where that line is steeper than
+    /// walkable (a step edge or a face) the foot stays level (0).
+    pub fn slope_pitch(&self, toe: Vec2) -> f32 {
+        let Some(s) = &self.surface else {
+            return 0.0;
+        };
+        let contact = toe + Vec2::new(0.0, self.toe_h);
+        let at_toe = s.under(contact, UNDER_TOLERANCE * self.h).y;
+        let length = self.foot.x.abs() * (1.0 + SOLE_BACK);
+        let heel_x = contact.x - self.fwd * length;
+        let at_heel = self.level(heel_x, at_toe);
+        // dy/dx, y down: negative where the surface climbs to the right.
+        let slope = (at_toe - at_heel) / (contact.x - heel_x);
+        if slope.abs().atan().to_degrees() <= WALKABLE_DEG {
+            // Facing right, a surface climbing to the right lifts the toe:
+            // a negative heel lift.
+            (slope * self.fwd).atan()
+        } else {
+            0.0
+        }
+    }
+
+    /// A planted foot's pitch on screen: its heel lift plus the slope's.
+    pub fn pitch_of(&self, toe: Vec2, heel: f32) -> f32 {
+        if self.surface.is_none() {
+            heel
+        } else {
+            heel + self.slope_pitch(toe)
         }
     }
 
@@ -155,21 +247,49 @@ impl Anatomy {
         (self.stand - self.ankle_h - d).max(0.0)
     }
 
-    /// The standing pelvis over an ankle at x.
-    pub fn pelvis_over(&self, ankle_x: f32) -> Vec2 {
-        Vec2::new(ankle_x, self.ground - self.ankle_h) + self.pelvis_over_ankle
+    /// The standing pelvis over an ankle at x on a surface at `level`.
+    pub fn pelvis_on(&self, ankle_x: f32, level: f32) -> Vec2 {
+        Vec2::new(ankle_x, level - self.ankle_h) + self.pelvis_over_ankle
     }
 
-    /// The toe of a foot standing flat with its ankle at x.
-    pub fn toe_for(&self, ankle_x: f32, heel: f32) -> Vec2 {
-        let toe_y = self.ground - self.ankle_h + self.foot.y;
-        let lifted = turn(self.foot, -self.fwd * heel);
-        Vec2::new(ankle_x + lifted.x, toe_y)
+    /// The toe of a foot planted with its ankle at x, walking at `level`:
+    /// on the ground line, flat as before; over terrain, laid along the
+    /// slope under it (`heel` counted from the slope's pitch) with its toe
+    /// on the surface, and raised where its sole would pass below the
+    /// surface, so over a step edge the sole rests on the edge.
+    pub fn toe_on(&self, ankle_x: f32, heel: f32, level: f32) -> Vec2 {
+        if self.surface.is_none() {
+            let toe_y = level - self.ankle_h + self.foot.y;
+            let lifted = turn(self.foot, -self.fwd * heel);
+            return Vec2::new(ankle_x + lifted.x, toe_y);
+        }
+        let at = |x: f32| self.level(x, level);
+        // The slope under the ankle first, then under the toe it gives.
+        let mut toe = Vec2::new(ankle_x + self.foot.x, at(ankle_x) - self.toe_h);
+        for _ in 0..2 {
+            let pitch = heel + self.slope_pitch(toe);
+            let x = ankle_x + turn(self.foot, -self.fwd * pitch).x;
+            toe = Vec2::new(x, at(x) - self.toe_h);
+        }
+        // The sole runs back from the toe along the foot as pitched by the
+        // slope alone (a raised heel is off the ground anyway).
+        let slope = self.slope_pitch(toe);
+        let back = -turn(Vec2::new(self.fwd, 0.0), -self.fwd * slope);
+        let length = self.foot.x.abs() * (1.0 + SOLE_BACK);
+        let floor = toe + Vec2::new(0.0, self.toe_h);
+        let raise = (1..=SOLE_POINTS)
+            .map(|k| {
+                let p = floor + back * (length * k as f32 / SOLE_POINTS as f32);
+                p.y - at(p.x)
+            })
+            .fold(0.0f32, f32::max);
+        toe - Vec2::new(0.0, raise)
     }
 
-    /// The ankle of a planted foot, its heel raised by `heel`.
+    /// The ankle of a planted foot, its heel raised by `heel` (from the
+    /// slope under its toe, over terrain).
     pub fn ankle_for(&self, toe: Vec2, heel: f32) -> Vec2 {
-        toe - turn(self.foot, -self.fwd * heel)
+        toe - turn(self.foot, -self.fwd * self.pitch_of(toe, heel))
     }
 
     /// The pose of `body`, every joint within its limits: a planted leg
@@ -269,8 +389,13 @@ impl Anatomy {
         }
         let mut lift = floor;
         let mut leg = solve(lift);
-        for _ in 0..PLANT_ROUNDS {
-            let read = self.ankle_reading(side, leg.ankle - leg.knee, lift);
+        let rounds = if self.surface.is_none() {
+            PLANT_ROUNDS
+        } else {
+            PLANT_ROUNDS_TERRAIN
+        };
+        for _ in 0..rounds {
+            let read = self.ankle_reading(side, leg.ankle - leg.knee, self.pitch_of(toe, lift));
             let want = lift + range.clamp(read) - read;
             // Within the ankle's range of lifts, and never below what
             // reaches (nor, for dorsiflexion, below what was asked: a foot
@@ -303,7 +428,7 @@ impl Anatomy {
         split: Option<Side>,
     ) -> (ik::Leg, f32) {
         let ankle_range = self.limits.kept(super::limits::Measure::Ankle);
-        let floor = self.ground - FREE_TOE_CLEARANCE;
+        let floor = |toe: Vec2| self.floor_under(toe) - FREE_TOE_CLEARANCE;
         let reach = |aim: Vec2| {
             let leg = ik::solve_soft(hip, aim, self.thigh, self.shin, self.fwd, SOFT_REACH);
             let leg = self.free_within(side, hip, aim, torso, split, leg);
@@ -311,7 +436,7 @@ impl Anatomy {
             let read = self.ankle_reading(side, leg.ankle - leg.knee, pitch);
             let pitch = pitch + ankle_range.clamp_turn(read) - read;
             let toe = leg.ankle + turn(self.foot, -self.fwd * pitch);
-            (leg, pitch, toe.y - floor)
+            (leg, pitch, toe.y - floor(toe))
         };
         let (leg, pitch_0, below) = reach(target);
         if below <= 1e-3 {
@@ -411,10 +536,12 @@ impl Anatomy {
                 // floor ([`Anatomy::free`]), a toe-off rather than a toe
                 // dragged along or through the ground.
                 let clamped = self.free_within(side, hip, leg.ankle, torso, split, leg);
+                // (The foot's pitch on screen: its lift plus the slope's.)
+                let pitch = self.pitch_of(toe, lift);
                 let (leg, lift) = if clamped.knee.distance(leg.knee) > 1e-4 {
-                    self.free(side, hip, leg.ankle, lift, torso, split)
+                    self.free(side, hip, leg.ankle, pitch, torso, split)
                 } else {
-                    (leg, lift)
+                    (leg, pitch)
                 };
                 let (tw, sw) = (
                     screen_angle(leg.knee - hip),

@@ -16,6 +16,7 @@ use super::measure::{Angles, Gauge};
 use super::{Animation, Sampler};
 use doodle_character::Joint;
 use doodle_curves::AnyTrack;
+use doodle_sketch::terrain::UNDER_TOLERANCE;
 use doodle_sketch::{Direction, MotionKind};
 use glam::Vec2;
 use serde::Serialize;
@@ -200,7 +201,17 @@ pub fn check(anim: &Animation, limits: &Limits) -> Report {
     let frames = frames(anim);
     let spans = spans(anim);
     let h = anim.character.height;
-    let ground = anim.settings.ground;
+    // The floor under a point: the surface under it over terrain
+    // (terrain.md: within 0.1 H), the ground line otherwise.
+    let surface = &anim.surface;
+    let tolerance = UNDER_TOLERANCE * h;
+    let floor = |p: Vec2| {
+        if surface.is_flat() {
+            anim.settings.ground
+        } else {
+            surface.y_under(p, tolerance)
+        }
+    };
     let gauge = Gauge::new(&anim.character.skeleton, anim.character.facing.sign());
     let mut outside = 0;
     let mut worst: Option<(f32, Outside)> = None;
@@ -237,7 +248,7 @@ pub fn check(anim: &Animation, limits: &Limits) -> Report {
             at,
         });
     };
-    let (skate, below) = feet(&frames, &spans, ground);
+    let (skate, below) = feet(&frames, &spans, &floor);
     figure("foot skate", skate.0, limit::SKATE, "px", skate.1);
     figure(
         "ground penetration",
@@ -246,7 +257,7 @@ pub fn check(anim: &Animation, limits: &Limits) -> Report {
         "px",
         below.1,
     );
-    let (landing, apex) = landings(anim, &frames, &spans);
+    let (landing, apex) = landings(anim, &frames, &spans, &floor);
     figure(
         "landing off x1",
         landing.0 / h,
@@ -254,6 +265,16 @@ pub fn check(anim: &Animation, limits: &Limits) -> Report {
         "H",
         landing.1,
     );
+    if !surface.is_flat() {
+        let height = landing_heights(anim, &frames, &spans, &floor);
+        figure(
+            "landing off its surface",
+            height.0 / h,
+            limit::LANDING,
+            "H",
+            height.1,
+        );
+    }
     figure(
         "apex off the drawn height",
         apex.0,
@@ -261,7 +282,7 @@ pub fn check(anim: &Animation, limits: &Limits) -> Report {
         "of it",
         apex.1,
     );
-    let para = parabola(&frames, &spans, ground);
+    let para = parabola(&frames, &spans, &floor);
     figure(
         "centre of mass off its parabola",
         para.0 / h,
@@ -303,7 +324,7 @@ const FEET: [(Joint, Joint); 2] = [
 
 /// Skate (toes within 0.5 px of the ground in two frames, outside a
 /// shuffle, which slides by design) and the deepest point below ground.
-fn feet(frames: &[Frame], spans: &[Span], ground: f32) -> (Worst, Worst) {
+fn feet(frames: &[Frame], spans: &[Span], floor: &dyn Fn(Vec2) -> f32) -> (Worst, Worst) {
     let mut skate = (0.0, String::new());
     let mut below = (0.0, String::new());
     let sliding = |t: f32| {
@@ -314,13 +335,14 @@ fn feet(frames: &[Frame], spans: &[Span], ground: f32) -> (Worst, Worst) {
     for (k, f) in frames.iter().enumerate() {
         for (ankle, toe) in FEET {
             for j in [ankle, toe] {
-                worse(&mut below, f.joints[j as usize].y - ground, || {
+                let p = f.joints[j as usize];
+                worse(&mut below, p.y - floor(p), || {
                     format!("{j} at {:.3} s", f.t)
                 });
             }
             let Some(g) = frames.get(k + 1) else { continue };
             let (a, b) = (f.joints[toe as usize], g.joints[toe as usize]);
-            let on = |p: Vec2| (p.y - ground).abs() <= 0.5;
+            let on = |p: Vec2| (p.y - floor(p)).abs() <= 0.5;
             if on(a) && on(b) && !sliding(f.t) && !sliding(g.t) {
                 worse(&mut skate, a.distance(b), || {
                     format!("{toe} at {:.3} s", f.t)
@@ -337,10 +359,19 @@ fn frame_at(t: f32, frames: &[Frame]) -> usize {
 
 /// Landing ankles against x1 (px) and apexes against the drawn height (a
 /// fraction of it).
-fn landings(anim: &Animation, frames: &[Frame], spans: &[Span]) -> (Worst, Worst) {
+fn landings(
+    anim: &Animation,
+    frames: &[Frame],
+    spans: &[Span],
+    floor: &dyn Fn(Vec2) -> f32,
+) -> (Worst, Worst) {
     let mut landing = (0.0, String::new());
     let mut apex = (0.0, String::new());
     let stand = frames[0].joints[Joint::Pelvis as usize].y;
+    // Over terrain the rise is measured from standing on the higher end
+    // (terrain.md: an airborne gesture's apex is above the higher end).
+    let toe = frames[0].joints[Joint::NearToe as usize];
+    let stand_height = floor(toe) - stand;
     for s in spans {
         let m = &anim.reading.motions[s.index];
         let end = frame_at(s.end, frames);
@@ -361,6 +392,10 @@ fn landings(anim: &Animation, frames: &[Frame], spans: &[Span]) -> (Worst, Worst
             MotionKind::Hop | MotionKind::Jump | MotionKind::Leap | MotionKind::JumpInPlace
         );
         if rises && m.height > 0.0 {
+            let stand = match (anim.surface.is_flat(), m.y0, m.y1) {
+                (false, Some(y0), Some(y1)) => y0.min(y1) - stand_height,
+                _ => stand,
+            };
             let rise = frames[frame_at(s.start, frames)..=end]
                 .iter()
                 .map(|f| stand - f.joints[Joint::Pelvis as usize].y)
@@ -378,19 +413,53 @@ fn landings(anim: &Animation, frames: &[Frame], spans: &[Span]) -> (Worst, Worst
     (landing, apex)
 }
 
+/// Over terrain, each landing's feet against the surface it lands on
+/// (terrain.md: "at the height of the landing surface"): at the motion's
+/// end, the landing toe nearest its surface, px off it, and that surface
+/// against the doodle's `y1` where the reader gave one.
+fn landing_heights(
+    anim: &Animation,
+    frames: &[Frame],
+    spans: &[Span],
+    floor: &dyn Fn(Vec2) -> f32,
+) -> Worst {
+    let mut worst = (0.0, String::new());
+    for s in spans {
+        let m = &anim.reading.motions[s.index];
+        if !m.kind.leaves_the_ground() {
+            continue;
+        }
+        let f = &frames[frame_at(s.end, frames)];
+        let off = [Joint::NearToe, Joint::FarToe]
+            .map(|j| {
+                let p = f.joints[j as usize];
+                let surface = floor(p);
+                let drawn = m.y1.map_or(0.0, |y1| (surface - y1).abs());
+                (p.y - surface).abs().max(drawn)
+            })
+            .into_iter()
+            .fold(f32::INFINITY, f32::min);
+        worse(&mut worst, off, || {
+            format!("motion {} ({}) ending {:.2} s", s.index + 1, m.kind, s.end)
+        });
+    }
+    worst
+}
+
 /// The centre of mass over each airborne motion's frames with both feet
 /// off the ground, against the least-squares parabola in time through it
 /// (y) and the line (x): the largest distance, px.
-fn parabola(frames: &[Frame], spans: &[Span], ground: f32) -> Worst {
+fn parabola(frames: &[Frame], spans: &[Span], floor: &dyn Fn(Vec2) -> f32) -> Worst {
     let mut worst = (0.0, String::new());
-    for s in spans.iter().filter(|s| s.kind.is_airborne()) {
+    for s in spans.iter().filter(|s| s.kind.leaves_the_ground()) {
         let up: Vec<&Frame> = frames
             .iter()
             .filter(|f| f.t >= s.start && f.t <= s.end)
             .filter(|f| {
-                FEET.iter()
-                    .flat_map(|(a, t)| [a, t])
-                    .all(|&j| f.joints[j as usize].y < ground - 1.0)
+                FEET.iter().flat_map(|(a, t)| [a, t]).all(|&j| {
+                    let p = f.joints[j as usize];
+                    p.y < floor(p) - 1.0
+                })
             })
             .collect();
         if up.len() < 4 {

@@ -43,7 +43,8 @@ use doodle_character::{Bone, Character, Joint, Side};
 use doodle_curves::planar::{MAX_KEY_STEP, planar_quat_keys, unwrap_angles};
 use doodle_curves::{AnyTrack, Clip, Interp, Key, Track, smoothstep};
 use doodle_segment::Motion;
-use doodle_sketch::{MotionKind, Sketch};
+use doodle_sketch::terrain::UNDER_TOLERANCE;
+use doodle_sketch::{MotionKind, Sketch, Surface};
 use glam::{Quat, Vec2};
 use plan::{Plan, State};
 
@@ -179,15 +180,36 @@ pub struct Synth {
 }
 
 impl Synth {
+    /// The synthesizer on the ground line alone (no terrain).
     pub fn new(character: &Character, settings: Settings) -> Synth {
+        Synth::over(character, settings, &Surface::flat(settings.ground), None)
+    }
+
+    /// The synthesizer over `surface` (`docs/terrain.md`), the doodle's
+    /// first sample at height `start_y` (canvas px): the character starts
+    /// standing on the surface under it (terrain.md: "Start"; the ground
+    /// line when there is no terrain, as before).
+    pub fn over(
+        character: &Character,
+        settings: Settings,
+        surface: &Surface,
+        start_y: Option<f32>,
+    ) -> Synth {
         let rig = Anatomy::new(
             &character.skeleton,
             character.height,
             character.facing.sign(),
             settings.ground,
-        );
-        let pelvis = rig.pelvis_over(settings.start_x);
-        let toe = rig.toe_for(settings.start_x, 0.0);
+        )
+        .over(surface);
+        let level = if rig.surface.is_none() {
+            settings.ground
+        } else {
+            let p = Vec2::new(settings.start_x, start_y.unwrap_or(f32::NEG_INFINITY));
+            surface.y_under(p, UNDER_TOLERANCE * character.height)
+        };
+        let pelvis = rig.pelvis_on(settings.start_x, level);
+        let toe = rig.toe_on(settings.start_x, 0.0, level);
         let state = State {
             t: 0.0,
             pelvis,
@@ -462,7 +484,24 @@ fn rotation_keys(angles: &[Key<f32>]) -> Vec<Key<Quat>> {
 
 /// Synthesizes every motion at once: the same as appending them one by one.
 pub fn synthesize(character: &Character, settings: Settings, motions: &[Motion]) -> Synth {
-    let mut synth = Synth::new(character, settings);
+    synthesize_over(
+        character,
+        settings,
+        &Surface::flat(settings.ground),
+        None,
+        motions,
+    )
+}
+
+/// [`synthesize`] over terrain (see [`Synth::over`]).
+pub fn synthesize_over(
+    character: &Character,
+    settings: Settings,
+    surface: &Surface,
+    start_y: Option<f32>,
+    motions: &[Motion],
+) -> Synth {
+    let mut synth = Synth::over(character, settings, surface, start_y);
     for m in motions {
         synth.append(m);
     }

@@ -10,11 +10,11 @@
 //! Sample ──push──► Reader ──final motions──► edits ──append──► Synth ──► Clip
 //! ```
 
-use super::{Settings, Span, Synth, synthesize};
+use super::{Settings, Span, Synth, synthesize_over};
 use doodle_character::{Character, CharacterError};
 use doodle_curves::Clip;
 use doodle_segment::{self as segment, Motion, Reader, Reading};
-use doodle_sketch::{Edit, Sample, Sketch, Stroke};
+use doodle_sketch::{Edit, Sample, Sketch, Stroke, Surface};
 
 /// What a sketch animates as.
 #[derive(Clone, Debug)]
@@ -26,6 +26,9 @@ pub struct Animation {
     /// kept in the file, not applied; the caller reports them.
     pub orphans: Vec<usize>,
     pub settings: Settings,
+    /// The world the character moves over (`docs/terrain.md`): the ground
+    /// line alone on a sketch without terrain.
+    pub surface: Surface,
     pub clip: Clip,
 }
 
@@ -47,6 +50,10 @@ pub struct Read {
     /// As [`Animation::orphans`].
     pub orphans: Vec<usize>,
     pub settings: Settings,
+    /// As [`Animation::surface`].
+    pub surface: Surface,
+    /// The doodle's first sample's y, where the character starts.
+    pub start_y: Option<f32>,
 }
 
 /// Reads `sketch` without synthesizing: a [`Pipeline`] that only reads,
@@ -57,11 +64,13 @@ pub fn read(sketch: &Sketch) -> Result<Read, CharacterError> {
     pipeline.feed(&sketch.motion);
     pipeline.lift();
     pipeline.update();
+    let start_y = pipeline.start_y;
     let Animation {
         character,
         reading,
         orphans,
         settings,
+        surface,
         ..
     } = pipeline.animation();
     Ok(Read {
@@ -69,6 +78,8 @@ pub fn read(sketch: &Sketch) -> Result<Read, CharacterError> {
         reading,
         orphans,
         settings,
+        surface,
+        start_y,
     })
 }
 
@@ -86,12 +97,20 @@ impl Read {
     /// The clip synthesized from the motions: what a synthesizing
     /// pipeline appends motion by motion, appended at once.
     pub fn synthesize(self) -> Animation {
-        let clip = synthesize(&self.character, self.settings, &self.reading.motions).clip();
+        let clip = synthesize_over(
+            &self.character,
+            self.settings,
+            &self.surface,
+            self.start_y,
+            &self.reading.motions,
+        )
+        .clip();
         Animation {
             character: self.character,
             reading: self.reading,
             orphans: self.orphans,
             settings: self.settings,
+            surface: self.surface,
             clip,
         }
     }
@@ -108,6 +127,10 @@ pub struct Pipeline {
     /// first sample: `started` is false until there is one.
     settings: Settings,
     started: bool,
+    /// The terrain, and the doodle's first sample's y (where the
+    /// character starts standing: on the surface under it).
+    surface: Surface,
+    start_y: Option<f32>,
     /// The synthesizer of `motions`; None before the first final motion.
     synth: Option<Synth>,
     /// How many of the reader's final motions `motions` holds.
@@ -128,6 +151,8 @@ impl Pipeline {
         Ok(Pipeline {
             settings: Settings::for_sketch(sketch, &character),
             started: sketch.doodle_start().is_some(),
+            surface: sketch.surface(),
+            start_y: sketch.doodle_start().map(|s| s.y),
             character,
             reader,
             edits: sketch.edits.clone(),
@@ -146,6 +171,7 @@ impl Pipeline {
         if !self.started {
             self.settings.origin = sample.t;
             self.settings.start_x = sample.x;
+            self.start_y = Some(sample.y);
             self.started = true;
         }
         self.reader.push(sample);
@@ -186,9 +212,9 @@ impl Pipeline {
             self.orphans = segment::apply_edits(&mut motions, &self.edits).orphans;
             self.motions = motions;
         } else if self.edits.is_empty() {
-            let synth = self
-                .synth
-                .get_or_insert_with(|| Synth::new(&self.character, self.settings));
+            let synth = self.synth.get_or_insert_with(|| {
+                Synth::over(&self.character, self.settings, &self.surface, self.start_y)
+            });
             for m in &read[self.taken..] {
                 synth.append(m);
             }
@@ -196,7 +222,13 @@ impl Pipeline {
         } else {
             let mut motions = read.to_vec();
             self.orphans = segment::apply_edits(&mut motions, &self.edits).orphans;
-            self.synth = Some(synthesize(&self.character, self.settings, &motions));
+            self.synth = Some(synthesize_over(
+                &self.character,
+                self.settings,
+                &self.surface,
+                self.start_y,
+                &motions,
+            ));
             self.motions = motions;
         }
         self.taken = read.len();
@@ -237,7 +269,7 @@ impl Pipeline {
     pub fn clip(&self) -> Clip {
         match &self.synth {
             Some(synth) => synth.clip(),
-            None => Synth::new(&self.character, self.settings).clip(),
+            None => Synth::over(&self.character, self.settings, &self.surface, self.start_y).clip(),
         }
     }
 
@@ -252,6 +284,7 @@ impl Pipeline {
             reading,
             orphans: self.orphans.clone(),
             settings: self.settings,
+            surface: self.surface.clone(),
             clip: self.clip(),
         }
     }

@@ -251,6 +251,28 @@ const LOOP_CENTRE_SHARE: f32 = 0.7;
 /// stay gentle.
 const FLIP_CENTRE_SPAN: (f32, f32) = (0.3, 0.7);
 
+/// How far a swinging toe looks ahead for a rise in the surface it must
+/// clear, in H, and how steeply it rises toward it (a rise of 1 px per px
+/// of approach, 45°): a step up onto a tread lifts the foot over its edge
+/// before it gets there, the knee lifted (issue 17: "knee lifted going
+/// up"), rather than in the key where the tread starts under it.
+const RISER_LOOKAHEAD: f32 = 0.3;
+const RISER_APPROACH: f32 = 1.0;
+const RISER_SAMPLES: usize = 15;
+
+/// A step whose surface rises this far above its chord, in H, has a riser
+/// to clear ([`Plan::over_a_rise`]).
+const RISE_BUMP: f32 = 0.02;
+
+/// A fall leaves its take-off surface where the surface under the ankle
+/// drops more than this below it, in H: more than a walkable step down
+/// (terrain.md: 0.2 H), so a fall over a stair's tread does not count it.
+const FALL_EDGE: f32 = 0.1;
+
+/// The latest share of a fall's flight at which it leaves the edge: a
+/// fall drawn from right at its landing still drops over some flight.
+const FALL_EDGE_LATEST: f32 = 0.8;
+
 /// One motion, planned.
 pub struct Plan<'a> {
     rig: &'a Anatomy,
@@ -266,6 +288,12 @@ pub struct Plan<'a> {
     x1: f32,
     /// Travel direction, +1 or −1.
     dir: f32,
+    /// The take-off and landing surfaces' y (terrain.md: the motion's y0
+    /// and y1; the ground line on a sketch without terrain, or where the
+    /// reader gave none, the level under the stance foot and the level at
+    /// x1 from it).
+    y0: f32,
+    y1: f32,
     swing: Side,
     /// Pelvis x at the end of a step.
     pelvis_end: f32,
@@ -325,6 +353,16 @@ impl<'a> Plan<'a> {
                 .max(0.0)
                 .sqrt();
         let off = (mid - x1).clamp(-reach, reach);
+        let (y0, y1) = if rig.surface.is_none() {
+            (rig.ground, rig.ground)
+        } else {
+            let stance = match start.feet[idx(start.lead)] {
+                Foot::Planted { toe, .. } => toe.y + rig.toe_h,
+                Foot::Air { ankle, .. } => rig.level(ankle.x, ankle.y + rig.ankle_h),
+            };
+            let y0 = motion.y0.unwrap_or(stance);
+            (y0, motion.y1.unwrap_or_else(|| rig.level(x1, y0)))
+        };
         let mut plan = Plan {
             rig,
             gait,
@@ -335,6 +373,8 @@ impl<'a> Plan<'a> {
             timing,
             x1,
             dir,
+            y0,
+            y1,
             swing,
             pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
             release: f32::INFINITY,
@@ -354,7 +394,7 @@ impl<'a> Plan<'a> {
     /// the ground with to the leg it sets down with.
     pub fn prepare(&mut self) {
         use MotionKind::*;
-        if self.motion.kind.is_airborne() {
+        if self.motion.kind.leaves_the_ground() {
             self.prepare_takeoff();
             return;
         }
@@ -380,7 +420,7 @@ impl<'a> Plan<'a> {
         // normative swing is a forward one, and a backward leg's straight
         // knee lerped behind the body scrapes its toe, which only a knee
         // snapped up by tens of degrees in a key would clear.
-        if self.dir * self.rig.fwd < 0.0 {
+        if self.dir * self.rig.fwd < 0.0 || self.over_a_rise() {
             return;
         }
         let leg_at = |u: f32| {
@@ -402,6 +442,44 @@ impl<'a> Plan<'a> {
             to,
             knee_peak,
         });
+    }
+
+    /// Whether a step's surface rises above the straight line from where
+    /// its swinging foot leaves to where it lands (a riser, up or down a
+    /// stair): the swing in joint space does not see the tread it must
+    /// clear, so such a step keeps the foot path, whose toe clears the
+    /// surface ahead ([`Plan::swing_floor`]). Never on the ground line.
+    fn over_a_rise(&self) -> bool {
+        if self.rig.surface.is_none() {
+            return false;
+        }
+        let from = self.start_ankle(self.swing).x;
+        let top = self.y0.min(self.y1);
+        let (l0, l1) = (self.rig.level(from, top), self.rig.level(self.x1, top));
+        (0..=RISER_SAMPLES).any(|k| {
+            let w = k as f32 / RISER_SAMPLES as f32;
+            let x = from + (self.x1 - from) * w;
+            l0 + (l1 - l0) * w - self.rig.level(x, top) > RISE_BUMP * self.rig.h
+        })
+    }
+
+    /// The floor a swinging toe at x clears on terrain: the surface under
+    /// it, or a rise in the surface ahead of it, approached at
+    /// [`RISER_APPROACH`] (see [`RISER_LOOKAHEAD`]); the ground line
+    /// without terrain.
+    fn swing_floor(&self, x: f32) -> f32 {
+        let rig = self.rig;
+        if rig.surface.is_none() {
+            return rig.ground;
+        }
+        let top = self.y0.min(self.y1);
+        let ahead = RISER_LOOKAHEAD * rig.h;
+        (0..=RISER_SAMPLES)
+            .map(|k| {
+                let d = ahead * k as f32 / RISER_SAMPLES as f32;
+                rig.level(x + self.dir * d, top) + RISER_APPROACH * d
+            })
+            .fold(f32::INFINITY, f32::min)
     }
 
     /// Where each pushing-off foot of an airborne motion leaves the ground
@@ -434,7 +512,9 @@ impl<'a> Plan<'a> {
             if let FootGoal::Planted { toe, .. } = body.feet[idx(side)]
                 && let Some(lift) = self.rig.planted_lift(&body, side)
             {
-                self.takeoff[idx(side)] = Some((self.rig.ankle_for(toe, lift), lift));
+                // (The pitch on screen: the lift plus the slope's.)
+                self.takeoff[idx(side)] =
+                    Some((self.rig.ankle_for(toe, lift), self.rig.pitch_of(toe, lift)));
             }
         }
     }
@@ -511,9 +591,11 @@ impl<'a> Plan<'a> {
                 // (walking backward, raising the heel moves the ankle away
                 // from the hip).
                 let (leg, lift) = self.rig.plant(self.start.lead, hip, toe, self.gait.heel);
-                let read = self
-                    .rig
-                    .ankle_reading(self.start.lead, leg.ankle - leg.knee, lift);
+                let read = self.rig.ankle_reading(
+                    self.start.lead,
+                    leg.ankle - leg.knee,
+                    self.rig.pitch_of(toe, lift),
+                );
                 hip.distance(ankle) > reach || read > ankle_max
             })
             .unwrap_or(f32::INFINITY)
@@ -527,7 +609,15 @@ impl<'a> Plan<'a> {
         } else {
             self.start.pelvis.x + (self.pelvis_end - self.start.pelvis.x) * s
         };
-        Vec2::new(x, self.stand_y() + self.upper(u, t).bob * self.rig.h)
+        // Over terrain the pelvis keeps its height above the stance foot's
+        // surface, handed on to the landing foot's over the step
+        // (terrain.md), so the body climbs and descends with the ground;
+        // the ground line's y without terrain. (Above the surface under
+        // the pelvis instead, the stance leg of a step up a 20° ramp,
+        // ahead of the pelvis and higher, folded its knee to 90° to keep
+        // the ankle within its dorsiflexion.)
+        let base = self.y0 + (self.y1 - self.y0) * s;
+        Vec2::new(x, base - self.rig.stand + self.upper(u, t).bob * self.rig.h)
     }
 
     /// The motion's progress at clip time t: the pen's own where it has one.
@@ -550,7 +640,7 @@ impl<'a> Plan<'a> {
     /// The upper body at u, blended in from where the last motion left it.
     fn upper(&self, u: f32, t: f32) -> Upper {
         let mut own = self.gait.at(u);
-        if self.motion.kind.is_airborne() {
+        if self.motion.kind.leaves_the_ground() {
             // Follow-through and overlapping action (Thomas & Johnston,
             // The Illusion of Life): the arms and head arrive a few frames
             // after the pelvis.
@@ -566,8 +656,11 @@ impl<'a> Plan<'a> {
         self.start.upper.lerp(own, blend)
     }
 
+    /// The standing pelvis's y at take-off (the ground line's without
+    /// terrain).
     fn stand_y(&self) -> f32 {
-        self.rig.ground - self.rig.stand
+        let x = self.pushoff(self.flight_feet().0[0]).x;
+        self.rig.level(x, self.y0) - self.rig.stand
     }
 
     /// The body at clip time t, carried from where the last motion left it.
@@ -596,7 +689,9 @@ impl<'a> Plan<'a> {
             FootGoal::Planted { toe, heel } => Foot::Planted { toe, heel },
             FootGoal::Free { ankle, pitch } => Foot::Air { ankle, pitch },
             FootGoal::Tucked { .. } | FootGoal::Swung { .. } => Foot::Planted {
-                toe: self.rig.toe_for(self.x1, heel),
+                toe: self
+                    .rig
+                    .toe_on(self.x1, heel, self.rig.level(self.x1, self.y1)),
                 heel,
             },
         });
@@ -634,8 +729,8 @@ impl<'a> Plan<'a> {
             swing: self.swing,
             feet,
             split: None,
-            together: self.motion.kind.is_airborne(),
-            sit: self.motion.kind.is_airborne(),
+            together: self.motion.kind.leaves_the_ground(),
+            sit: self.motion.kind.leaves_the_ground(),
             landing: None,
             leaving: None,
             shift: Vec2::ZERO,
@@ -676,14 +771,17 @@ impl<'a> Plan<'a> {
         let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
         let feet = self.start.feet.map(|f| match f {
             Foot::Air { ankle, pitch } if k < 1.0 => {
-                let ground = Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h);
+                let level = self.rig.level(ankle.x, self.y0);
+                let ground = Vec2::new(ankle.x, level - self.rig.ankle_h);
                 FootGoal::Free {
                     ankle: ankle.lerp(ground, k),
                     pitch: pitch * (1.0 - k),
                 }
             }
             Foot::Air { ankle, .. } => FootGoal::Planted {
-                toe: self.rig.toe_for(ankle.x, 0.0),
+                toe: self
+                    .rig
+                    .toe_on(ankle.x, 0.0, self.rig.level(ankle.x, self.y0)),
                 heel: 0.0,
             },
             planted => planted.goal(),
@@ -733,7 +831,11 @@ impl<'a> Plan<'a> {
             Some((toe, _)) => rig.ankle_for(toe, toe_off_pitch),
             None => self.start_ankle(self.swing),
         };
-        let from_pitch = toe_off_pitch;
+        // (Its pitch on screen: over terrain the lift plus the slope's.)
+        let from_pitch = match preswing {
+            Some((toe, _)) => rig.pitch_of(toe, toe_off_pitch),
+            None => toe_off_pitch,
+        };
         // The swing's own progress, after the pre-swing.
         let s = ((s - s_off) / (1.0 - s_off)).clamp(0.0, 1.0);
         let to_x = if in_place { from.x } else { self.x1 };
@@ -747,8 +849,9 @@ impl<'a> Plan<'a> {
         // (The kind's own heel, not the one blending in from the last
         // motion, so the spot does not move as it blends.)
         let land_lift = self.land_lift.unwrap_or(self.gait.heel).max(self.gait.heel);
-        let land_toe = rig.toe_for(to_x, land_lift);
+        let land_toe = rig.toe_on(to_x, land_lift, rig.level(to_x, self.y1));
         let land = rig.ankle_for(land_toe, land_lift);
+        let land_pitch = rig.pitch_of(land_toe, land_lift);
         // The foot in the air at swing progress s: its ankle and pitch.
         let free_at = |s: f32| {
             let arc = if stomping {
@@ -765,10 +868,12 @@ impl<'a> Plan<'a> {
             // pitched toe-down would drag its toe along otherwise).
             // (Pitched for landing by the set-down, so its toe is then
             // over its spot too.)
-            let pitch = from_pitch + (land_lift - from_pitch) * smooth((s / SET_DOWN).min(1.0));
+            let pitch = from_pitch + (land_pitch - from_pitch) * smooth((s / SET_DOWN).min(1.0));
             let mut ankle = Vec2::new(x, base_y - lift * arc);
             let toe_y = ankle.y + doodle_character::turn(rig.foot, -rig.fwd * pitch).y;
-            let floor = rig.ground - TOE_CLEARANCE * rig.h * (PI * s).sin();
+            let floor = self
+                .swing_floor(ankle.x + doodle_character::turn(rig.foot, -rig.fwd * pitch).x)
+                - TOE_CLEARANCE * rig.h * (PI * s).sin();
             ankle.y -= (toe_y - floor).max(0.0);
             (ankle, pitch)
         };
@@ -788,11 +893,14 @@ impl<'a> Plan<'a> {
             let k = (s - SET_DOWN) / (1.0 - SET_DOWN);
             // (The toe over its spot by half way, then straight down.)
             let (kx, ky) = (smooth(2.0 * k), smooth(k));
+            let at = Vec2::new(
+                toe.x + (land_toe.x - toe.x) * kx,
+                toe.y + (land_toe.y - toe.y) * ky,
+            );
+            // (A planted heel counts from the slope under its toe.)
+            let pitch = pitch - rig.slope_pitch(at);
             FootGoal::Planted {
-                toe: Vec2::new(
-                    toe.x + (land_toe.x - toe.x) * kx,
-                    toe.y + (land_toe.y - toe.y) * ky,
-                ),
+                toe: at,
                 heel: pitch + (land_lift - pitch) * ky,
             }
         } else if let Some(swing) = &self.swing_path {
@@ -883,8 +991,9 @@ impl<'a> Plan<'a> {
             let (ankle, pitch) = match self.start.feet[idx(stance)] {
                 Foot::Planted { toe, .. } if backward => {
                     let pitch = heel * (1.0 - smooth(v));
-                    (rig.ankle_for(toe, pitch), pitch)
+                    (rig.ankle_for(toe, pitch), rig.pitch_of(toe, pitch))
                 }
+                Foot::Planted { toe, .. } => (ankle, rig.pitch_of(toe, heel)),
                 _ => (ankle, heel),
             };
             feet[idx(stance)] = FootGoal::Free {
@@ -910,11 +1019,15 @@ impl<'a> Plan<'a> {
         // run's folded leg straightened 60° in a key), sliding with the
         // other.
         let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
+        // (Over terrain the feet slide along the surface, from the
+        // take-off's level to the landing's.)
+        let level = self.y0 + (self.y1 - self.y0) * s;
         for (i, f) in feet.iter_mut().enumerate() {
             if let FootGoal::Free { ankle, pitch } = *f {
-                let down = rig.toe_for(ankle.x, 0.0);
+                let down = rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, self.y0));
                 if k < 1.0 {
-                    let spot = Vec2::new(ankle.x + shift, rig.ground - rig.ankle_h);
+                    let floor = rig.level(ankle.x + shift, level);
+                    let spot = Vec2::new(ankle.x + shift, floor - rig.ankle_h);
                     *f = FootGoal::Free {
                         ankle: ankle.lerp(spot, k),
                         pitch: pitch * (1.0 - k),
@@ -928,6 +1041,9 @@ impl<'a> Plan<'a> {
             }
             if let FootGoal::Planted { toe, heel } = f {
                 toe.x += shift;
+                if rig.surface.is_some() {
+                    toe.y = rig.level(toe.x, level) - rig.toe_h;
+                }
                 if backward {
                     let phase = if i == 0 { 0.0 } else { PI };
                     *heel += MOONWALK_HEEL.to_radians()
@@ -936,10 +1052,9 @@ impl<'a> Plan<'a> {
                 }
             }
         }
-        let pelvis = Vec2::new(
-            self.start.pelvis.x + shift,
-            self.stand_y() + upper.bob * rig.h,
-        );
+        let x = self.start.pelvis.x + shift;
+        let base = level;
+        let pelvis = Vec2::new(x, base - rig.stand + upper.bob * rig.h);
         self.upright(pelvis, upper, feet)
     }
 
@@ -974,7 +1089,7 @@ impl<'a> Plan<'a> {
         } else {
             self.x1 - self.dir * TRAILING_FOOT * self.rig.h
         };
-        Vec2::new(x, self.rig.ground - self.rig.ankle_h)
+        Vec2::new(x, self.rig.level(x, self.y1) - self.rig.ankle_h)
     }
 
     /// Where a foot that does not push off is tucked to: drawn up by
@@ -984,7 +1099,7 @@ impl<'a> Plan<'a> {
         match self.start.feet[idx(side)] {
             Foot::Planted { .. } => self.start_ankle(side) - tuck,
             Foot::Air { ankle, .. } => {
-                Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h) - tuck
+                Vec2::new(ankle.x, self.rig.level(ankle.x, self.y0) - self.rig.ankle_h) - tuck
             }
         }
     }
@@ -1051,12 +1166,14 @@ impl<'a> Plan<'a> {
             self.start.pelvis.x + (over - self.start.pelvis.x).clamp(-reach, reach),
             stand,
         );
-        let td = rig.pelvis_over(self.x1);
+        let td = rig.pelvis_on(self.x1, rig.level(self.x1, self.y1));
         let free = |ankle: Vec2| FootGoal::Free { ankle, pitch: 0.0 };
-        let down = |ankle: Vec2| FootGoal::Planted {
-            toe: rig.toe_for(ankle.x, 0.0),
+        // A foot set down at the take-off's level (`y0`) or the landing's.
+        let down_on = |ankle: Vec2, level: f32| FootGoal::Planted {
+            toe: rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, level)),
             heel: 0.0,
         };
+        let down = |ankle: Vec2| down_on(ankle, self.y1);
         // How far a foot not on the ground is drawn up.
         let tuck = Vec2::new(0.0, (g.tuck_knee / PI) * 0.5 * (rig.stand - rig.ankle_h));
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
@@ -1090,7 +1207,7 @@ impl<'a> Plan<'a> {
                             pitch: self.start_pitch(side) * (1.0 - smooth(k)),
                         }
                     } else {
-                        down(to)
+                        down_on(to, self.y0)
                     };
                 }
             }
@@ -1104,7 +1221,15 @@ impl<'a> Plan<'a> {
             )
         } else if u <= b {
             let w = (u - a) / (b - a);
-            let rise = 4.0 * self.motion.height * w * (1.0 - w);
+            // The pelvis's height, and how far it is above the straight
+            // line the feet follow from take-off to landing.
+            let (pelvis_y, rise) = if rig.surface.is_none() {
+                let rise = 4.0 * self.motion.height * w * (1.0 - w);
+                (stand - rise, rise)
+            } else {
+                let y = self.ballistic(w, lo, td);
+                (y, lo.y + (td.y - lo.y) * smooth(w) - y)
+            };
             for side in [Side::Near, Side::Far] {
                 // A foot that pushed off leaves on its toe, the heel lift
                 // it stood on unwinding over the flight.
@@ -1130,7 +1255,7 @@ impl<'a> Plan<'a> {
                     pitch: from_pitch * (1.0 - smooth(w)),
                 };
             }
-            Vec2::new(lo.x + (td.x - lo.x) * w, stand - rise)
+            Vec2::new(lo.x + (td.x - lo.x) * w, pelvis_y)
         } else {
             // Land and absorb; the other foot comes down through it.
             let v = (u - b) / (1.0 - b);
@@ -1170,6 +1295,58 @@ impl<'a> Plan<'a> {
             split,
             ..self.upright(pelvis, upper, feet)
         }
+    }
+
+    /// The pelvis's y at flight time w over terrain, from `lo` (the
+    /// take-off pelvis) to `td` (the landing's), the pelvis travelling
+    /// along x at a constant speed between them.
+    ///
+    /// - A fall stays level until its ankles pass the take-off surface's
+    ///   edge, then drops under g = 2Δ / T² (terrain.md), Δ the drop and T
+    ///   the time from the edge to the landing: y = y₀ + Δ·τ², τ the share
+    ///   of T gone.
+    /// - Any other flight is ballistic through the drawn apex, `height`
+    ///   above the higher end (terrain.md: an airborne gesture is sized by
+    ///   its apex above the higher end): with the apex h₁ above take-off
+    ///   and h₂ above landing, the rise takes r = √h₁ / (√h₁ + √h₂) of the
+    ///   flight, g = 2h₁ / (rT)² = 2h₂ / ((1 − r)T)², one parabola.
+    ///   Between equal heights this is the flat 4h·w(1 − w).
+    fn ballistic(&self, w: f32, lo: Vec2, td: Vec2) -> f32 {
+        let (p0, p1) = (lo.y, td.y);
+        if self.motion.kind == MotionKind::Fall {
+            let we = self.fall_edge(lo, td);
+            let tau = ((w - we) / (1.0 - we)).max(0.0);
+            return p0 + (p1 - p0) * tau * tau;
+        }
+        let apex = p0.min(p1) - self.motion.height.max(0.0);
+        let (h1, h2) = ((p0 - apex).max(0.0), (p1 - apex).max(0.0));
+        let (s1, s2) = (h1.sqrt(), h2.sqrt());
+        let r = if s1 + s2 > 1e-6 { s1 / (s1 + s2) } else { 0.5 };
+        if r > 0.0 && w <= r {
+            let k = (r - w) / r;
+            p0 - h1 * (1.0 - k * k)
+        } else {
+            let k = (w - r) / (1.0 - r).max(1e-6);
+            apex + h2 * k * k
+        }
+    }
+
+    /// The share of a fall's flight at which its ankles pass the edge of
+    /// the surface it leaves: where the surface under them drops more than
+    /// [`FALL_EDGE`] below the take-off's level.
+    fn fall_edge(&self, lo: Vec2, td: Vec2) -> f32 {
+        let rig = self.rig;
+        let (a0, a1) = (
+            lo.x - rig.pelvis_over_ankle.x,
+            td.x - rig.pelvis_over_ankle.x,
+        );
+        let span = a1 - a0;
+        let steps = span.abs().ceil().max(1.0) as usize;
+        (0..=steps)
+            .map(|k| k as f32 / steps as f32)
+            .find(|&w| rig.level(a0 + span * w, self.y0) > self.y0 + FALL_EDGE * rig.h)
+            .unwrap_or(0.0)
+            .min(FALL_EDGE_LATEST)
     }
 
     /// A jump that turns a whole turn per loop about the centre of mass,
@@ -1277,7 +1454,23 @@ impl<'a> Plan<'a> {
         .map(|j| posed.joint(j).y)
         .into_iter()
         .fold(f32::MIN, f32::max);
-        let below = lowest - (self.rig.ground - FLIP_CLEARANCE);
+        let below = if self.rig.surface.is_none() {
+            lowest - (self.rig.ground - FLIP_CLEARANCE)
+        } else {
+            // Over terrain, each foot joint against the surface under it.
+            [
+                Joint::NearAnkle,
+                Joint::NearToe,
+                Joint::FarAnkle,
+                Joint::FarToe,
+            ]
+            .map(|j| {
+                let p = posed.joint(j);
+                p.y - (self.rig.floor_under(p) - FLIP_CLEARANCE)
+            })
+            .into_iter()
+            .fold(f32::MIN, f32::max)
+        };
         Body {
             pelvis: body.pelvis - Vec2::new(0.0, below.max(0.0)),
             ..body
@@ -1303,8 +1496,8 @@ impl<'a> Plan<'a> {
             swing: self.swing,
             feet: [folded, folded],
             split: None,
-            together: self.motion.kind.is_airborne(),
-            sit: self.motion.kind.is_airborne(),
+            together: self.motion.kind.leaves_the_ground(),
+            sit: self.motion.kind.leaves_the_ground(),
             landing: None,
             leaving: None,
             shift: Vec2::ZERO,
@@ -1343,7 +1536,7 @@ impl<'a> Plan<'a> {
         // over the landing (as `flight` has it), in the flip's own body.
         let lift_off = self.pushoff(self.flight_feet().0[0]);
         let lo = Vec2::new(lift_off.x + rig.pelvis_over_ankle.x, self.stand_y());
-        let td = rig.pelvis_over(self.x1);
+        let td = rig.pelvis_on(self.x1, rig.level(self.x1, self.y1));
         let c0 = lo + self.com_of(&self.flip_body(0.0));
         let c1 = td + self.com_of(&self.flip_body(1.0));
         let (xc, hc) = match self.motion.loop_centre {
@@ -1353,7 +1546,8 @@ impl<'a> Plan<'a> {
         // Through the loop's centre at the moment of flight whose chord
         // point is nearest it (so the bump is mostly upward), kept away
         // from the ends so take-off and landing stay gentle.
-        let centre = Vec2::new(xc, rig.ground - hc);
+        // (Over terrain, above the higher end.)
+        let centre = Vec2::new(xc, self.y0.min(self.y1) - hc);
         let chord = |w: f32| c0.lerp(c1, w);
         let d = c1 - c0;
         let wc = if d.length_squared() > 1.0 {

@@ -254,7 +254,9 @@ impl Anatomy {
             };
             let ankle = self.ankle_for(toe, heel);
             let leg = super::ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
-            worst = worst.max(min - self.ankle_reading(side, leg.ankle - leg.knee, heel));
+            worst = worst.max(
+                min - self.ankle_reading(side, leg.ankle - leg.knee, self.pitch_of(toe, heel)),
+            );
         }
         worst
     }

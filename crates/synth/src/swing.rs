@@ -140,7 +140,8 @@ impl Anatomy {
         let read = wrap(self.rest.knee[i] + knee);
         let knee = knee + self.limits.kept(Measure::Knee).clamp_turn(read) - read;
         let ankle_range = self.limits.kept(Measure::Ankle);
-        let floor = self.ground - clear;
+        // (Over terrain, the surface under each of ankle and toe.)
+        let floor = |p: Vec2| self.floor_under(p) - clear;
         let sk = &self.skeleton;
         let r_thigh = sk.rest_angle(Bone::of(Link::UpperLeg, side));
         let r_shin = sk.rest_angle(Bone::of(Link::LowerLeg, side));
@@ -156,7 +157,7 @@ impl Anatomy {
             let read = self.ankle_reading(side, ankle - k, pitch);
             let pitch = pitch + ankle_range.clamp_turn(read) - read;
             let toe = ankle + doodle_character::turn(self.foot, -self.fwd * pitch);
-            (ankle.y.max(toe.y) - floor, pitch)
+            ((ankle.y - floor(ankle)).max(toe.y - floor(toe)), pitch)
         };
         let flexed = |d: f32| (flex + 0.5 * d, knee + d, lowest(d).1);
         if lowest(0.0).0 <= 0.0 {
