@@ -203,12 +203,16 @@ impl Anatomy {
     }
 
     /// The heel lift that lays a foot on the surface under it, radians: a
-    /// planted foot's `heel` is counted from it. The foot lies along the
-    /// line from where its heel meets the surface to where its toe does,
-    /// so on a ramp it lies along the ramp and in the corner at a ramp's
+    /// planted foot's `heel` is counted from it. The foot pivots about its
+    /// toe's contact until its sole meets the surface behind (the least
+    /// heel height at which no point of the surface under the sole is above
+    /// it): on a ramp it lies along the ramp, in the corner at a ramp's
     /// foot it bridges the corner rather than tipping onto the ramp and
-    /// hovering over the floor behind it; where that line is steeper than
-    /// walkable (a step edge or a face) the foot stays level (0).
+    /// hovering over the floor behind, and with its toe on a tread above a
+    /// riser it stays level, its heel over the step below (terrain.md: "on
+    /// a step edge, the toe takes the edge"). Steeper than walkable (its
+    /// toe past an edge going down) it stays level too (0), and
+    /// [`Anatomy::toe_on`] rests the sole on the edge.
     pub fn slope_pitch(&self, toe: Vec2) -> f32 {
         let Some(s) = &self.surface else {
             return 0.0;
@@ -216,14 +220,16 @@ impl Anatomy {
         let contact = toe + Vec2::new(0.0, self.toe_h);
         let at_toe = s.under(contact, UNDER_TOLERANCE * self.h).y;
         let length = self.foot.x.abs() * (1.0 + SOLE_BACK);
-        let heel_x = contact.x - self.fwd * length;
-        let at_heel = self.level(heel_x, at_toe);
-        // dy/dx, y down: negative where the surface climbs to the right.
-        let slope = (at_toe - at_heel) / (contact.x - heel_x);
-        if slope.abs().atan().to_degrees() <= WALKABLE_DEG {
-            // Facing right, a surface climbing to the right lifts the toe:
-            // a negative heel lift.
-            (slope * self.fwd).atan()
+        // How far the heel must stand above the toe, per px back from it.
+        let rise = (1..=SOLE_POINTS)
+            .map(|k| {
+                let d = length * k as f32 / SOLE_POINTS as f32;
+                (at_toe - self.level(contact.x - self.fwd * d, at_toe)) / d
+            })
+            .fold(f32::NEG_INFINITY, f32::max);
+        let lift = rise.atan();
+        if lift.abs().to_degrees() <= WALKABLE_DEG {
+            lift
         } else {
             0.0
         }
@@ -366,6 +372,9 @@ impl Anatomy {
     pub(super) fn plant(&self, side: Side, hip: Vec2, toe: Vec2, heel: f32) -> (ik::Leg, f32) {
         let reach = (self.thigh + self.shin) * 0.999;
         let range = self.limits.kept(super::limits::Measure::Ankle);
+        // The most the heel lifts: the ankle's plantarflexion, counted
+        // from the slope the lift is counted from (over terrain).
+        let top = range.max - self.pitch_of(toe, 0.0);
         let solve = |lift: f32| {
             let ankle = self.ankle_for(toe, lift);
             ik::solve(hip, ankle, self.thigh, self.shin, self.fwd)
@@ -373,7 +382,7 @@ impl Anatomy {
         let short = |lift: f32| hip.distance(self.ankle_for(toe, lift)) > reach;
         let mut floor = heel;
         if short(heel) {
-            let (mut lo, mut hi) = (heel, range.max.max(heel));
+            let (mut lo, mut hi) = (heel, top.max(heel));
             if short(hi) {
                 return (solve(hi), hi);
             }
@@ -401,7 +410,7 @@ impl Anatomy {
             // reaches (nor, for dorsiflexion, below what was asked: a foot
             // plantarflexed past its range lowers its heel).
             let lowest = if read > range.max { 0.0 } else { floor };
-            let mut next = want.clamp(lowest.min(range.max), range.max.max(floor));
+            let mut next = want.clamp(lowest.min(top), top.max(floor));
             if next < floor && short(next) {
                 next = floor;
             }

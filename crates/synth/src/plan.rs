@@ -264,6 +264,10 @@ const RISER_SAMPLES: usize = 15;
 /// to clear ([`Plan::over_a_rise`]).
 const RISE_BUMP: f32 = 0.02;
 
+/// A step landing this much lower than it leaves, in H, comes down
+/// ([`Plan::descends`]): more than a hand's waver over level ground.
+const DESCENT: f32 = 0.01;
+
 /// A fall leaves its take-off surface where the surface under the ankle
 /// drops more than this below it, in H: more than a walkable step down
 /// (terrain.md: 0.2 H), so a fall over a stair's tread does not count it.
@@ -420,7 +424,7 @@ impl<'a> Plan<'a> {
         // normative swing is a forward one, and a backward leg's straight
         // knee lerped behind the body scrapes its toe, which only a knee
         // snapped up by tens of degrees in a key would clear.
-        if self.dir * self.rig.fwd < 0.0 || self.over_a_rise() {
+        if self.dir * self.rig.fwd < 0.0 || self.over_a_rise() || self.descends() {
             return;
         }
         let leg_at = |u: f32| {
@@ -461,6 +465,14 @@ impl<'a> Plan<'a> {
             let x = from + (self.x1 - from) * w;
             l0 + (l1 - l0) * w - self.rig.level(x, top) > RISE_BUMP * self.rig.h
         })
+    }
+
+    /// Whether a step comes down to a lower surface (never on the ground
+    /// line): it keeps the foot path too, as walking backward does. (The
+    /// joint-space swing's set-down down a 20° ramp reached past its
+    /// spot and the toe came back 30 px in a key: 9.5 px of skate.)
+    fn descends(&self) -> bool {
+        self.rig.surface.is_some() && self.y1 > self.y0 + DESCENT * self.rig.h
     }
 
     /// The floor a swinging toe at x clears on terrain: the surface under
@@ -579,6 +591,7 @@ impl<'a> Plan<'a> {
         // follow its lift (a target out of reach would drag the toe).
         let reach = (self.rig.thigh + self.rig.shin) * RELEASE_REACH;
         let ankle_max = self.rig.limits.kept(super::limits::Measure::Ankle).max;
+        let ankle_min = self.rig.limits.kept(super::limits::Measure::Ankle).min;
         (0..=100)
             .map(|i| i as f32 / 100.0)
             .find(|&u| {
@@ -596,7 +609,13 @@ impl<'a> Plan<'a> {
                     leg.ankle - leg.knee,
                     self.rig.pitch_of(toe, lift),
                 );
-                hip.distance(ankle) > reach || read > ankle_max
+                // Over terrain, or only on a heel raised past what the
+                // ankle's dorsiflexion allows: the trailing foot of a step
+                // down a slope, above the body as it lowers onto the
+                // landing, pushes off rather than fold its knee to 100°
+                // and dorsiflex 13° past its limit (a 20° ramp).
+                let dorsiflexed = self.rig.surface.is_some() && read < ankle_min;
+                hip.distance(ankle) > reach || read > ankle_max || dorsiflexed
             })
             .unwrap_or(f32::INFINITY)
     }

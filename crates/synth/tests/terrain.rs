@@ -35,7 +35,8 @@ fn stroke(pts: &[(f32, f32)]) -> Stroke {
     )
 }
 
-/// A motion as the reader gives it: the pen's progress even in time.
+/// A motion as the reader gives it, the pen's progress easing in and out
+/// (a hand slows where it touches down and takes off).
 #[allow(clippy::too_many_arguments)]
 fn motion(
     kind: MotionKind,
@@ -48,7 +49,8 @@ fn motion(
     let progress = (0..=20)
         .map(|k| {
             let w = k as f64 / 20.0;
-            (t0 + (t1 - t0) * w, distance.max(1.0) * w as f32)
+            let eased = w * w * (3.0 - 2.0 * w);
+            (t0 + (t1 - t0) * w, distance.max(1.0) * eased as f32)
         })
         .collect();
     Motion {
@@ -607,4 +609,53 @@ fn a_walk_up_and_down_stairs_keeps_its_feet_on_the_treads() {
         "stairs: {outside_up} frames outside a joint limit up, {} down",
         report.outside
     );
+}
+
+#[test]
+#[ignore]
+fn debug_scene() {
+    let h = Character::builtin().height;
+    let which = std::env::var("SCENE").unwrap_or_default();
+    let (terrain, from) = if which == "down" {
+        let rise = 900.0 * 20f32.to_radians().tan();
+        (
+            vec![stroke(&[
+                (100.0, GROUND - rise),
+                (1000.0, GROUND),
+                (1400.0, GROUND),
+            ])],
+            150.0,
+        )
+    } else {
+        (vec![stairs(4, 0.15 * h, 0.5 * h)], 300.0 - 0.5 * h)
+    };
+    let surface = Surface::new(&terrain, GROUND);
+    let motions = walk(&surface, from, 0.5 * h, 8, 0.5);
+    for m in &motions {
+        println!("{:.0}->{:.0} {:?} {:?}", m.x0, m.x1, m.y0, m.y1);
+    }
+    let scene = Scene::new(&terrain, Vec2::new(from, surface.highest(from)), motions);
+    let gauge =
+        doodle_synth::measure::Gauge::new(&scene.character.skeleton, scene.character.facing.sign());
+    let frames = scene.frames();
+    for w in frames.windows(2) {
+        let (t, j) = (&w[0].0, &w[0].1);
+        let a = gauge.angles(j);
+        let toe = j[Joint::NearToe as usize];
+        let far = j[Joint::FarToe as usize];
+        let moved = toe.distance(w[1].1[Joint::NearToe as usize]);
+        let fmoved = far.distance(w[1].1[Joint::FarToe as usize]);
+        println!(
+            "{t:.3} ankle {:.1} {:.1} knee {:.1} {:.1} hip {:.1} {:.1} near {toe} {moved:.2} {:.1} far {far} {fmoved:.2} {:.1} pelvis {}",
+            a.ankle[0].to_degrees(),
+            a.ankle[1].to_degrees(),
+            a.knee[0].to_degrees(),
+            a.knee[1].to_degrees(),
+            a.hip[0].to_degrees(),
+            a.hip[1].to_degrees(),
+            scene.under(toe),
+            scene.under(far),
+            j[Joint::Pelvis as usize]
+        );
+    }
 }
