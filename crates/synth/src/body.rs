@@ -52,6 +52,16 @@ const SOLE_POINTS: usize = 6;
 /// toe to there.
 const SOLE_BACK: f32 = 0.3;
 
+/// The most a planted foot is pitched toe-up to a slope climbing ahead of
+/// it, degrees: well inside the ankle's 20° of dorsiflexion
+/// (`assets/limits.ron`), so a foot up a steeper slope stands with its heel
+/// a little off the surface rather than at the limit, where a shank
+/// tilting forward over it had nothing left (terrain.md: "pitched to the
+/// slope within the ankle's limits"; at the limit, a jump's landing on a
+/// 20° ramp stood its knees at 77°, the walk after it on its toes, a 71°
+/// knee step in one key).
+const TOE_UP: f32 = 12.0;
+
 /// What one foot is doing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum FootGoal {
@@ -229,7 +239,7 @@ impl Anatomy {
             .fold(f32::NEG_INFINITY, f32::max);
         let lift = rise.atan();
         if lift.abs().to_degrees() <= WALKABLE_DEG {
-            lift
+            lift.max(-TOE_UP.to_radians())
         } else {
             0.0
         }

@@ -415,8 +415,9 @@ fn landings(
 
 /// Over terrain, each landing's feet against the surface it lands on
 /// (terrain.md: "at the height of the landing surface"): at the motion's
-/// end, the landing toe nearest its surface, px off it, and that surface
-/// against the doodle's `y1` where the reader gave one.
+/// end, the landing foot nearest its surface, its toe's px off the
+/// surface under it, and the surface under its ankle against the doodle's
+/// `y1` where the reader gave one.
 fn landing_heights(
     anim: &Animation,
     frames: &[Frame],
@@ -430,15 +431,20 @@ fn landing_heights(
             continue;
         }
         let f = &frames[frame_at(s.end, frames)];
-        let off = [Joint::NearToe, Joint::FarToe]
-            .map(|j| {
-                let p = f.joints[j as usize];
-                let surface = floor(p);
-                let drawn = m.y1.map_or(0.0, |y1| (surface - y1).abs());
-                (p.y - surface).abs().max(drawn)
-            })
-            .into_iter()
-            .fold(f32::INFINITY, f32::min);
+        let off = [
+            (Joint::NearAnkle, Joint::NearToe),
+            (Joint::FarAnkle, Joint::FarToe),
+        ]
+        .map(|(a, t)| {
+            let (ankle, toe) = (f.joints[a as usize], f.joints[t as usize]);
+            // The toe on the surface under it, and that surface, under
+            // the ankle (at x1, as the doodle's y1 is), at y1.
+            let drawn =
+                m.y1.map_or(0.0, |y1| (floor(Vec2::new(ankle.x, toe.y)) - y1).abs());
+            (toe.y - floor(toe)).abs().max(drawn)
+        })
+        .into_iter()
+        .fold(f32::INFINITY, f32::min);
         worse(&mut worst, off, || {
             format!("motion {} ({}) ending {:.2} s", s.index + 1, m.kind, s.end)
         });

@@ -264,6 +264,13 @@ const RISER_SAMPLES: usize = 15;
 /// to clear ([`Plan::over_a_rise`]).
 const RISE_BUMP: f32 = 0.02;
 
+/// Degrees past the ankle's kept dorsiflexion at which a stance foot over
+/// terrain pushes off ([`Plan::find_release`]): more than the plant's
+/// corrections leave of a foot they can hold (it reads at the limit, not
+/// past it; released at once there, a stance foot that a jump had just
+/// set down on a ramp straightened its knee 70° in a key).
+const RELEASE_DORSIFLEXION: f32 = 2.0;
+
 /// A step landing this much lower than it leaves, in H, comes down
 /// ([`Plan::descends`]): more than a hand's waver over level ground.
 const DESCENT: f32 = 0.01;
@@ -609,12 +616,13 @@ impl<'a> Plan<'a> {
                     leg.ankle - leg.knee,
                     self.rig.pitch_of(toe, lift),
                 );
-                // Over terrain, or only on a heel raised past what the
-                // ankle's dorsiflexion allows: the trailing foot of a step
-                // down a slope, above the body as it lowers onto the
-                // landing, pushes off rather than fold its knee to 100°
+                // Coming down over terrain, or only on a heel raised past
+                // what the ankle's dorsiflexion allows: the trailing foot
+                // of a step down a slope, above the body as it lowers onto
+                // the landing, pushes off rather than fold its knee to 100°
                 // and dorsiflex 13° past its limit (a 20° ramp).
-                let dorsiflexed = self.rig.surface.is_some() && read < ankle_min;
+                let dorsiflexed =
+                    self.descends() && read < ankle_min - RELEASE_DORSIFLEXION.to_radians();
                 hip.distance(ankle) > reach || read > ankle_max || dorsiflexed
             })
             .unwrap_or(f32::INFINITY)

@@ -659,3 +659,93 @@ fn debug_scene() {
         );
     }
 }
+
+#[test]
+#[ignore]
+fn debug_sample() {
+    let name = std::env::var("SAMPLE").unwrap();
+    let (lo, hi): (f32, f32) = (
+        std::env::var("LO").unwrap().parse().unwrap(),
+        std::env::var("HI").unwrap().parse().unwrap(),
+    );
+    let path = format!("{}/../../sketches/{name}.ron", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let sketch = doodle_sketch::parse(&text, &path).unwrap();
+    let anim = doodle_synth::animate(&sketch).unwrap();
+    for m in &anim.reading.motions {
+        println!(
+            "{} {:.3}-{:.3}",
+            m.kind,
+            anim.settings.clip_time(m.t0),
+            anim.settings.clip_time(m.t1)
+        );
+    }
+    let gauge =
+        doodle_synth::measure::Gauge::new(&anim.character.skeleton, anim.character.facing.sign());
+    let mut sampler = Sampler::new(&anim.clip);
+    let mut t = lo;
+    while t <= hi {
+        let j = anim
+            .character
+            .skeleton
+            .forward(&sampler.pose(t))
+            .joints
+            .to_vec();
+        let a = gauge.angles(&j);
+        println!(
+            "{t:.3} ankle {:.1} {:.1} knee {:.1} {:.1} hip {:.1} {:.1} near {} far {} pelvis {}",
+            a.ankle[0].to_degrees(),
+            a.ankle[1].to_degrees(),
+            a.knee[0].to_degrees(),
+            a.knee[1].to_degrees(),
+            a.hip[0].to_degrees(),
+            a.hip[1].to_degrees(),
+            j[Joint::NearToe as usize],
+            j[Joint::FarToe as usize],
+            j[Joint::Pelvis as usize]
+        );
+        t += 1.0 / 120.0;
+    }
+}
+
+#[test]
+#[ignore]
+fn debug_sample_flat() {
+    for name in ["fall", "ramp", "stairs", "platform"] {
+        let path = format!("{}/../../sketches/{name}.ron", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let sketch = doodle_sketch::parse(&text, &path).unwrap();
+        let anim = doodle_synth::animate(&sketch).unwrap();
+        let mut motions = anim.reading.motions.clone();
+        for m in &mut motions {
+            m.y0 = None;
+            m.y1 = None;
+        }
+        let clip = doodle_synth::synthesize(&anim.character, anim.settings, &motions).clip();
+        let flat = Animation {
+            clip,
+            surface: Surface::flat(GROUND),
+            reading: Reading {
+                motions,
+                ..anim.reading.clone()
+            },
+            ..anim.clone()
+        };
+        let r = check::check(&flat, Limits::builtin());
+        let step = r
+            .figures
+            .iter()
+            .find(|f| f.name == "largest key-to-key step")
+            .unwrap();
+        let r2 = check::check(&anim, Limits::builtin());
+        let step2 = r2
+            .figures
+            .iter()
+            .find(|f| f.name == "largest key-to-key step")
+            .unwrap();
+        println!(
+            "{name}: flat {:.1} at {} | terrain {:.1} at {}",
+            step.value, step.at, step2.value, step2.at
+        );
+    }
+}
