@@ -140,6 +140,10 @@ const TOE_CLEARANCE: f32 = 0.012;
 const PRE_SWING: f32 = 0.15;
 const PRE_SWING_HEEL: f32 = 35.0;
 
+/// The share of the pre-swing after which, over terrain, the body stops
+/// adapting to the leg about to leave (see [`Plan::step`]).
+const PRE_SWING_UNLOAD: f32 = 0.5;
+
 /// The least time the pre-swing's heel rise takes, seconds: rising in one
 /// key bent the knee 60° at once.
 const PRE_SWING_TIME: f32 = 0.06;
@@ -643,7 +647,17 @@ impl<'a> Plan<'a> {
         // the pelvis instead, the stance leg of a step up a 20° ramp,
         // ahead of the pelvis and higher, folded its knee to 90° to keep
         // the ankle within its dorsiflexion.)
-        let base = self.y0 + (self.y1 - self.y0) * s;
+        // (Coming down, by the set-down: the landing leg reaches its spot
+        // below as on level ground, where the pelvis stands over the
+        // landing's level by then; later, down a 20° ramp the straight
+        // leg reached 9 px short on its toe, the ankle 5° past its
+        // plantarflexion.)
+        let handed = if self.descends() {
+            (s / SET_DOWN).min(1.0)
+        } else {
+            s
+        };
+        let base = self.y0 + (self.y1 - self.y0) * handed;
         Vec2::new(x, base - self.rig.stand + self.upper(u, t).bob * self.rig.h)
     }
 
@@ -852,7 +866,20 @@ impl<'a> Plan<'a> {
                 toe,
                 heel: h0 + (toe_off_pitch - h0) * k,
             };
-            return self.stance(u, t, pelvis, upper, feet);
+            let body = self.stance(u, t, pelvis, upper, feet);
+            if self.rig.surface.is_none() {
+                return body;
+            }
+            // Over terrain the body stops adapting to the trailing leg
+            // over the pre-swing's end, as it starts to as a foot sets
+            // down (`Body::landing`): held to the end, a trailing leg just
+            // out of reach on its toe lowered the pelvis 15 px in the last
+            // key before the toe left (stairs 0.15 H high).
+            let w = smooth((s / s_off - PRE_SWING_UNLOAD) / (1.0 - PRE_SWING_UNLOAD));
+            return Body {
+                landing: Some((self.swing, 1.0 - w)),
+                ..body
+            };
         }
         let from = match preswing {
             Some((toe, _)) => rig.ankle_for(toe, toe_off_pitch),

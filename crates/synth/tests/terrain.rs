@@ -567,8 +567,8 @@ fn walk_over(name: &str, terrain: &[Stroke], from: f32, step: f32, n: usize) -> 
 
 #[test]
 fn a_walk_down_a_20_degree_ramp_keeps_its_feet_on_the_ramp() {
-    // From the top of the ramp down to the floor, facing left... the
-    // built-in character faces right, so the ramp climbs to the left here.
+    // From the top of the ramp down to the floor: the built-in character
+    // faces right, so the ramp climbs to the left here.
     let rise = 900.0 * 20f32.to_radians().tan();
     let terrain = [stroke(&[
         (100.0, GROUND - rise),
@@ -577,12 +577,13 @@ fn a_walk_down_a_20_degree_ramp_keeps_its_feet_on_the_ramp() {
     ])];
     let (below, report) = walk_over("ramp 20° down", &terrain, 150.0, 0.5, 12);
     assert!(below <= PENETRATION, "{below} px below");
-    // (Joint limits down a ramp are not yet held: see docs/terrain.md,
-    // "What is left"; the count is printed.)
-    println!(
-        "ramp 20° down: {} frames outside a joint limit",
-        report.outside
-    );
+    assert_eq!(report.outside, 0, "joint limits: {:?}", report.worst);
+    let skate = report
+        .figures
+        .iter()
+        .find(|f| f.name == "foot skate")
+        .unwrap();
+    assert!(skate.ok, "{skate:?}");
 }
 
 #[test]
@@ -593,7 +594,7 @@ fn a_walk_up_and_down_stairs_keeps_its_feet_on_the_treads() {
     let up = [stairs(4, 0.15 * h, 0.5 * h)];
     let (below, report) = walk_over("stairs up", &up, 300.0 - 0.5 * h, 0.5, 6);
     assert!(below <= PENETRATION, "{below} px below, going up");
-    let outside_up = report.outside;
+    assert_eq!(report.outside, 0, "joint limits up: {:?}", report.worst);
     // Down: the same stairs mirrored.
     let mirrored: Vec<(f32, f32)> = up[0]
         .points
@@ -605,147 +606,5 @@ fn a_walk_up_and_down_stairs_keeps_its_feet_on_the_treads() {
     let top = 1400.0 - 300.0 - 4.0 * 0.5 * h;
     let (below, report) = walk_over("stairs down", &down, top - 0.25 * h, 0.5, 6);
     assert!(below <= PENETRATION, "{below} px below, going down");
-    println!(
-        "stairs: {outside_up} frames outside a joint limit up, {} down",
-        report.outside
-    );
-}
-
-#[test]
-#[ignore]
-fn debug_scene() {
-    let h = Character::builtin().height;
-    let which = std::env::var("SCENE").unwrap_or_default();
-    let (terrain, from) = if which == "down" {
-        let rise = 900.0 * 20f32.to_radians().tan();
-        (
-            vec![stroke(&[
-                (100.0, GROUND - rise),
-                (1000.0, GROUND),
-                (1400.0, GROUND),
-            ])],
-            150.0,
-        )
-    } else {
-        (vec![stairs(4, 0.15 * h, 0.5 * h)], 300.0 - 0.5 * h)
-    };
-    let surface = Surface::new(&terrain, GROUND);
-    let motions = walk(&surface, from, 0.5 * h, 8, 0.5);
-    for m in &motions {
-        println!("{:.0}->{:.0} {:?} {:?}", m.x0, m.x1, m.y0, m.y1);
-    }
-    let scene = Scene::new(&terrain, Vec2::new(from, surface.highest(from)), motions);
-    let gauge =
-        doodle_synth::measure::Gauge::new(&scene.character.skeleton, scene.character.facing.sign());
-    let frames = scene.frames();
-    for w in frames.windows(2) {
-        let (t, j) = (&w[0].0, &w[0].1);
-        let a = gauge.angles(j);
-        let toe = j[Joint::NearToe as usize];
-        let far = j[Joint::FarToe as usize];
-        let moved = toe.distance(w[1].1[Joint::NearToe as usize]);
-        let fmoved = far.distance(w[1].1[Joint::FarToe as usize]);
-        println!(
-            "{t:.3} ankle {:.1} {:.1} knee {:.1} {:.1} hip {:.1} {:.1} near {toe} {moved:.2} {:.1} far {far} {fmoved:.2} {:.1} pelvis {}",
-            a.ankle[0].to_degrees(),
-            a.ankle[1].to_degrees(),
-            a.knee[0].to_degrees(),
-            a.knee[1].to_degrees(),
-            a.hip[0].to_degrees(),
-            a.hip[1].to_degrees(),
-            scene.under(toe),
-            scene.under(far),
-            j[Joint::Pelvis as usize]
-        );
-    }
-}
-
-#[test]
-#[ignore]
-fn debug_sample() {
-    let name = std::env::var("SAMPLE").unwrap();
-    let (lo, hi): (f32, f32) = (
-        std::env::var("LO").unwrap().parse().unwrap(),
-        std::env::var("HI").unwrap().parse().unwrap(),
-    );
-    let path = format!("{}/../../sketches/{name}.ron", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap();
-    let sketch = doodle_sketch::parse(&text, &path).unwrap();
-    let anim = doodle_synth::animate(&sketch).unwrap();
-    for m in &anim.reading.motions {
-        println!(
-            "{} {:.3}-{:.3}",
-            m.kind,
-            anim.settings.clip_time(m.t0),
-            anim.settings.clip_time(m.t1)
-        );
-    }
-    let gauge =
-        doodle_synth::measure::Gauge::new(&anim.character.skeleton, anim.character.facing.sign());
-    let mut sampler = Sampler::new(&anim.clip);
-    let mut t = lo;
-    while t <= hi {
-        let j = anim
-            .character
-            .skeleton
-            .forward(&sampler.pose(t))
-            .joints
-            .to_vec();
-        let a = gauge.angles(&j);
-        println!(
-            "{t:.3} ankle {:.1} {:.1} knee {:.1} {:.1} hip {:.1} {:.1} near {} far {} pelvis {}",
-            a.ankle[0].to_degrees(),
-            a.ankle[1].to_degrees(),
-            a.knee[0].to_degrees(),
-            a.knee[1].to_degrees(),
-            a.hip[0].to_degrees(),
-            a.hip[1].to_degrees(),
-            j[Joint::NearToe as usize],
-            j[Joint::FarToe as usize],
-            j[Joint::Pelvis as usize]
-        );
-        t += 1.0 / 120.0;
-    }
-}
-
-#[test]
-#[ignore]
-fn debug_sample_flat() {
-    for name in ["fall", "ramp", "stairs", "platform"] {
-        let path = format!("{}/../../sketches/{name}.ron", env!("CARGO_MANIFEST_DIR"));
-        let text = std::fs::read_to_string(&path).unwrap();
-        let sketch = doodle_sketch::parse(&text, &path).unwrap();
-        let anim = doodle_synth::animate(&sketch).unwrap();
-        let mut motions = anim.reading.motions.clone();
-        for m in &mut motions {
-            m.y0 = None;
-            m.y1 = None;
-        }
-        let clip = doodle_synth::synthesize(&anim.character, anim.settings, &motions).clip();
-        let flat = Animation {
-            clip,
-            surface: Surface::flat(GROUND),
-            reading: Reading {
-                motions,
-                ..anim.reading.clone()
-            },
-            ..anim.clone()
-        };
-        let r = check::check(&flat, Limits::builtin());
-        let step = r
-            .figures
-            .iter()
-            .find(|f| f.name == "largest key-to-key step")
-            .unwrap();
-        let r2 = check::check(&anim, Limits::builtin());
-        let step2 = r2
-            .figures
-            .iter()
-            .find(|f| f.name == "largest key-to-key step")
-            .unwrap();
-        println!(
-            "{name}: flat {:.1} at {} | terrain {:.1} at {}",
-            step.value, step.at, step2.value, step2.at
-        );
-    }
+    assert_eq!(report.outside, 0, "joint limits down: {:?}", report.worst);
 }
