@@ -455,7 +455,16 @@ impl Anatomy {
             let read = self.ankle_reading(side, leg.ankle - leg.knee, pitch);
             let pitch = pitch + ankle_range.clamp_turn(read) - read;
             let toe = leg.ankle + turn(self.foot, -self.fwd * pitch);
-            (leg, pitch, toe.y - floor(toe))
+            // Over terrain the ankle too: rising up through a platform
+            // from below (terrain.md: solid from above only), an ankle a
+            // few px under the platform's line is over it (the surface
+            // under a point is found within 0.1 H), and must clear it.
+            let below = if self.surface.is_none() {
+                toe.y - floor(toe)
+            } else {
+                (toe.y - floor(toe)).max(leg.ankle.y - floor(leg.ankle))
+            };
+            (leg, pitch, below)
         };
         let (leg, pitch_0, below) = reach(target);
         if below <= 1e-3 {

@@ -371,12 +371,32 @@ impl<'a> Plan<'a> {
         let (y0, y1) = if rig.surface.is_none() {
             (rig.ground, rig.ground)
         } else {
-            let stance = match start.feet[idx(start.lead)] {
-                Foot::Planted { toe, .. } => toe.y + rig.toe_h,
-                Foot::Air { ankle, .. } => rig.level(ankle.x, ankle.y + rig.ankle_h),
+            // The take-off is where the stance foot stands, not the
+            // reader's y0 under the pen's touch-down: the two part where a
+            // motion did not take the body where the pen went (a stomp in
+            // place read at a platform's edge left the body on it, and
+            // the fall after it, its y0 on the floor below, dropped the
+            // body through the platform).
+            let foot = start.feet[idx(start.lead)];
+            let ankle = foot.ankle(rig);
+            let stance = match foot {
+                Foot::Planted { toe, .. } => rig.level(ankle.x, toe.y + rig.toe_h),
+                Foot::Air { .. } => rig.level(ankle.x, ankle.y + rig.ankle_h),
             };
-            let y0 = motion.y0.unwrap_or(stance);
-            (y0, motion.y1.unwrap_or_else(|| rig.level(x1, y0)))
+            let y0 = stance;
+            // (A motion in place lands where it took off, whatever the
+            // pen's landing: a stomp in place read at a platform's edge
+            // with its landing on the floor below set its feet on both.)
+            let in_place = matches!(
+                motion.kind,
+                MotionKind::StompInPlace | MotionKind::JumpInPlace | MotionKind::Pause
+            );
+            let y1 = match motion.y1 {
+                _ if in_place => y0,
+                Some(y1) => y1,
+                None => rig.level(x1, y0),
+            };
+            (y0, y1)
         };
         let mut plan = Plan {
             rig,
@@ -1096,7 +1116,9 @@ impl<'a> Plan<'a> {
             if let FootGoal::Planted { toe, heel } = f {
                 toe.x += shift;
                 if rig.surface.is_some() {
-                    toe.y = rig.level(toe.x, level) - rig.toe_h;
+                    // On the surface, its sole resting on an edge it
+                    // slides over rather than through the step behind.
+                    *toe = rig.toe_on(toe.x - rig.foot.x, 0.0, level);
                 }
                 if backward {
                     let phase = if i == 0 { 0.0 } else { PI };
