@@ -25,6 +25,12 @@ use motion_doodle::synth::{Sampler, animate};
 /// Scenes per layout.
 const SCENES: u64 = 30;
 
+/// The most frames outside a joint limit over the scenes: what is measured
+/// now (53 of 15,044, in 5 of the 90 scenes, most in one stairs scene
+/// whose stomp down a riser dorsiflexes its trailing ankle), a ratchet
+/// until they are none.
+const OUTSIDE_RATCHET: usize = 53;
+
 /// The bar (issue 17).
 const PENETRATION: f32 = 1.0;
 const LANDING: f32 = 0.05;
@@ -98,9 +104,13 @@ fn measure(layout: Layout, seed: u64, f: &mut Figures) {
             .map(|(a, toe)| {
                 let (ankle, toe) = (joints[a as usize], joints[toe as usize]);
                 let x = (ankle.x - m.x1).abs();
+                // The toe on the surface under it, or on the edge of the
+                // surface under the ankle (terrain.md: "on a step edge,
+                // the toe takes the edge"); that surface at y1.
                 let y = m.y1.map_or(0.0, |y1| {
                     let surface = under(glam::Vec2::new(ankle.x, toe.y));
-                    (surface - y1).abs().max((toe.y - under(toe)).abs())
+                    let on = (toe.y - under(toe)).abs().min((toe.y - surface).abs());
+                    (surface - y1).abs().max(on)
                 });
                 x.max(y)
             })
@@ -185,4 +195,10 @@ fn terrain_scenes_synthesize_within_the_bar() {
         all.deepest.1
     );
     assert!(landed >= LANDED, "landings {:.1}%", 100.0 * landed);
+    assert!(
+        all.outside <= OUTSIDE_RATCHET,
+        "{} frames outside a joint limit: {:?}",
+        all.outside,
+        all.outside_scenes
+    );
 }

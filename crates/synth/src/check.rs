@@ -437,11 +437,14 @@ fn landing_heights(
         ]
         .map(|(a, t)| {
             let (ankle, toe) = (f.joints[a as usize], f.joints[t as usize]);
-            // The toe on the surface under it, and that surface, under
-            // the ankle (at x1, as the doodle's y1 is), at y1.
-            let drawn =
-                m.y1.map_or(0.0, |y1| (floor(Vec2::new(ankle.x, toe.y)) - y1).abs());
-            (toe.y - floor(toe)).abs().max(drawn)
+            // The toe on the surface under it, or on the edge of the
+            // surface under the ankle (terrain.md: "on a step edge, the
+            // toe takes the edge"); the surface under the ankle (at x1, as
+            // the doodle's y1 is) at y1.
+            let surface = floor(Vec2::new(ankle.x, toe.y));
+            let drawn = m.y1.map_or(0.0, |y1| (surface - y1).abs());
+            let on = (toe.y - floor(toe)).abs().min((toe.y - surface).abs());
+            on.max(drawn)
         })
         .into_iter()
         .fold(f32::INFINITY, f32::min);
