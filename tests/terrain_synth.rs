@@ -26,10 +26,10 @@ use motion_doodle::synth::{Sampler, animate};
 const SCENES: u64 = 30;
 
 /// The most frames outside a joint limit over the scenes: what is measured
-/// now (53 of 15,044, in 5 of the 90 scenes, most in one stairs scene
-/// whose stomp down a riser dorsiflexes its trailing ankle), a ratchet
-/// until they are none.
-const OUTSIDE_RATCHET: usize = 53;
+/// now (48 of 15,044, in 5 of the 90 scenes, 43 in one stairs scene whose
+/// stomps down the risers, read with a stomp in place between them,
+/// dorsiflex an ankle to −65°), a ratchet until they are none.
+const OUTSIDE_RATCHET: usize = 48;
 
 /// The bar (issue 17).
 const PENETRATION: f32 = 1.0;

@@ -48,8 +48,8 @@ pub const FOLLOW: f32 = 0.25;
 const SOLE_POINTS: usize = 6;
 
 /// How far behind the ankle the heel reaches, as a share of the
-/// ankle-to-toe length: the sole checked against the surface runs from the
-/// toe to there.
+/// ankle-to-toe length: the sole a foot pivots on ([`Anatomy::slope_pitch`])
+/// runs from the toe to there.
 const SOLE_BACK: f32 = 0.3;
 
 /// The most a planted foot is pitched toe-up to a slope climbing ahead of
@@ -290,8 +290,12 @@ impl Anatomy {
         // The sole runs back from the toe along the foot as pitched by the
         // slope alone (a raised heel is off the ground anyway).
         let slope = self.slope_pitch(toe);
+        // (Only as far back as the ankle: a foot set down just past a
+        // riser it stepped down, its heel over the tread above, rested on
+        // that edge with its heel and stood 27 px above the tread it
+        // landed on; the ankle and toe are what must not go through.)
         let back = -turn(Vec2::new(self.fwd, 0.0), -self.fwd * slope);
-        let length = self.foot.x.abs() * (1.0 + SOLE_BACK);
+        let length = self.foot.x.abs();
         let floor = toe + Vec2::new(0.0, self.toe_h);
         let raise = (1..=SOLE_POINTS)
             .map(|k| {
