@@ -23,13 +23,13 @@ use motion_doodle::synth::limits::Limits;
 use motion_doodle::synth::{Sampler, animate};
 
 /// Scenes per layout.
-const SCENES: u64 = 30;
+const SCENES: u64 = 100;
 
 /// The most frames outside a joint limit over the scenes: what is measured
-/// now (48 of 15,044, in 5 of the 90 scenes, 43 in one stairs scene whose
-/// stomps down the risers, read with a stomp in place between them,
-/// dorsiflex an ankle to −65°), a ratchet until they are none.
-const OUTSIDE_RATCHET: usize = 48;
+/// now (105 of 48,939, in 22 of the 300 scenes, most where a misread
+/// gesture, a stomp in place between stomps down stairs, leaves a trailing
+/// ankle dorsiflexed), a ratchet until they are none.
+const OUTSIDE_RATCHET: usize = 105;
 
 /// The bar (issue 17).
 const PENETRATION: f32 = 1.0;

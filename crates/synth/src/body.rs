@@ -570,7 +570,14 @@ impl Anatomy {
                 let clamped = self.free_within(side, hip, leg.ankle, torso, split, leg);
                 // (The foot's pitch on screen: its lift plus the slope's.)
                 let pitch = self.pitch_of(toe, lift);
-                let (leg, lift) = if clamped.knee.distance(leg.knee) > 1e-4 {
+                // Over terrain a foot the leg cannot reach even on its toe
+                // (set down on a tread below the one the body stands over)
+                // reaches for it as a free foot does, its toe and ankle
+                // kept out of the surface, rather than hang where the leg
+                // falls short: there it went 10 px into a riser.
+                let short = self.surface.is_some()
+                    && hip.distance(self.ankle_for(toe, lift)) > self.thigh + self.shin;
+                let (leg, lift) = if clamped.knee.distance(leg.knee) > 1e-4 || short {
                     self.free(side, hip, leg.ankle, pitch, torso, split)
                 } else {
                     (leg, pitch)
