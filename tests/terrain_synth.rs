@@ -26,10 +26,10 @@ use motion_doodle::synth::{Sampler, animate};
 const SCENES: u64 = 100;
 
 /// The most frames outside a joint limit over the scenes: what is measured
-/// now (105 of 48,939, in 22 of the 300 scenes, most where a misread
+/// now (104 of 48,939, in 21 of the 300 scenes, most where a misread
 /// gesture, a stomp in place between stomps down stairs, leaves a trailing
 /// ankle dorsiflexed), a ratchet until they are none.
-const OUTSIDE_RATCHET: usize = 105;
+const OUTSIDE_RATCHET: usize = 104;
 
 /// The bar (issue 17).
 const PENETRATION: f32 = 1.0;

@@ -576,7 +576,7 @@ impl Anatomy {
                 // kept out of the surface, rather than hang where the leg
                 // falls short: there it went 10 px into a riser.
                 let short = self.surface.is_some()
-                    && hip.distance(self.ankle_for(toe, lift)) > self.thigh + self.shin;
+                    && hip.distance(self.ankle_for(toe, lift)) > (self.thigh + self.shin) * 0.999;
                 let (leg, lift) = if clamped.knee.distance(leg.knee) > 1e-4 || short {
                     self.free(side, hip, leg.ankle, pitch, torso, split)
                 } else {
