@@ -202,3 +202,33 @@ fn terrain_scenes_synthesize_within_the_bar() {
         all.outside_scenes
     );
 }
+
+#[test]
+fn over_terrain_the_live_pipeline_is_the_file_reading() {
+    // The window's pipeline appends each motion as it becomes final; a
+    // file's is synthesized at once: over terrain too, the same clip (the
+    // start on the surface under the first sample, each take-off from its
+    // stance foot).
+    for layout in Layout::ALL {
+        for seed in HELD_OUT..HELD_OUT + 5 {
+            let s = scene::sample(layout, seed);
+            let sketch = Sketch {
+                ground: s.ground,
+                terrain: s.terrain.clone(),
+                motion: s.drawn.strokes.clone(),
+                ..Sketch::default()
+            };
+            let live = animate(&sketch).expect("reads").clip;
+            let file = motion_doodle::synth::read(&sketch)
+                .expect("reads")
+                .synthesize()
+                .clip;
+            assert_eq!(
+                format!("{live:?}"),
+                format!("{file:?}"),
+                "{} seed {seed}",
+                layout.name()
+            );
+        }
+    }
+}
