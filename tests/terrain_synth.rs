@@ -232,3 +232,34 @@ fn over_terrain_the_live_pipeline_is_the_file_reading() {
         }
     }
 }
+
+#[test]
+fn the_terrain_samples_keep_their_feet_landings_and_joint_limits() {
+    // `sketches/`' terrain scenes through `doodle check`'s measure: no
+    // joint outside its limit, no foot through a surface, every landing
+    // at x1 and on its surface. (Their key-to-key steps are the
+    // synthesizer's on level ground for the same motions: docs/motion.md,
+    // "On terrain".)
+    for name in ["ramp", "stairs", "platform", "fall"] {
+        let path = format!("{}/sketches/{name}.ron", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).expect("the sample exists");
+        let sketch = motion_doodle::sketch::parse(&text, &path).expect("the sample loads");
+        let anim = animate(&sketch).expect("reads");
+        let report = check::check(&anim, Limits::builtin());
+        assert_eq!(report.outside, 0, "{name}: {:?}", report.worst);
+        for figure in [
+            "ground penetration",
+            "foot skate",
+            "landing off x1",
+            "landing off its surface",
+        ] {
+            let f = report
+                .figures
+                .iter()
+                .find(|f| f.name == figure)
+                .expect("a terrain figure");
+            println!("{name}: {figure} {:.3} {}", f.value, f.unit);
+            assert!(f.ok, "{name}: {f:?}");
+        }
+    }
+}
