@@ -140,6 +140,10 @@ const TOE_CLEARANCE: f32 = 0.012;
 const PRE_SWING: f32 = 0.15;
 const PRE_SWING_HEEL: f32 = 35.0;
 
+/// The share of the pre-swing after which, over terrain, the body stops
+/// adapting to the leg about to leave (see [`Plan::step`]).
+const PRE_SWING_UNLOAD: f32 = 0.5;
+
 /// The least time the pre-swing's heel rise takes, seconds: rising in one
 /// key bent the knee 60° at once.
 const PRE_SWING_TIME: f32 = 0.06;
@@ -251,6 +255,39 @@ const LOOP_CENTRE_SHARE: f32 = 0.7;
 /// stay gentle.
 const FLIP_CENTRE_SPAN: (f32, f32) = (0.3, 0.7);
 
+/// How far a swinging toe looks ahead for a rise in the surface it must
+/// clear, in H, and how steeply it rises toward it (a rise of 1 px per px
+/// of approach, 45°): a step up onto a tread lifts the foot over its edge
+/// before it gets there, the knee lifted (issue 17: "knee lifted going
+/// up"), rather than in the key where the tread starts under it.
+const RISER_LOOKAHEAD: f32 = 0.3;
+const RISER_APPROACH: f32 = 1.0;
+const RISER_SAMPLES: usize = 15;
+
+/// A step whose surface rises this far above its chord, in H, has a riser
+/// to clear ([`Plan::over_a_rise`]).
+const RISE_BUMP: f32 = 0.02;
+
+/// Degrees past the ankle's kept dorsiflexion at which a stance foot over
+/// terrain pushes off ([`Plan::find_release`]): more than the plant's
+/// corrections leave of a foot they can hold (it reads at the limit, not
+/// past it; released at once there, a stance foot that a jump had just
+/// set down on a ramp straightened its knee 70° in a key).
+const RELEASE_DORSIFLEXION: f32 = 2.0;
+
+/// A step landing this much lower than it leaves, in H, comes down
+/// ([`Plan::descends`]): more than a hand's waver over level ground.
+const DESCENT: f32 = 0.01;
+
+/// A fall leaves its take-off surface where the surface under the ankle
+/// drops more than this below it, in H: more than a walkable step down
+/// (terrain.md: 0.2 H), so a fall over a stair's tread does not count it.
+const FALL_EDGE: f32 = 0.1;
+
+/// The latest share of a fall's flight at which it leaves the edge: a
+/// fall drawn from right at its landing still drops over some flight.
+const FALL_EDGE_LATEST: f32 = 0.8;
+
 /// One motion, planned.
 pub struct Plan<'a> {
     rig: &'a Anatomy,
@@ -266,6 +303,12 @@ pub struct Plan<'a> {
     x1: f32,
     /// Travel direction, +1 or −1.
     dir: f32,
+    /// The take-off and landing surfaces' y (terrain.md: the motion's y0
+    /// and y1; the ground line on a sketch without terrain, or where the
+    /// reader gave none, the level under the stance foot and the level at
+    /// x1 from it).
+    y0: f32,
+    y1: f32,
     swing: Side,
     /// Pelvis x at the end of a step.
     pelvis_end: f32,
@@ -325,6 +368,36 @@ impl<'a> Plan<'a> {
                 .max(0.0)
                 .sqrt();
         let off = (mid - x1).clamp(-reach, reach);
+        let (y0, y1) = if rig.surface.is_none() {
+            (rig.ground, rig.ground)
+        } else {
+            // The take-off is where the stance foot stands, not the
+            // reader's y0 under the pen's touch-down: the two part where a
+            // motion did not take the body where the pen went (a stomp in
+            // place read at a platform's edge left the body on it, and
+            // the fall after it, its y0 on the floor below, dropped the
+            // body through the platform).
+            let foot = start.feet[idx(start.lead)];
+            let ankle = foot.ankle(rig);
+            let stance = match foot {
+                Foot::Planted { toe, .. } => rig.level(ankle.x, toe.y + rig.toe_h),
+                Foot::Air { .. } => rig.level(ankle.x, ankle.y + rig.ankle_h),
+            };
+            let y0 = stance;
+            // (A motion in place lands where it took off, whatever the
+            // pen's landing: a stomp in place read at a platform's edge
+            // with its landing on the floor below set its feet on both.)
+            let in_place = matches!(
+                motion.kind,
+                MotionKind::StompInPlace | MotionKind::JumpInPlace | MotionKind::Pause
+            );
+            let y1 = match motion.y1 {
+                _ if in_place => y0,
+                Some(y1) => y1,
+                None => rig.level(x1, y0),
+            };
+            (y0, y1)
+        };
         let mut plan = Plan {
             rig,
             gait,
@@ -335,6 +408,8 @@ impl<'a> Plan<'a> {
             timing,
             x1,
             dir,
+            y0,
+            y1,
             swing,
             pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
             release: f32::INFINITY,
@@ -354,7 +429,7 @@ impl<'a> Plan<'a> {
     /// the ground with to the leg it sets down with.
     pub fn prepare(&mut self) {
         use MotionKind::*;
-        if self.motion.kind.is_airborne() {
+        if self.motion.kind.leaves_the_ground() {
             self.prepare_takeoff();
             return;
         }
@@ -380,7 +455,7 @@ impl<'a> Plan<'a> {
         // normative swing is a forward one, and a backward leg's straight
         // knee lerped behind the body scrapes its toe, which only a knee
         // snapped up by tens of degrees in a key would clear.
-        if self.dir * self.rig.fwd < 0.0 {
+        if self.dir * self.rig.fwd < 0.0 || self.over_a_rise() || self.descends() {
             return;
         }
         let leg_at = |u: f32| {
@@ -402,6 +477,52 @@ impl<'a> Plan<'a> {
             to,
             knee_peak,
         });
+    }
+
+    /// Whether a step's surface rises above the straight line from where
+    /// its swinging foot leaves to where it lands (a riser, up or down a
+    /// stair): the swing in joint space does not see the tread it must
+    /// clear, so such a step keeps the foot path, whose toe clears the
+    /// surface ahead ([`Plan::swing_floor`]). Never on the ground line.
+    fn over_a_rise(&self) -> bool {
+        if self.rig.surface.is_none() {
+            return false;
+        }
+        let from = self.start_ankle(self.swing).x;
+        let top = self.y0.min(self.y1);
+        let (l0, l1) = (self.rig.level(from, top), self.rig.level(self.x1, top));
+        (0..=RISER_SAMPLES).any(|k| {
+            let w = k as f32 / RISER_SAMPLES as f32;
+            let x = from + (self.x1 - from) * w;
+            l0 + (l1 - l0) * w - self.rig.level(x, top) > RISE_BUMP * self.rig.h
+        })
+    }
+
+    /// Whether a step comes down to a lower surface (never on the ground
+    /// line): it keeps the foot path too, as walking backward does. (The
+    /// joint-space swing's set-down down a 20° ramp reached past its
+    /// spot and the toe came back 30 px in a key: 9.5 px of skate.)
+    fn descends(&self) -> bool {
+        self.rig.surface.is_some() && self.y1 > self.y0 + DESCENT * self.rig.h
+    }
+
+    /// The floor a swinging toe at x clears on terrain: the surface under
+    /// it, or a rise in the surface ahead of it, approached at
+    /// [`RISER_APPROACH`] (see [`RISER_LOOKAHEAD`]); the ground line
+    /// without terrain.
+    fn swing_floor(&self, x: f32) -> f32 {
+        let rig = self.rig;
+        if rig.surface.is_none() {
+            return rig.ground;
+        }
+        let top = self.y0.min(self.y1);
+        let ahead = RISER_LOOKAHEAD * rig.h;
+        (0..=RISER_SAMPLES)
+            .map(|k| {
+                let d = ahead * k as f32 / RISER_SAMPLES as f32;
+                rig.level(x + self.dir * d, top) + RISER_APPROACH * d
+            })
+            .fold(f32::INFINITY, f32::min)
     }
 
     /// Where each pushing-off foot of an airborne motion leaves the ground
@@ -434,7 +555,9 @@ impl<'a> Plan<'a> {
             if let FootGoal::Planted { toe, .. } = body.feet[idx(side)]
                 && let Some(lift) = self.rig.planted_lift(&body, side)
             {
-                self.takeoff[idx(side)] = Some((self.rig.ankle_for(toe, lift), lift));
+                // (The pitch on screen: the lift plus the slope's.)
+                self.takeoff[idx(side)] =
+                    Some((self.rig.ankle_for(toe, lift), self.rig.pitch_of(toe, lift)));
             }
         }
     }
@@ -499,6 +622,7 @@ impl<'a> Plan<'a> {
         // follow its lift (a target out of reach would drag the toe).
         let reach = (self.rig.thigh + self.rig.shin) * RELEASE_REACH;
         let ankle_max = self.rig.limits.kept(super::limits::Measure::Ankle).max;
+        let ankle_min = self.rig.limits.kept(super::limits::Measure::Ankle).min;
         (0..=100)
             .map(|i| i as f32 / 100.0)
             .find(|&u| {
@@ -511,10 +635,19 @@ impl<'a> Plan<'a> {
                 // (walking backward, raising the heel moves the ankle away
                 // from the hip).
                 let (leg, lift) = self.rig.plant(self.start.lead, hip, toe, self.gait.heel);
-                let read = self
-                    .rig
-                    .ankle_reading(self.start.lead, leg.ankle - leg.knee, lift);
-                hip.distance(ankle) > reach || read > ankle_max
+                let read = self.rig.ankle_reading(
+                    self.start.lead,
+                    leg.ankle - leg.knee,
+                    self.rig.pitch_of(toe, lift),
+                );
+                // Coming down over terrain, or only on a heel raised past
+                // what the ankle's dorsiflexion allows: the trailing foot
+                // of a step down a slope, above the body as it lowers onto
+                // the landing, pushes off rather than fold its knee to 100°
+                // and dorsiflex 13° past its limit (a 20° ramp).
+                let dorsiflexed =
+                    self.descends() && read < ankle_min - RELEASE_DORSIFLEXION.to_radians();
+                hip.distance(ankle) > reach || read > ankle_max || dorsiflexed
             })
             .unwrap_or(f32::INFINITY)
     }
@@ -527,7 +660,25 @@ impl<'a> Plan<'a> {
         } else {
             self.start.pelvis.x + (self.pelvis_end - self.start.pelvis.x) * s
         };
-        Vec2::new(x, self.stand_y() + self.upper(u, t).bob * self.rig.h)
+        // Over terrain the pelvis keeps its height above the stance foot's
+        // surface, handed on to the landing foot's over the step
+        // (terrain.md), so the body climbs and descends with the ground;
+        // the ground line's y without terrain. (Above the surface under
+        // the pelvis instead, the stance leg of a step up a 20° ramp,
+        // ahead of the pelvis and higher, folded its knee to 90° to keep
+        // the ankle within its dorsiflexion.)
+        // (Coming down, by the set-down: the landing leg reaches its spot
+        // below as on level ground, where the pelvis stands over the
+        // landing's level by then; later, down a 20° ramp the straight
+        // leg reached 9 px short on its toe, the ankle 5° past its
+        // plantarflexion.)
+        let handed = if self.descends() {
+            (s / SET_DOWN).min(1.0)
+        } else {
+            s
+        };
+        let base = self.y0 + (self.y1 - self.y0) * handed;
+        Vec2::new(x, base - self.rig.stand + self.upper(u, t).bob * self.rig.h)
     }
 
     /// The motion's progress at clip time t: the pen's own where it has one.
@@ -550,7 +701,7 @@ impl<'a> Plan<'a> {
     /// The upper body at u, blended in from where the last motion left it.
     fn upper(&self, u: f32, t: f32) -> Upper {
         let mut own = self.gait.at(u);
-        if self.motion.kind.is_airborne() {
+        if self.motion.kind.leaves_the_ground() {
             // Follow-through and overlapping action (Thomas & Johnston,
             // The Illusion of Life): the arms and head arrive a few frames
             // after the pelvis.
@@ -566,8 +717,11 @@ impl<'a> Plan<'a> {
         self.start.upper.lerp(own, blend)
     }
 
+    /// The standing pelvis's y at take-off (the ground line's without
+    /// terrain).
     fn stand_y(&self) -> f32 {
-        self.rig.ground - self.rig.stand
+        let x = self.pushoff(self.flight_feet().0[0]).x;
+        self.rig.level(x, self.y0) - self.rig.stand
     }
 
     /// The body at clip time t, carried from where the last motion left it.
@@ -596,7 +750,9 @@ impl<'a> Plan<'a> {
             FootGoal::Planted { toe, heel } => Foot::Planted { toe, heel },
             FootGoal::Free { ankle, pitch } => Foot::Air { ankle, pitch },
             FootGoal::Tucked { .. } | FootGoal::Swung { .. } => Foot::Planted {
-                toe: self.rig.toe_for(self.x1, heel),
+                toe: self
+                    .rig
+                    .toe_on(self.x1, heel, self.rig.level(self.x1, self.y1)),
                 heel,
             },
         });
@@ -634,8 +790,8 @@ impl<'a> Plan<'a> {
             swing: self.swing,
             feet,
             split: None,
-            together: self.motion.kind.is_airborne(),
-            sit: self.motion.kind.is_airborne(),
+            together: self.motion.kind.leaves_the_ground(),
+            sit: self.motion.kind.leaves_the_ground(),
             landing: None,
             leaving: None,
             shift: Vec2::ZERO,
@@ -676,14 +832,17 @@ impl<'a> Plan<'a> {
         let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
         let feet = self.start.feet.map(|f| match f {
             Foot::Air { ankle, pitch } if k < 1.0 => {
-                let ground = Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h);
+                let level = self.rig.level(ankle.x, self.y0);
+                let ground = Vec2::new(ankle.x, level - self.rig.ankle_h);
                 FootGoal::Free {
                     ankle: ankle.lerp(ground, k),
                     pitch: pitch * (1.0 - k),
                 }
             }
             Foot::Air { ankle, .. } => FootGoal::Planted {
-                toe: self.rig.toe_for(ankle.x, 0.0),
+                toe: self
+                    .rig
+                    .toe_on(ankle.x, 0.0, self.rig.level(ankle.x, self.y0)),
                 heel: 0.0,
             },
             planted => planted.goal(),
@@ -727,13 +886,30 @@ impl<'a> Plan<'a> {
                 toe,
                 heel: h0 + (toe_off_pitch - h0) * k,
             };
-            return self.stance(u, t, pelvis, upper, feet);
+            let body = self.stance(u, t, pelvis, upper, feet);
+            if self.rig.surface.is_none() {
+                return body;
+            }
+            // Over terrain the body stops adapting to the trailing leg
+            // over the pre-swing's end, as it starts to as a foot sets
+            // down (`Body::landing`): held to the end, a trailing leg just
+            // out of reach on its toe lowered the pelvis 15 px in the last
+            // key before the toe left (stairs 0.15 H high).
+            let w = smooth((s / s_off - PRE_SWING_UNLOAD) / (1.0 - PRE_SWING_UNLOAD));
+            return Body {
+                landing: Some((self.swing, 1.0 - w)),
+                ..body
+            };
         }
         let from = match preswing {
             Some((toe, _)) => rig.ankle_for(toe, toe_off_pitch),
             None => self.start_ankle(self.swing),
         };
-        let from_pitch = toe_off_pitch;
+        // (Its pitch on screen: over terrain the lift plus the slope's.)
+        let from_pitch = match preswing {
+            Some((toe, _)) => rig.pitch_of(toe, toe_off_pitch),
+            None => toe_off_pitch,
+        };
         // The swing's own progress, after the pre-swing.
         let s = ((s - s_off) / (1.0 - s_off)).clamp(0.0, 1.0);
         let to_x = if in_place { from.x } else { self.x1 };
@@ -747,8 +923,9 @@ impl<'a> Plan<'a> {
         // (The kind's own heel, not the one blending in from the last
         // motion, so the spot does not move as it blends.)
         let land_lift = self.land_lift.unwrap_or(self.gait.heel).max(self.gait.heel);
-        let land_toe = rig.toe_for(to_x, land_lift);
+        let land_toe = rig.toe_on(to_x, land_lift, rig.level(to_x, self.y1));
         let land = rig.ankle_for(land_toe, land_lift);
+        let land_pitch = rig.pitch_of(land_toe, land_lift);
         // The foot in the air at swing progress s: its ankle and pitch.
         let free_at = |s: f32| {
             let arc = if stomping {
@@ -765,10 +942,12 @@ impl<'a> Plan<'a> {
             // pitched toe-down would drag its toe along otherwise).
             // (Pitched for landing by the set-down, so its toe is then
             // over its spot too.)
-            let pitch = from_pitch + (land_lift - from_pitch) * smooth((s / SET_DOWN).min(1.0));
+            let pitch = from_pitch + (land_pitch - from_pitch) * smooth((s / SET_DOWN).min(1.0));
             let mut ankle = Vec2::new(x, base_y - lift * arc);
             let toe_y = ankle.y + doodle_character::turn(rig.foot, -rig.fwd * pitch).y;
-            let floor = rig.ground - TOE_CLEARANCE * rig.h * (PI * s).sin();
+            let floor = self
+                .swing_floor(ankle.x + doodle_character::turn(rig.foot, -rig.fwd * pitch).x)
+                - TOE_CLEARANCE * rig.h * (PI * s).sin();
             ankle.y -= (toe_y - floor).max(0.0);
             (ankle, pitch)
         };
@@ -788,11 +967,14 @@ impl<'a> Plan<'a> {
             let k = (s - SET_DOWN) / (1.0 - SET_DOWN);
             // (The toe over its spot by half way, then straight down.)
             let (kx, ky) = (smooth(2.0 * k), smooth(k));
+            let at = Vec2::new(
+                toe.x + (land_toe.x - toe.x) * kx,
+                toe.y + (land_toe.y - toe.y) * ky,
+            );
+            // (A planted heel counts from the slope under its toe.)
+            let pitch = pitch - rig.slope_pitch(at);
             FootGoal::Planted {
-                toe: Vec2::new(
-                    toe.x + (land_toe.x - toe.x) * kx,
-                    toe.y + (land_toe.y - toe.y) * ky,
-                ),
+                toe: at,
                 heel: pitch + (land_lift - pitch) * ky,
             }
         } else if let Some(swing) = &self.swing_path {
@@ -883,8 +1065,9 @@ impl<'a> Plan<'a> {
             let (ankle, pitch) = match self.start.feet[idx(stance)] {
                 Foot::Planted { toe, .. } if backward => {
                     let pitch = heel * (1.0 - smooth(v));
-                    (rig.ankle_for(toe, pitch), pitch)
+                    (rig.ankle_for(toe, pitch), rig.pitch_of(toe, pitch))
                 }
+                Foot::Planted { toe, .. } => (ankle, rig.pitch_of(toe, heel)),
                 _ => (ankle, heel),
             };
             feet[idx(stance)] = FootGoal::Free {
@@ -910,11 +1093,15 @@ impl<'a> Plan<'a> {
         // run's folded leg straightened 60° in a key), sliding with the
         // other.
         let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
+        // (Over terrain the feet slide along the surface, from the
+        // take-off's level to the landing's.)
+        let level = self.y0 + (self.y1 - self.y0) * s;
         for (i, f) in feet.iter_mut().enumerate() {
             if let FootGoal::Free { ankle, pitch } = *f {
-                let down = rig.toe_for(ankle.x, 0.0);
+                let down = rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, self.y0));
                 if k < 1.0 {
-                    let spot = Vec2::new(ankle.x + shift, rig.ground - rig.ankle_h);
+                    let floor = rig.level(ankle.x + shift, level);
+                    let spot = Vec2::new(ankle.x + shift, floor - rig.ankle_h);
                     *f = FootGoal::Free {
                         ankle: ankle.lerp(spot, k),
                         pitch: pitch * (1.0 - k),
@@ -928,6 +1115,11 @@ impl<'a> Plan<'a> {
             }
             if let FootGoal::Planted { toe, heel } = f {
                 toe.x += shift;
+                if rig.surface.is_some() {
+                    // On the surface, its sole resting on an edge it
+                    // slides over rather than through the step behind.
+                    *toe = rig.toe_on(toe.x - rig.foot.x, 0.0, level);
+                }
                 if backward {
                     let phase = if i == 0 { 0.0 } else { PI };
                     *heel += MOONWALK_HEEL.to_radians()
@@ -936,10 +1128,9 @@ impl<'a> Plan<'a> {
                 }
             }
         }
-        let pelvis = Vec2::new(
-            self.start.pelvis.x + shift,
-            self.stand_y() + upper.bob * rig.h,
-        );
+        let x = self.start.pelvis.x + shift;
+        let base = level;
+        let pelvis = Vec2::new(x, base - rig.stand + upper.bob * rig.h);
         self.upright(pelvis, upper, feet)
     }
 
@@ -974,7 +1165,7 @@ impl<'a> Plan<'a> {
         } else {
             self.x1 - self.dir * TRAILING_FOOT * self.rig.h
         };
-        Vec2::new(x, self.rig.ground - self.rig.ankle_h)
+        Vec2::new(x, self.rig.level(x, self.y1) - self.rig.ankle_h)
     }
 
     /// Where a foot that does not push off is tucked to: drawn up by
@@ -984,7 +1175,7 @@ impl<'a> Plan<'a> {
         match self.start.feet[idx(side)] {
             Foot::Planted { .. } => self.start_ankle(side) - tuck,
             Foot::Air { ankle, .. } => {
-                Vec2::new(ankle.x, self.rig.ground - self.rig.ankle_h) - tuck
+                Vec2::new(ankle.x, self.rig.level(ankle.x, self.y0) - self.rig.ankle_h) - tuck
             }
         }
     }
@@ -1051,12 +1242,14 @@ impl<'a> Plan<'a> {
             self.start.pelvis.x + (over - self.start.pelvis.x).clamp(-reach, reach),
             stand,
         );
-        let td = rig.pelvis_over(self.x1);
+        let td = rig.pelvis_on(self.x1, rig.level(self.x1, self.y1));
         let free = |ankle: Vec2| FootGoal::Free { ankle, pitch: 0.0 };
-        let down = |ankle: Vec2| FootGoal::Planted {
-            toe: rig.toe_for(ankle.x, 0.0),
+        // A foot set down at the take-off's level (`y0`) or the landing's.
+        let down_on = |ankle: Vec2, level: f32| FootGoal::Planted {
+            toe: rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, level)),
             heel: 0.0,
         };
+        let down = |ankle: Vec2| down_on(ankle, self.y1);
         // How far a foot not on the ground is drawn up.
         let tuck = Vec2::new(0.0, (g.tuck_knee / PI) * 0.5 * (rig.stand - rig.ankle_h));
         let mut feet = [self.planted(Side::Near, t), self.planted(Side::Far, t)];
@@ -1090,7 +1283,7 @@ impl<'a> Plan<'a> {
                             pitch: self.start_pitch(side) * (1.0 - smooth(k)),
                         }
                     } else {
-                        down(to)
+                        down_on(to, self.y0)
                     };
                 }
             }
@@ -1104,7 +1297,15 @@ impl<'a> Plan<'a> {
             )
         } else if u <= b {
             let w = (u - a) / (b - a);
-            let rise = 4.0 * self.motion.height * w * (1.0 - w);
+            // The pelvis's height, and how far it is above the straight
+            // line the feet follow from take-off to landing.
+            let (pelvis_y, rise) = if rig.surface.is_none() {
+                let rise = 4.0 * self.motion.height * w * (1.0 - w);
+                (stand - rise, rise)
+            } else {
+                let y = self.ballistic(w, lo, td);
+                (y, lo.y + (td.y - lo.y) * smooth(w) - y)
+            };
             for side in [Side::Near, Side::Far] {
                 // A foot that pushed off leaves on its toe, the heel lift
                 // it stood on unwinding over the flight.
@@ -1130,7 +1331,7 @@ impl<'a> Plan<'a> {
                     pitch: from_pitch * (1.0 - smooth(w)),
                 };
             }
-            Vec2::new(lo.x + (td.x - lo.x) * w, stand - rise)
+            Vec2::new(lo.x + (td.x - lo.x) * w, pelvis_y)
         } else {
             // Land and absorb; the other foot comes down through it.
             let v = (u - b) / (1.0 - b);
@@ -1170,6 +1371,58 @@ impl<'a> Plan<'a> {
             split,
             ..self.upright(pelvis, upper, feet)
         }
+    }
+
+    /// The pelvis's y at flight time w over terrain, from `lo` (the
+    /// take-off pelvis) to `td` (the landing's), the pelvis travelling
+    /// along x at a constant speed between them.
+    ///
+    /// - A fall stays level until its ankles pass the take-off surface's
+    ///   edge, then drops under g = 2Δ / T² (terrain.md), Δ the drop and T
+    ///   the time from the edge to the landing: y = y₀ + Δ·τ², τ the share
+    ///   of T gone.
+    /// - Any other flight is ballistic through the drawn apex, `height`
+    ///   above the higher end (terrain.md: an airborne gesture is sized by
+    ///   its apex above the higher end): with the apex h₁ above take-off
+    ///   and h₂ above landing, the rise takes r = √h₁ / (√h₁ + √h₂) of the
+    ///   flight, g = 2h₁ / (rT)² = 2h₂ / ((1 − r)T)², one parabola.
+    ///   Between equal heights this is the flat 4h·w(1 − w).
+    fn ballistic(&self, w: f32, lo: Vec2, td: Vec2) -> f32 {
+        let (p0, p1) = (lo.y, td.y);
+        if self.motion.kind == MotionKind::Fall {
+            let we = self.fall_edge(lo, td);
+            let tau = ((w - we) / (1.0 - we)).max(0.0);
+            return p0 + (p1 - p0) * tau * tau;
+        }
+        let apex = p0.min(p1) - self.motion.height.max(0.0);
+        let (h1, h2) = ((p0 - apex).max(0.0), (p1 - apex).max(0.0));
+        let (s1, s2) = (h1.sqrt(), h2.sqrt());
+        let r = if s1 + s2 > 1e-6 { s1 / (s1 + s2) } else { 0.5 };
+        if r > 0.0 && w <= r {
+            let k = (r - w) / r;
+            p0 - h1 * (1.0 - k * k)
+        } else {
+            let k = (w - r) / (1.0 - r).max(1e-6);
+            apex + h2 * k * k
+        }
+    }
+
+    /// The share of a fall's flight at which its ankles pass the edge of
+    /// the surface it leaves: where the surface under them drops more than
+    /// [`FALL_EDGE`] below the take-off's level.
+    fn fall_edge(&self, lo: Vec2, td: Vec2) -> f32 {
+        let rig = self.rig;
+        let (a0, a1) = (
+            lo.x - rig.pelvis_over_ankle.x,
+            td.x - rig.pelvis_over_ankle.x,
+        );
+        let span = a1 - a0;
+        let steps = span.abs().ceil().max(1.0) as usize;
+        (0..=steps)
+            .map(|k| k as f32 / steps as f32)
+            .find(|&w| rig.level(a0 + span * w, self.y0) > self.y0 + FALL_EDGE * rig.h)
+            .unwrap_or(0.0)
+            .min(FALL_EDGE_LATEST)
     }
 
     /// A jump that turns a whole turn per loop about the centre of mass,
@@ -1277,7 +1530,23 @@ impl<'a> Plan<'a> {
         .map(|j| posed.joint(j).y)
         .into_iter()
         .fold(f32::MIN, f32::max);
-        let below = lowest - (self.rig.ground - FLIP_CLEARANCE);
+        let below = if self.rig.surface.is_none() {
+            lowest - (self.rig.ground - FLIP_CLEARANCE)
+        } else {
+            // Over terrain, each foot joint against the surface under it.
+            [
+                Joint::NearAnkle,
+                Joint::NearToe,
+                Joint::FarAnkle,
+                Joint::FarToe,
+            ]
+            .map(|j| {
+                let p = posed.joint(j);
+                p.y - (self.rig.floor_under(p) - FLIP_CLEARANCE)
+            })
+            .into_iter()
+            .fold(f32::MIN, f32::max)
+        };
         Body {
             pelvis: body.pelvis - Vec2::new(0.0, below.max(0.0)),
             ..body
@@ -1303,8 +1572,8 @@ impl<'a> Plan<'a> {
             swing: self.swing,
             feet: [folded, folded],
             split: None,
-            together: self.motion.kind.is_airborne(),
-            sit: self.motion.kind.is_airborne(),
+            together: self.motion.kind.leaves_the_ground(),
+            sit: self.motion.kind.leaves_the_ground(),
             landing: None,
             leaving: None,
             shift: Vec2::ZERO,
@@ -1343,7 +1612,7 @@ impl<'a> Plan<'a> {
         // over the landing (as `flight` has it), in the flip's own body.
         let lift_off = self.pushoff(self.flight_feet().0[0]);
         let lo = Vec2::new(lift_off.x + rig.pelvis_over_ankle.x, self.stand_y());
-        let td = rig.pelvis_over(self.x1);
+        let td = rig.pelvis_on(self.x1, rig.level(self.x1, self.y1));
         let c0 = lo + self.com_of(&self.flip_body(0.0));
         let c1 = td + self.com_of(&self.flip_body(1.0));
         let (xc, hc) = match self.motion.loop_centre {
@@ -1353,7 +1622,8 @@ impl<'a> Plan<'a> {
         // Through the loop's centre at the moment of flight whose chord
         // point is nearest it (so the bump is mostly upward), kept away
         // from the ends so take-off and landing stay gentle.
-        let centre = Vec2::new(xc, rig.ground - hc);
+        // (Over terrain, above the higher end.)
+        let centre = Vec2::new(xc, self.y0.min(self.y1) - hc);
         let chord = |w: f32| c0.lerp(c1, w);
         let d = c1 - c0;
         let wc = if d.length_squared() > 1.0 {
