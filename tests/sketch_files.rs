@@ -29,7 +29,10 @@ fn info_loads_every_sample() {
     for file in files {
         let (code, out, err) = doodle(&["info", file.to_str().unwrap()]);
         assert_eq!(code, 0, "{}: {err}", file.display());
-        assert!(out.contains("sketch, format version 1"), "{out}");
+        // Version 2 is the format with terrain; a sketch without is still
+        // version 1 (docs/sketch-format.md).
+        let version = if out.contains("\n  terrain ") { 2 } else { 1 };
+        assert!(out.contains(&format!("sketch, format version {version}")), "{out}");
         assert!(out.contains("motion"), "{out}");
     }
 }
