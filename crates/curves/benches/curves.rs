@@ -30,11 +30,13 @@
 //!
 //! **What bounds each group.** In cache (64 keys, and any playback or
 //! sweep, whose accesses are in order) the lookup's instructions. Random
-//! access over 10,000 keys is bound by memory: 10,000 segments of 48 bytes
-//! (coefficients, the span and `1/Δt`, kept so that `u = (t − tᵢ)/Δtᵢ` is
-//! exact, as the exports' bytes need) and the shuffled times overflow the
-//! 512 KB L2 where bevy's 32-byte segments fit, so both pay about the same
-//! miss and the ratio falls toward 1.4. Loaded by other builds, the same
+//! access over 10,000 keys is bound by memory: a segment is 40 bytes (the
+//! coefficients, its start and `1/Δt`, kept so that `u = (t − tᵢ)/Δtᵢ` is
+//! exact, as the exports' bytes need; its end is the next record's start
+//! and its kind is kept apart), so 10,000 of them (400 KB) and the 80 KB
+//! of shuffled times just fit the 512 KB L2 beside bevy's 32-byte
+//! segments. With 48-byte segments (the end and kind inside) they did not,
+//! and the ratio fell to 1.43–1.54 (median 1.50). Loaded by other builds, the same
 //! loops measure several times slower (8–23 ns for the bare cubic at load
 //! 11–15), so compare figures only within one run. The bar (issue 13):
 //! ≤ 5 ns a sample for 10,000-key playback, and ≥ 1.5× `bevy_curve` in
