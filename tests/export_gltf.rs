@@ -36,27 +36,7 @@ fn the_khronos_validator_passes_every_sample_with_no_errors_or_warnings() {
             files.push(out);
         }
     }
-    let run = Command::new("node")
-        .arg(root.join("tests/js/validate.mjs"))
-        .args(&files)
-        .output()
-        .expect("node runs");
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let reports: Vec<serde_json::Value> = String::from_utf8_lossy(&run.stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("one JSON report per line"))
-        .collect();
-    assert_eq!(reports.len(), files.len(), "a report per file");
-    for r in &reports {
-        assert_eq!(r["errors"], 0, "{r:#}");
-        assert_eq!(r["warnings"], 0, "{r:#}");
-        assert_eq!(r["animations"], 1, "{r:#}");
-        assert_eq!(r["skins"], true, "{r:#}");
-    }
+    let reports = validated(root, &files);
     println!("{} files valid: 0 errors, 0 warnings", reports.len());
 }
 
@@ -191,27 +171,7 @@ fn terrain_is_a_node_of_line_strips_the_validator_passes() {
         assert_eq!(code, 0, "{name}: {err}");
         files.push(out);
     }
-    let run = Command::new("node")
-        .arg(root.join("tests/js/validate.mjs"))
-        .args(&files)
-        .output()
-        .expect("node runs");
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let reports: Vec<serde_json::Value> = String::from_utf8_lossy(&run.stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("one JSON report per line"))
-        .collect();
-    assert_eq!(reports.len(), files.len(), "a report per file");
-    for r in &reports {
-        assert_eq!(r["errors"], 0, "{r:#}");
-        assert_eq!(r["warnings"], 0, "{r:#}");
-        assert_eq!(r["animations"], 1, "{r:#}");
-        assert_eq!(r["skins"], true, "{r:#}");
-    }
+    validated(root, &files);
 
     // The node: one line strip a stroke, every sample a vertex, in the
     // character's space (x from the doodle's first sample, y up from the
@@ -263,4 +223,32 @@ fn terrain_is_a_node_of_line_strips_the_validator_passes() {
         let same = std::fs::read(&with).unwrap() == std::fs::read(&without).unwrap();
         assert_eq!(same, ext != "glb", "{ext}");
     }
+}
+
+/// The Khronos validator's reports on `files` (`tests/js/validate.mjs`),
+/// each asserted free of errors and warnings, with one animation and a
+/// skin.
+fn validated(root: &std::path::Path, files: &[std::path::PathBuf]) -> Vec<serde_json::Value> {
+    let run = Command::new("node")
+        .arg(root.join("tests/js/validate.mjs"))
+        .args(files)
+        .output()
+        .expect("node runs");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let reports: Vec<serde_json::Value> = String::from_utf8_lossy(&run.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON report per line"))
+        .collect();
+    assert_eq!(reports.len(), files.len(), "a report per file");
+    for r in &reports {
+        assert_eq!(r["errors"], 0, "{r:#}");
+        assert_eq!(r["warnings"], 0, "{r:#}");
+        assert_eq!(r["animations"], 1, "{r:#}");
+        assert_eq!(r["skins"], true, "{r:#}");
+    }
+    reports
 }
