@@ -278,10 +278,12 @@ impl Gpu {
         trail_until: f32,
         look: &Look,
     ) -> Result<(), GpuError> {
+        // Again only where it changed: while the character plays, the
+        // rectangle it moves through (`Offscreen::submit_changed`).
         let canvas = &mut self.canvas;
         match film {
-            Some(film) => film.frame(t, trail_until, look, |frame| canvas.submit(frame))?,
-            None => canvas.submit(&empty.frame())?,
+            Some(film) => film.frame(t, trail_until, look, |frame| canvas.submit_changed(frame))?,
+            None => canvas.submit_changed(&empty.frame())?,
         }
         Ok(())
     }

@@ -28,6 +28,11 @@ use wgpu::util::DeviceExt;
 /// The depth format of the layering trick (module docs).
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
+/// A figure's bounds for a partial redraw reach this far past its bones'
+/// disks, px, and this share of its size further (`Renderer::figure_bounds`).
+const FIGURE_MARGIN_PX: f32 = 4.0;
+const FIGURE_MARGIN_SHARE: f32 = 0.1;
+
 /// Size of one `Draw` slot in `shaders/skin.wgsl`: params + 2 vec4 a bone.
 const DRAW_SIZE: u64 = 16 + 32 * MAX_BONES as u64;
 
@@ -161,6 +166,11 @@ struct GpuMesh {
     far: Range<u32>,
     front: Range<u32>,
     rest_inverse: Vec<Rigid2>,
+    /// Per bone, a disk (centre, radius; canvas px, rest pose) holding
+    /// every vertex the bone moves: a posed figure lies within the disks
+    /// moved by their bones' skinning transforms (its bounds for a partial
+    /// redraw, [`Renderer::figure_bounds`]).
+    disks: Vec<(glam::Vec2, f32)>,
 }
 
 impl GpuMesh {
@@ -197,12 +207,31 @@ impl GpuMesh {
             });
             (vertices, indices)
         });
+        let mut boxes = vec![None::<(glam::Vec2, glam::Vec2)>; mesh.rest_inverse.len()];
+        for v in &mesh.vertices {
+            let p = glam::Vec2::from(v.position);
+            for (&b, &w) in v.bones.iter().zip(&v.weights) {
+                if w > 0.0 {
+                    let b = &mut boxes[b as usize];
+                    *b = Some(b.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
+                }
+            }
+        }
+        let disks = boxes
+            .into_iter()
+            .map(|b| {
+                b.map_or((glam::Vec2::ZERO, 0.0), |(lo, hi)| {
+                    ((lo + hi) * 0.5, (hi - lo).length() * 0.5)
+                })
+            })
+            .collect();
         Ok(GpuMesh {
             buffers,
             index_count: len,
             far: mesh.far.clone(),
             front: mesh.front.clone(),
             rest_inverse: mesh.rest_inverse.clone(),
+            disks,
         })
     }
 }
@@ -249,6 +278,102 @@ pub struct Renderer {
     /// Slot bytes of the frame being prepared, reused between frames.
     staging: Vec<u8>,
     calls: Vec<Call>,
+    /// Paper over a region, for a partial redraw (`shaders/clear.wgsl`).
+    clear: ClearPass,
+    /// Counts every change to the meshes and the palette, so a partial
+    /// redraw knows the picture it draws over was drawn with the same.
+    generation: u64,
+}
+
+/// The pipeline that paints paper (and the depth buffer's clear value)
+/// over a region: a partial redraw's clear.
+struct ClearPass {
+    pipeline: wgpu::RenderPipeline,
+    paper: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl ClearPass {
+    fn new(device: &wgpu::Device, format: wgpu::TextureFormat, sample_count: u32) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("doodle clear.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../../shaders/clear.wgsl").into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("doodle clear layout"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(32),
+                },
+                count: None,
+            }],
+        });
+        let paper = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("doodle clear paper"),
+            size: 32,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("doodle clear bind group"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: paper.as_entire_binding(),
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("doodle clear pipeline layout"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("doodle clear"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            // Depth 1.0 written whatever was there: the clear value.
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Always),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState {
+                count: sample_count,
+                mask: !0,
+                alpha_to_coverage_enabled: false,
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                // Replaced, not blended: what a clear writes.
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        ClearPass {
+            pipeline,
+            paper,
+            bind_group,
+        }
+    }
 }
 
 impl Renderer {
@@ -367,6 +492,8 @@ impl Renderer {
             palette: Palette::default(),
             staging: Vec::new(),
             calls: Vec::new(),
+            clear: ClearPass::new(device, format, sample_count),
+            generation: 0,
         })
     }
 
@@ -422,12 +549,45 @@ impl Renderer {
 
     pub fn set_palette(&mut self, palette: Palette) {
         self.palette = palette;
+        self.generation += 1;
+    }
+
+    /// Changes with every mesh uploaded or removed and every palette set.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// Canvas-px bounds (min, max) that hold `figure` as drawn: each bone's
+    /// disk moved by its skinning transform, with a margin for dual
+    /// quaternion blending, which bends a vertex between two bones off the
+    /// straight line between their placements (by under a tenth of their
+    /// distance), and for antialiasing. `None` for a mesh not uploaded.
+    pub fn figure_bounds(&self, figure: &Figure) -> Option<(glam::Vec2, glam::Vec2)> {
+        let mesh = self.mesh(figure.mesh).ok()?;
+        let mut out: Option<(glam::Vec2, glam::Vec2)> = None;
+        for (m, &(c, r)) in figure
+            .pose
+            .skinning_transforms(&mesh.rest_inverse)
+            .zip(&mesh.disks)
+        {
+            let p = m.apply(c);
+            let (lo, hi) = (p - glam::Vec2::splat(r), p + glam::Vec2::splat(r));
+            out = Some(out.map_or((lo, hi), |(a, b)| (a.min(lo), b.max(hi))));
+        }
+        out.map(|(lo, hi)| {
+            let margin = FIGURE_MARGIN_PX + FIGURE_MARGIN_SHARE * (hi - lo).max_element();
+            (
+                lo - glam::Vec2::splat(margin),
+                hi + glam::Vec2::splat(margin),
+            )
+        })
     }
 
     /// Uploads a mesh ([`Mesh::from_rig`] or [`Mesh::trail`]) once; frames
     /// then name it by the handle.
     pub fn upload_mesh(&mut self, mesh: &Mesh) -> Result<MeshHandle, RenderError> {
         let gpu = GpuMesh::new(&self.device, mesh)?;
+        self.generation += 1;
         let free = self.meshes.iter().position(Option::is_none);
         let index = match free {
             Some(i) => {
@@ -448,6 +608,7 @@ impl Renderer {
         if let Some(slot) = self.meshes.get_mut(handle.0) {
             *slot = None;
         }
+        self.generation += 1;
     }
 
     fn mesh(&self, handle: MeshHandle) -> Result<&GpuMesh, RenderError> {
@@ -632,6 +793,25 @@ impl Renderer {
         resolve: Option<&wgpu::TextureView>,
         frame: &Frame,
     ) -> Result<(), RenderError> {
+        self.draw_region(encoder, target, resolve, frame, None)
+    }
+
+    /// [`Renderer::draw`] within `region` (`[x, y, width, height]` in
+    /// target px) only, over what the target (and the depth buffer) hold
+    /// from the last draw: paper is painted over the region, and the
+    /// frame's draws are clipped to it. Every sample in the region comes
+    /// out as a whole draw makes it, and every sample outside is the last
+    /// draw's, so when nothing outside the region changed the picture is
+    /// the whole draw's, pixel for pixel, for the rasterizing of the
+    /// region alone. `None`: the whole target, cleared.
+    pub fn draw_region(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        resolve: Option<&wgpu::TextureView>,
+        frame: &Frame,
+        region: Option<[u32; 4]>,
+    ) -> Result<(), RenderError> {
         let texture = target.texture();
         let size = texture.size();
         if texture.format() != self.format || texture.sample_count() != self.sample_count {
@@ -670,6 +850,27 @@ impl Renderer {
             }
             Background::Transparent => wgpu::Color::TRANSPARENT,
         };
+        if let Some([x, y, w, h]) = region {
+            let (tw, th) = (size.width as f32, size.height as f32);
+            let ndc_x = |px: u32| 2.0 * px as f32 / tw - 1.0;
+            let ndc_y = |px: u32| 1.0 - 2.0 * px as f32 / th;
+            let paper: [f32; 8] = [
+                clear.r as f32,
+                clear.g as f32,
+                clear.b as f32,
+                clear.a as f32,
+                ndc_x(x),
+                ndc_y(y),
+                ndc_x(x + w),
+                ndc_y(y + h),
+            ];
+            self.queue
+                .write_buffer(&self.clear.paper, 0, bytemuck::cast_slice(&paper));
+        }
+        let (colour_load, depth_load) = match region {
+            None => (wgpu::LoadOp::Clear(clear), wgpu::LoadOp::Clear(1.0)),
+            Some(_) => (wgpu::LoadOp::Load, wgpu::LoadOp::Load),
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("doodle frame"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -677,20 +878,17 @@ impl Renderer {
                 depth_slice: None,
                 resolve_target: resolve,
                 ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(clear),
-                    // Once resolved, the samples are not needed.
-                    store: if resolve.is_some() {
-                        wgpu::StoreOp::Discard
-                    } else {
-                        wgpu::StoreOp::Store
-                    },
+                    load: colour_load,
+                    // Kept, resolved or not: a partial redraw draws over
+                    // them.
+                    store: wgpu::StoreOp::Store,
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: depth,
                 depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
+                    load: depth_load,
+                    store: wgpu::StoreOp::Store,
                 }),
                 stencil_ops: None,
             }),
@@ -698,6 +896,22 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        if let Some([x, y, w, h]) = region {
+            pass.set_scissor_rect(x, y, w, h);
+            pass.set_pipeline(&self.clear.pipeline);
+            pass.set_bind_group(0, &self.clear.bind_group, &[]);
+            pass.draw(0..6, 0..1);
+        }
+        self.draw_calls(&mut pass, frame, size)
+    }
+
+    /// The frame's draws, in order, into `pass`.
+    fn draw_calls(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        frame: &Frame,
+        size: wgpu::Extent3d,
+    ) -> Result<(), RenderError> {
         if self.calls.is_empty() {
             return Ok(());
         }

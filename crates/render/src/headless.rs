@@ -6,7 +6,12 @@
 //! renders on. No adapter at all is [`RenderError::NoAdapter`], whose
 //! message says which driver to install.
 
-use super::gpu::{Frame, RenderError, Renderer, supported_sample_count};
+use super::gpu::{
+    Background, Frame, MeshHandle, RenderError, Renderer, TrailDraw, supported_sample_count,
+};
+use super::view::View;
+use doodle_figure::rig::Rigid2;
+use doodle_figure::skin::Skinning;
 use image::RgbaImage;
 use std::sync::{Arc, Mutex};
 
@@ -44,6 +49,60 @@ pub struct Offscreen {
     /// wgpu reports validation errors to a handler that panics by
     /// default; this one keeps the message for [`RenderError::Gpu`].
     errors: Arc<Mutex<Option<String>>>,
+    /// What the picture (and the samples and depths behind it) show: the
+    /// last frame drawn, for [`Offscreen::submit_changed`].
+    last: Option<Drawn>,
+    /// Frames [`Offscreen::submit_changed`] drew in part or not at all.
+    partial: u64,
+}
+
+/// A frame as drawn, owned, to compare the next with.
+#[derive(Clone, Debug, PartialEq)]
+struct Drawn {
+    generation: u64,
+    view: View,
+    background: Background,
+    ground: Option<f32>,
+    terrain: Option<MeshHandle>,
+    trail: Option<TrailDraw>,
+    figures: Vec<(MeshHandle, Vec<Rigid2>, f32, Skinning)>,
+}
+
+impl Drawn {
+    fn of(frame: &Frame, generation: u64) -> Drawn {
+        Drawn {
+            generation,
+            view: frame.view,
+            background: frame.background,
+            ground: frame.ground,
+            terrain: frame.terrain,
+            trail: frame.trail,
+            figures: frame
+                .figures
+                .iter()
+                .map(|f| (f.mesh, f.pose.bones.clone(), f.alpha, f.skinning))
+                .collect(),
+        }
+    }
+
+    /// Whether everything but the figures' poses is the same: then only
+    /// where the figures were and are has changed.
+    fn same_but_figures(&self, other: &Drawn) -> bool {
+        self.generation == other.generation
+            && self.view == other.view
+            && self.background == other.background
+            && self.ground.map(f32::to_bits) == other.ground.map(f32::to_bits)
+            && self.terrain == other.terrain
+            && self.trail.map(|t| (t.mesh, t.until.to_bits()))
+                == other.trail.map(|t| (t.mesh, t.until.to_bits()))
+            && self.figures.len() == other.figures.len()
+    }
+}
+
+/// Set `DOODLE_PARTIAL=0` to draw every window frame whole (to measure
+/// what [`Offscreen::submit_changed`] saves).
+fn partial_redraws() -> bool {
+    std::env::var("DOODLE_PARTIAL").map_or(true, |v| v != "0")
 }
 
 impl Offscreen {
@@ -104,6 +163,8 @@ impl Offscreen {
             readback: targets.readback,
             padded_row: targets.padded_row,
             errors,
+            last: None,
+            partial: 0,
         };
         offscreen.take_error()?;
         Ok(offscreen)
@@ -152,6 +213,7 @@ impl Offscreen {
         self.resolve_view = t.resolve_view;
         self.readback = t.readback;
         self.padded_row = t.padded_row;
+        self.last = None;
         Ok(())
     }
 
@@ -189,7 +251,16 @@ impl Offscreen {
     /// background the pixels come back straight (not premultiplied), as
     /// PNG wants them.
     pub fn render(&mut self, frame: &Frame) -> Result<RgbaImage, RenderError> {
-        let mut encoder = self.encode(frame)?;
+        let encoder = self.encode(frame)?;
+        self.read_picture(encoder, frame)
+    }
+
+    /// Copies the picture out after `encoder`'s work and reads it back.
+    fn read_picture(
+        &mut self,
+        mut encoder: wgpu::CommandEncoder,
+        frame: &Frame,
+    ) -> Result<RgbaImage, RenderError> {
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
                 texture: &self.resolve,
@@ -230,20 +301,124 @@ impl Offscreen {
         Ok(image)
     }
 
+    /// As [`Offscreen::submit`], drawing again only where the frame
+    /// differs from the last one drawn: when only figures moved (the
+    /// character playing), the rectangle they were and are in; when nothing
+    /// changed, nothing. The picture is the whole draw's, pixel for pixel
+    /// (`Renderer::draw_region`). The window draws its canvas so: a
+    /// software rasterizer spends most of a frame on the whole canvas.
+    pub fn submit_changed(&mut self, frame: &Frame) -> Result<(), RenderError> {
+        self.take_error()?;
+        let drawn = Drawn::of(frame, self.renderer.generation());
+        let region = match &self.last {
+            Some(last)
+                if partial_redraws()
+                    && frame.background == Background::Paper
+                    && last.same_but_figures(&drawn) =>
+            {
+                self.partial += 1;
+                match self.changed_region(last, frame) {
+                    Some(region) => Some(region),
+                    // Nothing moved: the picture is already this frame.
+                    None => return Ok(()),
+                }
+            }
+            _ => None,
+        };
+        let encoder = self.encode_region(frame, region)?;
+        self.queue.submit([encoder.finish()]);
+        self.last = Some(drawn);
+        Ok(())
+    }
+
+    /// The target-px rectangle holding every figure of `frame` whose pose
+    /// differs from `last`'s, where it was and where it is; `None` when
+    /// none differs or the rectangle is empty.
+    fn changed_region(&self, last: &Drawn, frame: &Frame) -> Option<[u32; 4]> {
+        let size = (self.width, self.height);
+        let to_target = frame.view.transform(size);
+        let mut bounds: Option<(glam::Vec2, glam::Vec2)> = None;
+        let mut add = |b: Option<(glam::Vec2, glam::Vec2)>| {
+            if let Some((lo, hi)) = b {
+                bounds = Some(bounds.map_or((lo, hi), |(a, c)| (a.min(lo), c.max(hi))));
+            }
+        };
+        for (figure, before) in frame.figures.iter().zip(&last.figures) {
+            let same = figure.mesh == before.0
+                && figure.alpha.to_bits() == before.2.to_bits()
+                && figure.skinning == before.3
+                && figure.pose.bones == before.1;
+            if same {
+                continue;
+            }
+            add(self.renderer.figure_bounds(figure));
+            let was = doodle_figure::rig::RigPose {
+                bones: before.1.clone(),
+            };
+            add(self.renderer.figure_bounds(&super::gpu::Figure {
+                mesh: before.0,
+                pose: &was,
+                alpha: before.2,
+                skinning: before.3,
+            }));
+        }
+        let (lo, hi) = bounds?;
+        let (a, b) = (to_target.to_target(lo), to_target.to_target(hi));
+        let (w, h) = (self.width as f32, self.height as f32);
+        // Whole pixels holding the bounds, one more each side.
+        let x0 = (a.x.min(b.x).floor() - 1.0).clamp(0.0, w);
+        let y0 = (a.y.min(b.y).floor() - 1.0).clamp(0.0, h);
+        let x1 = (a.x.max(b.x).ceil() + 1.0).clamp(0.0, w);
+        let y1 = (a.y.max(b.y).ceil() + 1.0).clamp(0.0, h);
+        (x1 > x0 && y1 > y0).then_some([x0 as u32, y0 as u32, (x1 - x0) as u32, (y1 - y0) as u32])
+    }
+
+    /// How many frames [`Offscreen::submit_changed`] drew in part, or not
+    /// at all since nothing had changed.
+    pub fn partial_draws(&self) -> u64 {
+        self.partial
+    }
+
+    /// Draws `frame` with [`Offscreen::submit_changed`] and reads the
+    /// picture back: the window's canvas, as a test sees it.
+    pub fn render_changed(&mut self, frame: &Frame) -> Result<RgbaImage, RenderError> {
+        self.submit_changed(frame)?;
+        let encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("doodle offscreen readback"),
+            });
+        self.read_picture(encoder, frame)
+    }
+
     fn encode(&mut self, frame: &Frame) -> Result<wgpu::CommandEncoder, RenderError> {
+        let encoder = self.encode_region(frame, None)?;
+        self.last = Some(Drawn::of(frame, self.renderer.generation()));
+        Ok(encoder)
+    }
+
+    fn encode_region(
+        &mut self,
+        frame: &Frame,
+        region: Option<[u32; 4]>,
+    ) -> Result<wgpu::CommandEncoder, RenderError> {
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("doodle offscreen"),
             });
         match &self.msaa {
-            Some(msaa) => {
+            Some(msaa) => self.renderer.draw_region(
+                &mut encoder,
+                msaa,
+                Some(&self.resolve_view),
+                frame,
+                region,
+            )?,
+            None => {
                 self.renderer
-                    .draw(&mut encoder, msaa, Some(&self.resolve_view), frame)?
+                    .draw_region(&mut encoder, &self.resolve_view, None, frame, region)?
             }
-            None => self
-                .renderer
-                .draw(&mut encoder, &self.resolve_view, None, frame)?,
         }
         Ok(encoder)
     }

@@ -1,0 +1,65 @@
+//! The window's canvas draws again only where the character moved
+//! (`Offscreen::submit_changed`): every frame of a played clip must be,
+//! pixel for pixel, what a whole draw makes (`doodle render`'s), or the
+//! window would show what no file says.
+
+use motion_doodle::render::film::{Film, Look};
+use motion_doodle::render::headless::Offscreen;
+use motion_doodle::sketch::Sketch;
+
+mod common;
+use common::sample;
+
+fn stage(sketch: &Sketch) -> Option<(Offscreen, Film)> {
+    let anim = motion_doodle::synth::read(sketch).unwrap().synthesize();
+    let mut screen = Offscreen::new(640, 360).ok()?;
+    let film = Film::new(
+        screen.renderer(),
+        sketch,
+        &anim.character,
+        anim.clip.clone(),
+    )
+    .unwrap();
+    Some((screen, film))
+}
+
+#[test]
+fn a_partly_drawn_frame_is_the_whole_draw() {
+    if common::gpu_skipped("a_partly_drawn_frame_is_the_whole_draw") {
+        return;
+    }
+    // A walk, a flip (turning through every angle) over level ground, and a
+    // fall over terrain, with and without ghosts.
+    for (name, onion) in [("walk", 0), ("front-flip", 2), ("fall", 0)] {
+        let sketch = Sketch::load(sample(name)).unwrap();
+        let (Some((mut partly, film_a)), Some((mut whole, film_b))) =
+            (stage(&sketch), stage(&sketch))
+        else {
+            eprintln!("no GPU adapter: skipped");
+            return;
+        };
+        let look = Look {
+            onion,
+            ..Look::default()
+        };
+        let end = film_a.clip().duration;
+        let frames = (end * 30.0).ceil() as usize;
+        // Twice over the last frame too: a frame with nothing changed.
+        for k in (0..=frames).chain([frames]) {
+            let t = (k as f32 / 30.0).min(end);
+            let a = film_a
+                .frame(t, f32::INFINITY, &look, |f| partly.render_changed(f))
+                .unwrap();
+            let b = film_b
+                .frame(t, f32::INFINITY, &look, |f| whole.render(f))
+                .unwrap();
+            let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+            assert_eq!(differ, 0, "{name} at t = {t}: {differ} pixels differ");
+        }
+        assert!(
+            partly.partial_draws() as usize >= frames / 2,
+            "{name}: only {} of {frames} frames were drawn in part",
+            partly.partial_draws()
+        );
+    }
+}
