@@ -46,7 +46,7 @@ fn read(style: Style, layout: Layout, first: u64, n: u64) -> (Tally, Vec<String>
 #[test]
 fn terrain_scenes_read_right() {
     let mut failures = Vec::new();
-    for style in [Style::Clean, Style::Tablet, Style::Mouse, Style::Hasty] {
+    for style in Style::ALL {
         let mut all = Tally::default();
         for layout in Layout::ALL {
             let (t, shown) = read(style, layout, HELD_OUT, SCENES);
@@ -65,7 +65,9 @@ fn terrain_scenes_read_right() {
         let floor = match style {
             Style::Clean => 0.95,
             Style::Tablet | Style::Mouse => 0.95,
-            _ => 0.85,
+            Style::Hasty => 0.85,
+            // Never designed against: printed, held to no floor.
+            Style::Trackpad | Style::Shaky => 0.0,
         };
         if acc < floor {
             failures.push(format!(

@@ -94,6 +94,21 @@ pub fn sketch_of(data: &[u8]) -> Sketch {
             duration: some(&mut b).then(|| f64::from(b.within(0.05, 3.0))),
         });
     }
+    // The world (format version 2): none, or up to two surfaces (slopes,
+    // steps, ledges) over the doodle's span, drawn after it.
+    for _ in 0..b.u8() % 3 {
+        let n = 2 + usize::from(b.u8() % 40);
+        let (mut x, mut y) = (b.within(0.0, 900.0), ground - b.within(0.0, 200.0));
+        let mut points = Vec::with_capacity(n);
+        for _ in 0..n {
+            x += b.within(-10.0, 40.0);
+            y = (y + b.within(-30.0, 30.0)).clamp(ground - 300.0, ground);
+            t += f64::from(b.u8() % 26) / 1000.0;
+            points.push(Sample::new(x, y, t));
+        }
+        t += 0.3;
+        sketch.terrain.push(Stroke::new(points));
+    }
     sketch
 }
 
@@ -129,7 +144,8 @@ pub fn run(data: &[u8]) {
     assert!(csv.starts_with("frame,time,joint,x,y\n"));
     for cubic in [false, true] {
         let options = ExportOptions { fps: 30.0, cubic };
-        let doc = gltf::document(&anim, &options).expect("the glTF document builds");
+        let doc = gltf::document_with_terrain(&anim, &loaded.terrain, &options)
+            .expect("the glTF document builds");
         assert!(doc.to_glb().starts_with(b"glTF"));
         assert!(write_bvh(&anim, &options).starts_with("HIERARCHY\n"));
     }
