@@ -65,7 +65,7 @@ fn terrain_scenes_read_right() {
         let floor = match style {
             Style::Clean => 0.95,
             Style::Tablet | Style::Mouse => 0.95,
-            Style::Hasty => 0.85,
+            Style::Hasty => 0.88,
             // Never designed against: printed, held to no floor.
             Style::Trackpad | Style::Shaky => 0.0,
         };

@@ -69,6 +69,14 @@ const FOLLOW: f32 = 0.5;
 /// of the band of the line.
 const AT_LINE: f32 = 0.5;
 
+/// A valley up to this many H above a surface, after a descent of at least
+/// `VALLEY_DESCENT` H, that the pen rises out of by `VALLEY_RISE` H, is a
+/// touch-down: the flat reader's `reland`, `reland_rise` and `min_arc`
+/// (`Params`), for the same hands.
+const VALLEY: f32 = 0.12;
+const VALLEY_RISE: f32 = 0.08;
+const VALLEY_DESCENT: f32 = 0.07;
+
 /// A fall rises at most this many H above its take-off (terrain.md).
 const FALL_RISE: f32 = 0.05;
 
@@ -81,6 +89,16 @@ const FALL_DROP: f32 = 0.2;
 const HOP_MAX: f32 = 0.6;
 const LEAP_MIN: f32 = 1.2;
 const TALL: f32 = 0.6;
+
+/// A valley above a surface the pen may have touched down in: its index in
+/// `pending`, its y, and the surface under it.
+#[derive(Clone, Copy, Debug)]
+struct Valley {
+    index: usize,
+    low: f32,
+    surface: f32,
+    stroke: Option<usize>,
+}
 
 /// A pen near a surface that may be touching down: where the run starts in
 /// `pending`, its first sample, its lowest y so far, and the surface under
@@ -124,6 +142,14 @@ pub(crate) struct Flatten {
     /// surfaces the pen runs on.
     offset: f32,
     capture: f32,
+    /// Off the surfaces, the highest point since the last contact (least
+    /// y), and the valley the pen may be touching down in
+    /// ([`Flatten::follow_valley`]), with its sizes, px.
+    peak: f32,
+    valley: Option<Valley>,
+    valley_band: f32,
+    valley_rise: f32,
+    valley_descent: f32,
     /// The samples at the end of `pending` that may be touching down.
     run: Option<Run>,
     run_along: f32,
@@ -146,6 +172,11 @@ impl Flatten {
             dig: DIG * h,
             run: None,
             run_along: RUN_ALONG * h,
+            peak: f32::INFINITY,
+            valley: None,
+            valley_band: VALLEY * h,
+            valley_rise: VALLEY_RISE * h,
+            valley_descent: VALLEY_DESCENT * h,
             offset: 0.0,
             capture: CAPTURE * h,
             history: Vec::new(),
@@ -229,6 +260,7 @@ impl Flatten {
         let rise = RISING * self.band;
         match self.touching(s, prev) {
             Some(at) => {
+                self.valley = None;
                 let first = prev.is_none();
                 let from = self.pending.len();
                 let run = self.run.get_or_insert(Run {
@@ -284,6 +316,7 @@ impl Flatten {
                     self.take_off(out);
                 }
                 self.run = None;
+                self.follow_valley(s, out);
                 self.pending.push(s);
             }
         }
@@ -302,7 +335,17 @@ impl Flatten {
         }
         let mut rest = self.pending.split_off(run.from);
         let (y, _) = run.at[0];
-        let (x, _) = (rest[0].x, ());
+        self.chord_to(out, rest[0].x, y);
+        for (p, (y, stroke)) in rest.drain(..).zip(run.at) {
+            self.place(p, y, stroke, out);
+        }
+        self.on = true;
+        self.valley = None;
+    }
+
+    /// Releases the waiting samples on the chord from the last contact to
+    /// (x, y), the next.
+    fn chord_to(&mut self, out: &mut Vec<Sample>, x: f32, y: f32) {
         let (xa, ya) = self.last.unwrap_or((x, y));
         self.release(out, |p| {
             // Along the chord by x; in place (or looping back past its
@@ -315,10 +358,45 @@ impl Flatten {
             };
             ya + (y - ya) * k
         });
-        for (p, (y, stroke)) in rest.drain(..).zip(run.at) {
-            self.place(p, y, stroke, out);
+    }
+
+    /// Off every surface's band: a valley the pen came down into, within
+    /// [`VALLEY`] H above a surface, and rose out of again by
+    /// [`VALLEY_RISE`] H, is a touch-down above the line (the flat reader's
+    /// `reland`, for a hand whose landings wander off the line by more than
+    /// the band). `s` is about to join the waiting samples.
+    fn follow_valley(&mut self, s: Sample, out: &mut Vec<Sample>) {
+        let under = self.surface.under(s.pos(), self.tolerance);
+        let above = under.y - s.y;
+        self.peak = self.peak.min(s.y);
+        let came_down = s.y - self.peak >= self.valley_descent;
+        if above > self.band && above <= self.valley_band && came_down {
+            if self.valley.is_none_or(|v| s.y > v.low) {
+                self.valley = Some(Valley {
+                    index: self.pending.len(),
+                    low: s.y,
+                    surface: under.y,
+                    stroke: under.stroke,
+                });
+            }
+            return;
         }
-        self.on = true;
+        let Some(v) = self.valley else {
+            return;
+        };
+        if s.y >= v.low - self.valley_rise {
+            return;
+        }
+        let mut rest = self.pending.split_off(v.index);
+        let low = rest.remove(0);
+        self.chord_to(out, low.x, v.surface);
+        self.emit(low, v.surface, out);
+        self.last = Some((low.x, v.surface));
+        self.last_stroke = v.stroke;
+        self.offset += FOLLOW * (v.low - v.surface);
+        self.pending = rest;
+        self.valley = None;
+        self.peak = s.y;
     }
 
     /// `s` on the surface at y: held until the pen leaves the surface,
@@ -335,6 +413,7 @@ impl Flatten {
     /// barely leaves the upper tread (0.05 H above it) before it drops past
     /// the edge took off where it left the line, not at the edge.
     fn take_off(&mut self, out: &mut Vec<Sample>) {
+        self.peak = f32::INFINITY;
         let held = std::mem::take(&mut self.held);
         let at_line = held
             .iter()
