@@ -222,8 +222,14 @@ pub fn case(style: Style, layout: Layout, seed: u64) -> Scene {
         Layout::Stairs => stairs(&mut rng, h),
         Layout::Platform => platform(&mut rng, h),
     };
-    drawn(style, layout, world, h, facing, START.x, &mut rng)
+    // One scene in four is drawn backward (the character facing away from
+    // where it goes), decided apart so the forward scenes stay as drawn.
+    let backward = Rng::new(seed ^ BACKWARD_SALT).chance(0.25);
+    drawn(style, layout, world, h, facing, START.x, backward, &mut rng)
 }
+
+/// Mixed into a scene's seed to decide whether it is drawn backward.
+const BACKWARD_SALT: u64 = 0xBAC4_3A4D;
 
 /// A scene for `sketches/`: the built-in character's H (160 px), facing
 /// right, a clean hand, across a 1280 px canvas from x = 120.
@@ -249,6 +255,7 @@ pub fn sample(layout: Layout, seed: u64) -> Scene {
         h,
         Facing::Right,
         120.0,
+        false,
         &mut rng,
     )
 }
@@ -260,11 +267,26 @@ fn drawn(
     h: f32,
     facing: Facing,
     x0: f32,
+    backward: bool,
     rng: &mut Rng,
 ) -> Scene {
     let hp = style.params();
     let rng = &mut *rng;
-    let gestures = plan(&world, h, &hp, rng);
+    let mut gestures = plan(&world, h, &hp, rng);
+    // The way the doodle goes across the canvas.
+    let sign = facing.sign();
+    // Backward: every travelling gesture goes the other way from the way
+    // the character faces, so it faces away from where the doodle goes.
+    let facing = if backward {
+        for g in &mut gestures {
+            if g.direction == Direction::Forward {
+                g.direction = Direction::Backward;
+            }
+        }
+        facing.flipped()
+    } else {
+        facing
+    };
     let variety = doodle::Variety {
         h: (h, h),
         speed: match hp.speed {
@@ -276,7 +298,6 @@ fn drawn(
         drift: 0.0,
         lift_chance: 0.0,
     };
-    let sign = facing.sign();
     let y = START.y - world.top(0.0);
     let start = Vec2::new(if sign > 0.0 { x0 } else { x0 + world.end }, y);
     let seq: Vec<(MotionKind, Direction)> =
