@@ -32,7 +32,10 @@ fn info_loads_every_sample() {
         // Version 2 is the format with terrain; a sketch without is still
         // version 1 (docs/sketch-format.md).
         let version = if out.contains("\n  terrain ") { 2 } else { 1 };
-        assert!(out.contains(&format!("sketch, format version {version}")), "{out}");
+        assert!(
+            out.contains(&format!("sketch, format version {version}")),
+            "{out}"
+        );
         assert!(out.contains("motion"), "{out}");
     }
 }

@@ -1093,14 +1093,19 @@ impl<'a> Plan<'a> {
         // run's folded leg straightened 60° in a key), sliding with the
         // other.
         let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
-        // (Over terrain the feet slide along the surface, from the
-        // take-off's level to the landing's.)
+        // (Over terrain the pelvis goes from the take-off's level to the
+        // landing's; each foot slides along the surface under it, looked
+        // for from the higher of the two: a foot left behind over the
+        // tread above, more than `FOLLOW` over the pelvis's level halfway
+        // down a stair, found the ground line below the stair instead
+        // and reached for it through the step, 11 px into the tread.)
         let level = self.y0 + (self.y1 - self.y0) * s;
+        let top = self.y0.min(self.y1);
         for (i, f) in feet.iter_mut().enumerate() {
             if let FootGoal::Free { ankle, pitch } = *f {
-                let down = rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, self.y0));
+                let down = rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, top));
                 if k < 1.0 {
-                    let floor = rig.level(ankle.x + shift, level);
+                    let floor = rig.level(ankle.x + shift, top);
                     let spot = Vec2::new(ankle.x + shift, floor - rig.ankle_h);
                     *f = FootGoal::Free {
                         ankle: ankle.lerp(spot, k),
@@ -1118,7 +1123,7 @@ impl<'a> Plan<'a> {
                 if rig.surface.is_some() {
                     // On the surface, its sole resting on an edge it
                     // slides over rather than through the step behind.
-                    *toe = rig.toe_on(toe.x - rig.foot.x, 0.0, level);
+                    *toe = rig.toe_on(toe.x - rig.foot.x, 0.0, top);
                 }
                 if backward {
                     let phase = if i == 0 { 0.0 } else { PI };
