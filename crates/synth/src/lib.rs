@@ -271,13 +271,6 @@ impl Synth {
             // A gap: hold the pose until the motion starts.
             self.hold_last();
         }
-        let mut plan = Plan::new(&self.rig, motion, self.state, start, end);
-        // The body carried over from where the last motion left it (see
-        // `Carry`), so no joint jumps where one motion meets the next.
-        plan.carry = Carry::between(&self.last_body, &plan.body_raw(start));
-        plan.carry.adapted =
-            self.rig.pose(&self.last_body).root - self.rig.pose(&plan.body(start)).root;
-        plan.prepare();
         // Keys on the clip's own grid of 1 / rate (so frames at the rate, or
         // at any divisor of it, fall on keys), plus the motion's ends.
         let rate = s.rate.max(1.0);
@@ -290,6 +283,14 @@ impl Synth {
                 .filter(|&t| t > start + 1e-4 && t < end - 1e-4),
         );
         times.push(end);
+        let mut plan = Plan::new(&self.rig, motion, self.state, start, end);
+        plan.limit_arm_swing(&times);
+        // The body carried over from where the last motion left it (see
+        // `Carry`), so no joint jumps where one motion meets the next.
+        plan.carry = Carry::between(&self.last_body, &plan.body_raw(start));
+        plan.carry.adapted =
+            self.rig.pose(&self.last_body).root - self.rig.pose(&plan.body(start)).root;
+        plan.prepare();
         // A pause too is Hermite: it holds its pose with flat tangents, and
         // what settles during it (the carried pelvis, the upper body
         // blending in) moves smoothly instead of in steps.

@@ -172,6 +172,16 @@ const CONTACT_SHARE: f32 = 0.35;
 /// beside the push-off foot gathers to it (steps there), before the push.
 const GATHER: f32 = 0.6;
 
+/// The most of the crouch a foot left in the air may take to gather, when
+/// [`GATHER`] of it is too short for its knee and hip to turn at
+/// [`KNEE_RATE`]: the rest of the crouch stands on it, so the push-off
+/// still leaves from a planted foot. (A run's folded trailing leg,
+/// gathered to a 0.21 s fall in GATHER of its crouch, unfolded its knee
+/// 46° in a key and its hip 43° in the next.) Only a foot in the air: a
+/// planted trailing foot's gather made longer set down with its knee
+/// snapping, the crouch deep by then.
+const GATHER_MOST: f32 = 0.85;
+
 /// How much of its tuck a hop's free foot keeps when the hop lands.
 const HOP_HOLD: f32 = 0.5;
 
@@ -190,6 +200,15 @@ const FLIP_CLEARANCE: f32 = 0.6;
 /// Seconds the arms and head of an airborne motion lag its pelvis: three
 /// frames at 60 fps.
 const LAG: f32 = 0.05;
+
+/// The most the arms turn at the shoulder between two keys, degrees: 30°,
+/// where a key step starts to count as a spike (`tests/synth_bar.rs`);
+/// at 60 keys a second 1,800°/s, about the fastest a jump's arm swing is
+/// measured at. A motion drawn too quickly for its kind's swing swings its
+/// arms less far, the whole swing scaled ([`Plan::limit_arm_swing`]): a
+/// jump in place drawn in 0.32 s swung its arms from 40° back to overhead
+/// in five keys, 55° in one.
+const ARM_KEY_STEP: f32 = 30.0;
 
 /// The anticipation of a take-off, scaled by the drawn height: a crouch of
 /// the library's depth for a rise of [`CROUCH_FOR`] H, deeper for a higher
@@ -336,6 +355,13 @@ pub struct Plan<'a> {
     /// gathers to its push-off spot in the crouch, in joint space (near,
     /// far), once prepared.
     gather: [Option<Swing>; 2],
+    /// The share of the crouch each foot's gather takes (near, far):
+    /// [`GATHER`], or up to [`GATHER_MOST`] for a gather in joint space
+    /// whose leg would turn faster than [`KNEE_RATE`].
+    gather_share: [f32; 2],
+    /// The share of its kind's arm swing the motion swings (see
+    /// [`ARM_KEY_STEP`]): 1 unless it is drawn too quickly for it.
+    arm_scale: f32,
 }
 
 impl<'a> Plan<'a> {
@@ -419,6 +445,8 @@ impl<'a> Plan<'a> {
             toe_off: None,
             takeoff: [None; 2],
             gather: [None; 2],
+            gather_share: [GATHER; 2],
+            arm_scale: 1.0,
         };
         plan.release = plan.find_release();
         plan
@@ -536,14 +564,28 @@ impl<'a> Plan<'a> {
             if !matches!(self.start.feet[idx(side)], Foot::Air { .. }) || from.distance(to) <= 0.5 {
                 continue;
             }
-            let leg_at = |t: f32| {
-                let body = self.body(t);
-                LegAngles::of(self.rig, &self.rig.pose(&body), body.turn, side)
+            let leg_at = |plan: &Plan, t: f32| {
+                let body = plan.body(t);
+                LegAngles::of(plan.rig, &plan.rig.pose(&body), body.turn, side)
             };
-            let down = self.t0 + (GATHER * a * duration + 1e-4).min(duration);
+            let down = |share: f32| self.t0 + (share * a * duration + 1e-4).min(duration);
+            let from_leg = leg_at(self, self.t0);
+            let mut to_leg = leg_at(self, down(GATHER));
+            // Longer where the leg turns further than it can in GATHER of
+            // the crouch at KNEE_RATE (the share set first: the body at
+            // the gather's end stands on the foot it gathered).
+            let turn = (to_leg.knee - from_leg.knee)
+                .abs()
+                .max((to_leg.hip - from_leg.hip).abs());
+            let share = (turn / KNEE_RATE.to_radians() / (a * duration).max(1e-6))
+                .clamp(GATHER, GATHER_MOST.max(GATHER));
+            if share > GATHER {
+                self.gather_share[idx(side)] = share;
+                to_leg = leg_at(self, down(share));
+            }
             self.gather[idx(side)] = Some(Swing {
-                from: leg_at(self.t0),
-                to: leg_at(down),
+                from: from_leg,
+                to: to_leg,
                 // (No knee bump: the foot is already up, it only comes
                 // down to its spot.)
                 knee_peak: 0.0,
@@ -698,8 +740,30 @@ impl<'a> Plan<'a> {
         s + (1.0 - s) * smooth((u - 1.0 + e) / e)
     }
 
-    /// The upper body at u, blended in from where the last motion left it.
-    fn upper(&self, u: f32, t: f32) -> Upper {
+    /// Sets how much of its kind's arm swing the motion swings (see
+    /// [`ARM_KEY_STEP`]), its keys at `times` (clip times): the largest
+    /// turn of the arms between two keys as [`Plan::upper`] swings them
+    /// unscaled (lagged, and blended in from the last motion), against
+    /// the most allowed.
+    pub fn limit_arm_swing(&mut self, times: &[f32]) {
+        self.arm_scale = 1.0;
+        let swing = |t: f32| {
+            self.upper(((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0), t)
+                .swing
+        };
+        let largest = times
+            .windows(2)
+            .map(|w| (swing(w[1]) - swing(w[0])).abs())
+            .fold(0.0f32, f32::max);
+        let most = ARM_KEY_STEP.to_radians();
+        if largest > most {
+            self.arm_scale = most / largest;
+        }
+    }
+
+    /// The kind's upper body at u, before the blend from the last motion
+    /// and the arm scale.
+    fn own_upper(&self, u: f32) -> Upper {
         let mut own = self.gait.at(u);
         if self.motion.kind.leaves_the_ground() {
             // Follow-through and overlapping action (Thomas & Johnston,
@@ -713,6 +777,13 @@ impl<'a> Plan<'a> {
             own.elbow = lagged.elbow;
             own.neck = lagged.neck;
         }
+        own
+    }
+
+    /// The upper body at u, blended in from where the last motion left it.
+    fn upper(&self, u: f32, t: f32) -> Upper {
+        let mut own = self.own_upper(u);
+        own.swing *= self.arm_scale;
         let blend = smooth((t - self.t0) / BLEND);
         self.start.upper.lerp(own, blend)
     }
@@ -1271,7 +1342,7 @@ impl<'a> Plan<'a> {
                         pitch: self.start_pitch(side) * (1.0 - smooth(v)),
                     };
                 } else if from.distance(to) > 0.5 {
-                    let k = (v / GATHER).min(1.0);
+                    let k = (v / self.gather_share[idx(side)]).min(1.0);
                     let arc = Vec2::new(0.0, 0.1 * rig.h * (PI * k).sin());
                     let gather = self.gather[idx(side)].filter(|_| k < 1.0);
                     feet[idx(side)] = if let Some(swing) = gather {
