@@ -1279,15 +1279,19 @@ impl<'a> Plan<'a> {
 
     /// How deep a landing absorbs, px: the kind's absorb for the time it
     /// has ([`Plan::within`]), no deeper than the knees bend and
-    /// straighten again in it ([`Plan::dip`]). A leap keeps its whole
-    /// absorb: its trailing foot, held by IK on a spot just behind the
-    /// landing one with its thigh at the split's limit, comes down through
-    /// it, and a shallower dip let the pelvis rise off the folded leg
-    /// faster (`sketches/leap.ron`: the knee unfolded 48° in a key).
+    /// straighten again in it ([`Plan::dip`]). A leap on the ground line
+    /// keeps its whole absorb: its trailing foot, held by IK on a spot just
+    /// behind the landing one with its thigh at the split's limit, comes
+    /// down through it, and a shallower dip let the pelvis rise off the
+    /// folded leg faster (`sketches/leap.ron`: the knee unfolded 48° in a
+    /// key). Over terrain a leap's absorb is limited as the others' are: a
+    /// leap up a stair landed with its heel at the ankle's dorsiflexion,
+    /// and its whole absorb in 0.08 s bent the landing knee 80° and
+    /// straightened it 49° in a key (`sketches/stairs.ron`).
     fn absorb(&self) -> f32 {
         let b = 1.0 - self.gait.landing;
         let depth = self.gait.absorb * self.within(1.0 - b) * self.rig.h;
-        if self.motion.kind == MotionKind::Leap {
+        if self.motion.kind == MotionKind::Leap && self.rig.surface.is_none() {
             depth
         } else {
             self.dip(depth, 1.0 - b)
