@@ -338,6 +338,11 @@ pub struct Plan<'a> {
     /// it (more than asked where the leg cannot reach or the ankle would
     /// dorsiflex past its limit): the swinging foot arrives so pitched.
     land_lift: Option<f32>,
+    /// The heel lift a step's trailing foot stands on as its toe leaves
+    /// the ground (more than the pre-swing asked where the leg could only
+    /// reach it on a higher heel), once prepared: its flight leaves from
+    /// there.
+    off_lift: Option<f32>,
     /// The step's swing in joint space, once prepared ([`Plan::prepare`]).
     swing_path: Option<Swing>,
     /// Where the last motion left the body, faded out at the start.
@@ -440,6 +445,7 @@ impl<'a> Plan<'a> {
             pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
             release: f32::INFINITY,
             land_lift: None,
+            off_lift: None,
             swing_path: None,
             carry: Carry::default(),
             toe_off: None,
@@ -476,6 +482,17 @@ impl<'a> Plan<'a> {
             // trunk leaned to keep that leg within its range.
             let t = self.t0 + (self.u_at(s_off) - 1e-4).clamp(0.0, 1.0) * (self.t1 - self.t0);
             let body = self.body(t);
+            // Over terrain, and the heel the planted leg stands on then:
+            // the foot's flight leaves from it. (From the heel the
+            // pre-swing asked, a trailing foot on a ramp that the leg
+            // reached only on a higher heel left from an ankle 20 px out
+            // of reach; the leg hung straight behind the body until the
+            // path came within reach and then bent its knee 55° in a key,
+            // `sketches/ramp.ron`. Kept to terrain: on the ground line it
+            // moved no spike, and the flat clips stay as they were.)
+            if self.rig.surface.is_some() {
+                self.off_lift = self.rig.planted_lift(&body, self.swing);
+            }
             let asked = self.rig.lean_within(body.upper.lean);
             self.toe_off = Some(self.rig.adapt(&body, asked).1 - asked);
         }
@@ -972,6 +989,10 @@ impl<'a> Plan<'a> {
                 ..body
             };
         }
+        // (From the heel the planted leg stood on as the toe left.)
+        let toe_off_pitch = self
+            .off_lift
+            .map_or(toe_off_pitch, |l| l.max(toe_off_pitch));
         let from = match preswing {
             Some((toe, _)) => rig.ankle_for(toe, toe_off_pitch),
             None => self.start_ankle(self.swing),
