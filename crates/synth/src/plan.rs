@@ -172,6 +172,18 @@ const CONTACT_SHARE: f32 = 0.35;
 /// beside the push-off foot gathers to it (steps there), before the push.
 const GATHER: f32 = 0.6;
 
+/// How high a planted foot lifts as it gathers, H: no higher than its
+/// knee bends and straightens again in the gather's time at [`KNEE_RATE`]
+/// ([`Plan::dip`]), as a quick step's swing is limited, but at least
+/// [`GATHER_ARC_LEAST`]. (The trailing foot of a walk gathered to a jump
+/// in 0.05 s, lifted 0.1 H, bent its knee 45–50° in a key: the first keys
+/// of a jump after a walk, issue 14.) Lower, a gathering toe skidded 2.8 px
+/// within half a pixel of the floor. A flip's crouch keeps the whole lift:
+/// lower, a back flip's gathering knee stepped 35° in a key instead of 33°
+/// (`sketches/mixed-facing-left.ron`).
+const GATHER_ARC: f32 = 0.1;
+const GATHER_ARC_LEAST: f32 = 0.03;
+
 /// The most of the crouch a foot left in the air may take to gather, when
 /// [`GATHER`] of it is too short for its knee and hip to turn at
 /// [`KNEE_RATE`]: the rest of the crouch stands on it, so the push-off
@@ -1237,6 +1249,9 @@ impl<'a> Plan<'a> {
         match self.motion.kind {
             MotionKind::Hop => (vec![self.start.lead], vec![self.start.lead]),
             MotionKind::Leap => (vec![self.start.lead], vec![self.swing]),
+            MotionKind::Fall if matches!(self.start.feet[idx(self.swing)], Foot::Air { .. }) => {
+                (vec![self.start.lead], vec![Side::Near, Side::Far])
+            }
             _ => (vec![Side::Near, Side::Far], vec![Side::Near, Side::Far]),
         }
     }
@@ -1368,7 +1383,18 @@ impl<'a> Plan<'a> {
                     };
                 } else if from.distance(to) > 0.5 {
                     let k = (v / self.gather_share[idx(side)]).min(1.0);
-                    let arc = Vec2::new(0.0, 0.1 * rig.h * (PI * k).sin());
+                    // A quick gather lifts its foot less (see GATHER_ARC).
+                    let flip = matches!(
+                        self.motion.kind,
+                        MotionKind::FrontFlip | MotionKind::BackFlip
+                    );
+                    let arc_h = if flip {
+                        GATHER_ARC * rig.h
+                    } else {
+                        self.dip(GATHER_ARC * rig.h, GATHER * a)
+                            .max(GATHER_ARC_LEAST * rig.h)
+                    };
+                    let arc = Vec2::new(0.0, arc_h * (PI * k).sin());
                     let gather = self.gather[idx(side)].filter(|_| k < 1.0);
                     feet[idx(side)] = if let Some(swing) = gather {
                         // A foot left in the air (a run's folded leg)
