@@ -184,16 +184,6 @@ const GATHER: f32 = 0.6;
 const GATHER_ARC: f32 = 0.1;
 const GATHER_ARC_LEAST: f32 = 0.03;
 
-/// The most of the crouch a foot left in the air may take to gather, when
-/// [`GATHER`] of it is too short for its knee and hip to turn at
-/// [`KNEE_RATE`]: the rest of the crouch stands on it, so the push-off
-/// still leaves from a planted foot. (A run's folded trailing leg,
-/// gathered to a 0.21 s fall in GATHER of its crouch, unfolded its knee
-/// 46° in a key and its hip 43° in the next.) Only a foot in the air: a
-/// planted trailing foot's gather made longer set down with its knee
-/// snapping, the crouch deep by then.
-const GATHER_MOST: f32 = 0.85;
-
 /// How much of its tuck a hop's free foot keeps when the hop lands.
 const HOP_HOLD: f32 = 0.5;
 
@@ -372,10 +362,6 @@ pub struct Plan<'a> {
     /// gathers to its push-off spot in the crouch, in joint space (near,
     /// far), once prepared.
     gather: [Option<Swing>; 2],
-    /// The share of the crouch each foot's gather takes (near, far):
-    /// [`GATHER`], or up to [`GATHER_MOST`] for a gather in joint space
-    /// whose leg would turn faster than [`KNEE_RATE`].
-    gather_share: [f32; 2],
     /// The share of its kind's arm swing the motion swings (see
     /// [`ARM_KEY_STEP`]): 1 unless it is drawn too quickly for it.
     arm_scale: f32,
@@ -463,7 +449,6 @@ impl<'a> Plan<'a> {
             toe_off: None,
             takeoff: [None; 2],
             gather: [None; 2],
-            gather_share: [GATHER; 2],
             arm_scale: 1.0,
         };
         plan.release = plan.find_release();
@@ -593,28 +578,14 @@ impl<'a> Plan<'a> {
             if !matches!(self.start.feet[idx(side)], Foot::Air { .. }) || from.distance(to) <= 0.5 {
                 continue;
             }
-            let leg_at = |plan: &Plan, t: f32| {
-                let body = plan.body(t);
-                LegAngles::of(plan.rig, &plan.rig.pose(&body), body.turn, side)
+            let leg_at = |t: f32| {
+                let body = self.body(t);
+                LegAngles::of(self.rig, &self.rig.pose(&body), body.turn, side)
             };
-            let down = |share: f32| self.t0 + (share * a * duration + 1e-4).min(duration);
-            let from_leg = leg_at(self, self.t0);
-            let mut to_leg = leg_at(self, down(GATHER));
-            // Longer where the leg turns further than it can in GATHER of
-            // the crouch at KNEE_RATE (the share set first: the body at
-            // the gather's end stands on the foot it gathered).
-            let turn = (to_leg.knee - from_leg.knee)
-                .abs()
-                .max((to_leg.hip - from_leg.hip).abs());
-            let share = (turn / KNEE_RATE.to_radians() / (a * duration).max(1e-6))
-                .clamp(GATHER, GATHER_MOST.max(GATHER));
-            if share > GATHER {
-                self.gather_share[idx(side)] = share;
-                to_leg = leg_at(self, down(share));
-            }
+            let down = self.t0 + (GATHER * a * duration + 1e-4).min(duration);
             self.gather[idx(side)] = Some(Swing {
-                from: from_leg,
-                to: to_leg,
+                from: leg_at(self.t0),
+                to: leg_at(down),
                 // (No knee bump: the foot is already up, it only comes
                 // down to its spot.)
                 knee_peak: 0.0,
@@ -1382,7 +1353,7 @@ impl<'a> Plan<'a> {
                         pitch: self.start_pitch(side) * (1.0 - smooth(v)),
                     };
                 } else if from.distance(to) > 0.5 {
-                    let k = (v / self.gather_share[idx(side)]).min(1.0);
+                    let k = (v / GATHER).min(1.0);
                     // A quick gather lifts its foot less (see GATHER_ARC).
                     let flip = matches!(
                         self.motion.kind,
