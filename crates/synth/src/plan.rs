@@ -172,6 +172,18 @@ const CONTACT_SHARE: f32 = 0.35;
 /// beside the push-off foot gathers to it (steps there), before the push.
 const GATHER: f32 = 0.6;
 
+/// How high a planted foot lifts as it gathers, H: no higher than its
+/// knee bends and straightens again in the gather's time at [`KNEE_RATE`]
+/// ([`Plan::dip`]), as a quick step's swing is limited, but at least
+/// [`GATHER_ARC_LEAST`]. (The trailing foot of a walk gathered to a jump
+/// in 0.05 s, lifted 0.1 H, bent its knee 45–50° in a key: the first keys
+/// of a jump after a walk, issue 14.) Lower, a gathering toe skidded 2.8 px
+/// within half a pixel of the floor. A flip's crouch keeps the whole lift:
+/// lower, a back flip's gathering knee stepped 35° in a key instead of 33°
+/// (`sketches/mixed-facing-left.ron`).
+const GATHER_ARC: f32 = 0.1;
+const GATHER_ARC_LEAST: f32 = 0.03;
+
 /// How much of its tuck a hop's free foot keeps when the hop lands.
 const HOP_HOLD: f32 = 0.5;
 
@@ -190,6 +202,15 @@ const FLIP_CLEARANCE: f32 = 0.6;
 /// Seconds the arms and head of an airborne motion lag its pelvis: three
 /// frames at 60 fps.
 const LAG: f32 = 0.05;
+
+/// The most the arms turn at the shoulder between two keys, degrees: 30°,
+/// where a key step starts to count as a spike (`tests/synth_bar.rs`);
+/// at 60 keys a second 1,800°/s, about the fastest a jump's arm swing is
+/// measured at. A motion drawn too quickly for its kind's swing swings its
+/// arms less far, the whole swing scaled ([`Plan::limit_arm_swing`]): a
+/// jump in place drawn in 0.32 s swung its arms from 40° back to overhead
+/// in five keys, 55° in one.
+const ARM_KEY_STEP: f32 = 30.0;
 
 /// The anticipation of a take-off, scaled by the drawn height: a crouch of
 /// the library's depth for a rise of [`CROUCH_FOR`] H, deeper for a higher
@@ -319,6 +340,11 @@ pub struct Plan<'a> {
     /// it (more than asked where the leg cannot reach or the ankle would
     /// dorsiflex past its limit): the swinging foot arrives so pitched.
     land_lift: Option<f32>,
+    /// The heel lift a step's trailing foot stands on as its toe leaves
+    /// the ground (more than the pre-swing asked where the leg could only
+    /// reach it on a higher heel), once prepared: its flight leaves from
+    /// there.
+    off_lift: Option<f32>,
     /// The step's swing in joint space, once prepared ([`Plan::prepare`]).
     swing_path: Option<Swing>,
     /// Where the last motion left the body, faded out at the start.
@@ -336,6 +362,9 @@ pub struct Plan<'a> {
     /// gathers to its push-off spot in the crouch, in joint space (near,
     /// far), once prepared.
     gather: [Option<Swing>; 2],
+    /// The share of its kind's arm swing the motion swings (see
+    /// [`ARM_KEY_STEP`]): 1 unless it is drawn too quickly for it.
+    arm_scale: f32,
 }
 
 impl<'a> Plan<'a> {
@@ -414,11 +443,13 @@ impl<'a> Plan<'a> {
             pelvis_end: x1 + off + rig.pelvis_over_ankle.x,
             release: f32::INFINITY,
             land_lift: None,
+            off_lift: None,
             swing_path: None,
             carry: Carry::default(),
             toe_off: None,
             takeoff: [None; 2],
             gather: [None; 2],
+            arm_scale: 1.0,
         };
         plan.release = plan.find_release();
         plan
@@ -448,6 +479,17 @@ impl<'a> Plan<'a> {
             // trunk leaned to keep that leg within its range.
             let t = self.t0 + (self.u_at(s_off) - 1e-4).clamp(0.0, 1.0) * (self.t1 - self.t0);
             let body = self.body(t);
+            // Over terrain, and the heel the planted leg stands on then:
+            // the foot's flight leaves from it. (From the heel the
+            // pre-swing asked, a trailing foot on a ramp that the leg
+            // reached only on a higher heel left from an ankle 20 px out
+            // of reach; the leg hung straight behind the body until the
+            // path came within reach and then bent its knee 55° in a key,
+            // `sketches/ramp.ron`. Kept to terrain: on the ground line it
+            // moved no spike, and the flat clips stay as they were.)
+            if self.rig.surface.is_some() {
+                self.off_lift = self.rig.planted_lift(&body, self.swing);
+            }
             let asked = self.rig.lean_within(body.upper.lean);
             self.toe_off = Some(self.rig.adapt(&body, asked).1 - asked);
         }
@@ -698,8 +740,30 @@ impl<'a> Plan<'a> {
         s + (1.0 - s) * smooth((u - 1.0 + e) / e)
     }
 
-    /// The upper body at u, blended in from where the last motion left it.
-    fn upper(&self, u: f32, t: f32) -> Upper {
+    /// Sets how much of its kind's arm swing the motion swings (see
+    /// [`ARM_KEY_STEP`]), its keys at `times` (clip times): the largest
+    /// turn of the arms between two keys as [`Plan::upper`] swings them
+    /// unscaled (lagged, and blended in from the last motion), against
+    /// the most allowed.
+    pub fn limit_arm_swing(&mut self, times: &[f32]) {
+        self.arm_scale = 1.0;
+        let swing = |t: f32| {
+            self.upper(((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0), t)
+                .swing
+        };
+        let largest = times
+            .windows(2)
+            .map(|w| (swing(w[1]) - swing(w[0])).abs())
+            .fold(0.0f32, f32::max);
+        let most = ARM_KEY_STEP.to_radians();
+        if largest > most {
+            self.arm_scale = most / largest;
+        }
+    }
+
+    /// The kind's upper body at u, before the blend from the last motion
+    /// and the arm scale.
+    fn own_upper(&self, u: f32) -> Upper {
         let mut own = self.gait.at(u);
         if self.motion.kind.leaves_the_ground() {
             // Follow-through and overlapping action (Thomas & Johnston,
@@ -713,6 +777,13 @@ impl<'a> Plan<'a> {
             own.elbow = lagged.elbow;
             own.neck = lagged.neck;
         }
+        own
+    }
+
+    /// The upper body at u, blended in from where the last motion left it.
+    fn upper(&self, u: f32, t: f32) -> Upper {
+        let mut own = self.own_upper(u);
+        own.swing *= self.arm_scale;
         let blend = smooth((t - self.t0) / BLEND);
         self.start.upper.lerp(own, blend)
     }
@@ -901,6 +972,10 @@ impl<'a> Plan<'a> {
                 ..body
             };
         }
+        // (From the heel the planted leg stood on as the toe left.)
+        let toe_off_pitch = self
+            .off_lift
+            .map_or(toe_off_pitch, |l| l.max(toe_off_pitch));
         let from = match preswing {
             Some((toe, _)) => rig.ankle_for(toe, toe_off_pitch),
             None => self.start_ankle(self.swing),
@@ -1093,14 +1168,19 @@ impl<'a> Plan<'a> {
         // run's folded leg straightened 60° in a key), sliding with the
         // other.
         let k = smooth((t - self.t0) / PAUSE_SET_DOWN);
-        // (Over terrain the feet slide along the surface, from the
-        // take-off's level to the landing's.)
+        // (Over terrain the pelvis goes from the take-off's level to the
+        // landing's; each foot slides along the surface under it, looked
+        // for from the higher of the two: a foot left behind over the
+        // tread above, more than `FOLLOW` over the pelvis's level halfway
+        // down a stair, found the ground line below the stair instead
+        // and reached for it through the step, 11 px into the tread.)
         let level = self.y0 + (self.y1 - self.y0) * s;
+        let top = self.y0.min(self.y1);
         for (i, f) in feet.iter_mut().enumerate() {
             if let FootGoal::Free { ankle, pitch } = *f {
-                let down = rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, self.y0));
+                let down = rig.toe_on(ankle.x, 0.0, rig.level(ankle.x, top));
                 if k < 1.0 {
-                    let floor = rig.level(ankle.x + shift, level);
+                    let floor = rig.level(ankle.x + shift, top);
                     let spot = Vec2::new(ankle.x + shift, floor - rig.ankle_h);
                     *f = FootGoal::Free {
                         ankle: ankle.lerp(spot, k),
@@ -1118,7 +1198,7 @@ impl<'a> Plan<'a> {
                 if rig.surface.is_some() {
                     // On the surface, its sole resting on an edge it
                     // slides over rather than through the step behind.
-                    *toe = rig.toe_on(toe.x - rig.foot.x, 0.0, level);
+                    *toe = rig.toe_on(toe.x - rig.foot.x, 0.0, top);
                 }
                 if backward {
                     let phase = if i == 0 { 0.0 } else { PI };
@@ -1140,6 +1220,9 @@ impl<'a> Plan<'a> {
         match self.motion.kind {
             MotionKind::Hop => (vec![self.start.lead], vec![self.start.lead]),
             MotionKind::Leap => (vec![self.start.lead], vec![self.swing]),
+            MotionKind::Fall if matches!(self.start.feet[idx(self.swing)], Foot::Air { .. }) => {
+                (vec![self.start.lead], vec![Side::Near, Side::Far])
+            }
             _ => (vec![Side::Near, Side::Far], vec![Side::Near, Side::Far]),
         }
     }
@@ -1203,15 +1286,19 @@ impl<'a> Plan<'a> {
 
     /// How deep a landing absorbs, px: the kind's absorb for the time it
     /// has ([`Plan::within`]), no deeper than the knees bend and
-    /// straighten again in it ([`Plan::dip`]). A leap keeps its whole
-    /// absorb: its trailing foot, held by IK on a spot just behind the
-    /// landing one with its thigh at the split's limit, comes down through
-    /// it, and a shallower dip let the pelvis rise off the folded leg
-    /// faster (`sketches/leap.ron`: the knee unfolded 48° in a key).
+    /// straighten again in it ([`Plan::dip`]). A leap on the ground line
+    /// keeps its whole absorb: its trailing foot, held by IK on a spot just
+    /// behind the landing one with its thigh at the split's limit, comes
+    /// down through it, and a shallower dip let the pelvis rise off the
+    /// folded leg faster (`sketches/leap.ron`: the knee unfolded 48° in a
+    /// key). Over terrain a leap's absorb is limited as the others' are: a
+    /// leap up a stair landed with its heel at the ankle's dorsiflexion,
+    /// and its whole absorb in 0.08 s bent the landing knee 80° and
+    /// straightened it 49° in a key (`sketches/stairs.ron`).
     fn absorb(&self) -> f32 {
         let b = 1.0 - self.gait.landing;
         let depth = self.gait.absorb * self.within(1.0 - b) * self.rig.h;
-        if self.motion.kind == MotionKind::Leap {
+        if self.motion.kind == MotionKind::Leap && self.rig.surface.is_none() {
             depth
         } else {
             self.dip(depth, 1.0 - b)
@@ -1267,7 +1354,18 @@ impl<'a> Plan<'a> {
                     };
                 } else if from.distance(to) > 0.5 {
                     let k = (v / GATHER).min(1.0);
-                    let arc = Vec2::new(0.0, 0.1 * rig.h * (PI * k).sin());
+                    // A quick gather lifts its foot less (see GATHER_ARC).
+                    let flip = matches!(
+                        self.motion.kind,
+                        MotionKind::FrontFlip | MotionKind::BackFlip
+                    );
+                    let arc_h = if flip {
+                        GATHER_ARC * rig.h
+                    } else {
+                        self.dip(GATHER_ARC * rig.h, GATHER * a)
+                            .max(GATHER_ARC_LEAST * rig.h)
+                    };
+                    let arc = Vec2::new(0.0, arc_h * (PI * k).sin());
                     let gather = self.gather[idx(side)].filter(|_| k < 1.0);
                     feet[idx(side)] = if let Some(swing) = gather {
                         // A foot left in the air (a run's folded leg)
