@@ -19,17 +19,21 @@ const FPS: f64 = 60.0;
 /// some generated doodles other motions, 200 after the toe-off fixes of
 /// the merge; 102 on motion-3 after the take-offs, flips' unfolds,
 /// absorbs and sit-backs: docs/motion.md, "What is left".)
-const SPIKE_RATCHET: usize = 102;
+const SPIKE_RATCHET: usize = 98;
 
 struct Case {
     name: String,
     sketch: Sketch,
 }
 
-/// The samples, then the test kit's tuning doodles.
+/// The samples on level ground, then the test kit's tuning doodles. The
+/// samples over terrain are synthesized over their surfaces, which this
+/// bar's flat `synthesize` does not do: `tests/terrain_synth.rs` and
+/// `doodle check` (motion_bar) hold them to their bar.
 fn cases() -> Vec<Case> {
     let samples = samples::doodle_samples()
         .into_iter()
+        .filter(|s| s.sketch.terrain.is_empty())
         .map(|s| (s.name.to_string(), s.sketch));
     samples
         .chain(samples::tuning_corpus())
