@@ -333,28 +333,10 @@ impl Flatten {
         if dev.abs() <= self.band {
             self.offset += FOLLOW * dev;
         }
-        // The pen touched down where it first came to the line itself, or
-        // else at its lowest: the run's samples before that are the end of
-        // the descent (a walk up a step passes within the band of the
-        // upper tread on its way down to it), on the chord like the rest.
-        let at_line = AT_LINE * self.band;
-        let samples = &self.pending[run.from..];
-        let k = samples
-            .iter()
-            .zip(&run.at)
-            .position(|(p, a)| (p.y - a.0).abs() <= at_line)
-            .or_else(|| {
-                samples
-                    .iter()
-                    .enumerate()
-                    .max_by(|a, b| a.1.y.total_cmp(&b.1.y))
-                    .map(|(i, _)| i)
-            })
-            .unwrap_or(0);
-        let mut rest = self.pending.split_off(run.from + k);
-        let (y, _) = run.at[k];
+        let mut rest = self.pending.split_off(run.from);
+        let (y, _) = run.at[0];
         self.chord_to(out, rest[0].x, y);
-        for (p, (y, stroke)) in rest.drain(..).zip(run.at.into_iter().skip(k)) {
+        for (p, (y, stroke)) in rest.drain(..).zip(run.at) {
             self.place(p, y, stroke, out);
         }
         self.on = true;
