@@ -225,7 +225,12 @@ pub fn case(style: Style, layout: Layout, seed: u64) -> Scene {
     // One scene in four is drawn backward (the character facing away from
     // where it goes), decided apart so the forward scenes stay as drawn.
     let backward = Rng::new(seed ^ BACKWARD_SALT).chance(0.25);
-    drawn(style, layout, world, h, facing, START.x, backward, &mut rng)
+    let way = Way {
+        facing,
+        x0: START.x,
+        backward,
+    };
+    drawn(style, layout, world, h, way, &mut rng)
 }
 
 /// Mixed into a scene's seed to decide whether it is drawn backward.
@@ -248,16 +253,22 @@ pub fn sample(layout: Layout, seed: u64) -> Scene {
         stroke.retain(|p| p.x <= end + WIDER * h);
     }
     world.faces.retain(|&f| f < end);
-    drawn(
-        Style::Clean,
-        layout,
-        world,
-        h,
-        Facing::Right,
-        120.0,
-        false,
-        &mut rng,
-    )
+    let way = Way {
+        facing: Facing::Right,
+        x0: 120.0,
+        backward: false,
+    };
+    drawn(Style::Clean, layout, world, h, way, &mut rng)
+}
+
+/// Which way a scene goes: the way it travels across the canvas (the
+/// character's facing when drawn forward), from which x, and whether the
+/// character faces away from it (backward gestures).
+#[derive(Clone, Copy, Debug)]
+struct Way {
+    facing: Facing,
+    x0: f32,
+    backward: bool,
 }
 
 fn drawn(
@@ -265,9 +276,11 @@ fn drawn(
     layout: Layout,
     world: World,
     h: f32,
-    facing: Facing,
-    x0: f32,
-    backward: bool,
+    Way {
+        facing,
+        x0,
+        backward,
+    }: Way,
     rng: &mut Rng,
 ) -> Scene {
     let hp = style.params();
