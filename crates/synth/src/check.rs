@@ -465,9 +465,17 @@ fn parabola(frames: &[Frame], spans: &[Span], floor: &dyn Fn(Vec2) -> f32) -> Wo
             .iter()
             .filter(|f| f.t >= s.start && f.t <= s.end)
             .filter(|f| {
-                FEET.iter().flat_map(|(a, t)| [a, t]).all(|&j| {
-                    let p = f.joints[j as usize];
-                    p.y < floor(p) - 1.0
+                FEET.iter().all(|&(a, t)| {
+                    let (ankle, toe) = (f.joints[a as usize], f.joints[t as usize]);
+                    // A toe that takes the edge of the surface under its
+                    // ankle (terrain.md: "on a step edge, the toe takes the
+                    // edge") stands, as `landing_heights` has it, though
+                    // the floor under the toe itself is the lower one: a
+                    // jump that landed with its toes 4 px over a
+                    // platform's edge counted its absorb as flight (0.65 H
+                    // off the parabola).
+                    let edge = floor(Vec2::new(ankle.x, toe.y));
+                    ankle.y < floor(ankle) - 1.0 && toe.y < floor(toe) - 1.0 && toe.y < edge - 1.0
                 })
             })
             .collect();
