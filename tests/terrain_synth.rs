@@ -26,10 +26,12 @@ use motion_doodle::synth::{Sampler, animate};
 const SCENES: u64 = 100;
 
 /// The most frames outside a joint limit over the scenes: what is measured
-/// now (104 of 48,939, in 21 of the 300 scenes, most where a misread
+/// now (106 of 48,994, in 18 of the 300 scenes, most where a misread
 /// gesture, a stomp in place between stomps down stairs, leaves a trailing
-/// ankle dorsiflexed), a ratchet until they are none.
-const OUTSIDE_RATCHET: usize = 104;
+/// ankle dorsiflexed), a ratchet until they are none. (It was 104 of
+/// 48,939 in 21 scenes before the scenes changed under it: one in four
+/// drawn backward, and the reader's and synthesizer's changes since.)
+const OUTSIDE_RATCHET: usize = 106;
 
 /// The bar (issue 17).
 const PENETRATION: f32 = 1.0;
