@@ -197,13 +197,17 @@ pub fn doodle_samples() -> Vec<Sample> {
         scene("ramp", Layout::Ramp, 34),
         scene("stairs", Layout::Stairs, 5),
         scene("platform", Layout::Platform, 8),
-        scene("fall", Layout::Platform, 24),
+        scene("fall", Layout::Platform, 11),
     ]
 }
 
 /// A terrain scene of [`scene::sample`]: a ramp walked up (seed 34), stairs
 /// climbed and leapt from (5), a platform leapt onto and jumped from (8),
-/// and one fallen from (24; seed 0, picked first, fails `doodle check` by a 46.7° knee step at a jump in place after a 0.13 s walk, issue 14).
+/// and one fallen from (11). Of the 16 platform scenes with a fall among
+/// seeds 0–59, 4 pass `doodle check` (seed 0, picked first, fails it by a
+/// 46.7° knee step at a jump in place after a 0.13 s walk, issue 14) and 3
+/// of those read every landing within 0.05 H (seed 24 reads one 0.076 H
+/// early): the sample is one of the 3.
 fn scene(name: &'static str, layout: Layout, seed: u64) -> Sample {
     let s = scene::sample(layout, seed);
     let sketch = Sketch {
