@@ -285,6 +285,26 @@ pub struct Renderer {
     generation: u64,
 }
 
+/// Depth written by every draw, tested by `compare`.
+fn depth_writing(compare: wgpu::CompareFunction) -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(true),
+        depth_compare: Some(compare),
+        stencil: Default::default(),
+        bias: Default::default(),
+    }
+}
+
+/// `count` samples a pixel, all of them drawn.
+fn multisample(count: u32) -> wgpu::MultisampleState {
+    wgpu::MultisampleState {
+        count,
+        mask: !0,
+        alpha_to_coverage_enabled: false,
+    }
+}
+
 /// The pipeline that paints paper (and the depth buffer's clear value)
 /// over a region: a partial redraw's clear.
 struct ClearPass {
@@ -342,18 +362,8 @@ impl ClearPass {
             },
             primitive: wgpu::PrimitiveState::default(),
             // Depth 1.0 written whatever was there: the clear value.
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Always),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: sample_count,
-                mask: !0,
-                alpha_to_coverage_enabled: false,
-            },
+            depth_stencil: Some(depth_writing(wgpu::CompareFunction::Always)),
+            multisample: multisample(sample_count),
             fragment: Some(wgpu::FragmentState {
                 module: &shader,
                 entry_point: Some("fs_main"),
@@ -438,18 +448,8 @@ impl Renderer {
             },
             // lyon's winding varies along a stroke: no culling.
             primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: sample_count,
-                mask: !0,
-                alpha_to_coverage_enabled: false,
-            },
+            depth_stencil: Some(depth_writing(wgpu::CompareFunction::Less)),
+            multisample: multisample(sample_count),
             fragment: Some(wgpu::FragmentState {
                 module: &shader,
                 entry_point: Some("fs_main"),
