@@ -284,7 +284,6 @@ impl Synth {
         );
         times.push(end);
         let mut plan = Plan::new(&self.rig, motion, self.state, start, end);
-        plan.limit_arm_swing(&times);
         // The body carried over from where the last motion left it (see
         // `Carry`), so no joint jumps where one motion meets the next.
         plan.carry = Carry::between(&self.last_body, &plan.body_raw(start));

@@ -203,15 +203,6 @@ const FLIP_CLEARANCE: f32 = 0.6;
 /// frames at 60 fps.
 const LAG: f32 = 0.05;
 
-/// The most the arms turn at the shoulder between two keys, degrees: 30°,
-/// where a key step starts to count as a spike (`tests/synth_bar.rs`);
-/// at 60 keys a second 1,800°/s, about the fastest a jump's arm swing is
-/// measured at. A motion drawn too quickly for its kind's swing swings its
-/// arms less far, the whole swing scaled ([`Plan::limit_arm_swing`]): a
-/// jump in place drawn in 0.32 s swung its arms from 40° back to overhead
-/// in five keys, 55° in one.
-const ARM_KEY_STEP: f32 = 30.0;
-
 /// The anticipation of a take-off, scaled by the drawn height: a crouch of
 /// the library's depth for a rise of [`CROUCH_FOR`] H, deeper for a higher
 /// one, shallower for a lower, within [`CROUCH_SCALE`].
@@ -362,9 +353,6 @@ pub struct Plan<'a> {
     /// gathers to its push-off spot in the crouch, in joint space (near,
     /// far), once prepared.
     gather: [Option<Swing>; 2],
-    /// The share of its kind's arm swing the motion swings (see
-    /// [`ARM_KEY_STEP`]): 1 unless it is drawn too quickly for it.
-    arm_scale: f32,
 }
 
 impl<'a> Plan<'a> {
@@ -449,7 +437,6 @@ impl<'a> Plan<'a> {
             toe_off: None,
             takeoff: [None; 2],
             gather: [None; 2],
-            arm_scale: 1.0,
         };
         plan.release = plan.find_release();
         plan
@@ -740,29 +727,7 @@ impl<'a> Plan<'a> {
         s + (1.0 - s) * smooth((u - 1.0 + e) / e)
     }
 
-    /// Sets how much of its kind's arm swing the motion swings (see
-    /// [`ARM_KEY_STEP`]), its keys at `times` (clip times): the largest
-    /// turn of the arms between two keys as [`Plan::upper`] swings them
-    /// unscaled (lagged, and blended in from the last motion), against
-    /// the most allowed.
-    pub fn limit_arm_swing(&mut self, times: &[f32]) {
-        self.arm_scale = 1.0;
-        let swing = |t: f32| {
-            self.upper(((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0), t)
-                .swing
-        };
-        let largest = times
-            .windows(2)
-            .map(|w| (swing(w[1]) - swing(w[0])).abs())
-            .fold(0.0f32, f32::max);
-        let most = ARM_KEY_STEP.to_radians();
-        if largest > most {
-            self.arm_scale = most / largest;
-        }
-    }
-
-    /// The kind's upper body at u, before the blend from the last motion
-    /// and the arm scale.
+    /// The kind's upper body at u, before the blend from the last motion.
     fn own_upper(&self, u: f32) -> Upper {
         let mut own = self.gait.at(u);
         if self.motion.kind.leaves_the_ground() {
@@ -782,8 +747,7 @@ impl<'a> Plan<'a> {
 
     /// The upper body at u, blended in from where the last motion left it.
     fn upper(&self, u: f32, t: f32) -> Upper {
-        let mut own = self.own_upper(u);
-        own.swing *= self.arm_scale;
+        let own = self.own_upper(u);
         let blend = smooth((t - self.t0) / BLEND);
         self.start.upper.lerp(own, blend)
     }
