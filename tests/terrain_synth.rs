@@ -17,7 +17,7 @@ use doodle_testkit::hands::HELD_OUT;
 use doodle_testkit::scene::{self, Layout};
 use motion_doodle::character::Joint;
 use motion_doodle::sketch::terrain::UNDER_TOLERANCE;
-use motion_doodle::sketch::{Direction, MotionKind, Sketch};
+use motion_doodle::sketch::{Direction, MotionKind};
 use motion_doodle::synth::check;
 use motion_doodle::synth::limits::Limits;
 use motion_doodle::synth::{Sampler, animate};
@@ -58,13 +58,7 @@ struct Figures {
 }
 
 fn measure(layout: Layout, seed: u64, f: &mut Figures) {
-    let s = scene::sample(layout, seed);
-    let sketch = Sketch {
-        ground: s.ground,
-        terrain: s.terrain.clone(),
-        motion: s.drawn.strokes.clone(),
-        ..Sketch::default()
-    };
+    let sketch = scene::sample(layout, seed).sketch();
     let anim = animate(&sketch).expect("the built-in character reads");
     let h = anim.character.height;
     let surface = &anim.surface;
@@ -213,13 +207,7 @@ fn over_terrain_the_live_pipeline_is_the_file_reading() {
     // stance foot).
     for layout in Layout::ALL {
         for seed in HELD_OUT..HELD_OUT + 5 {
-            let s = scene::sample(layout, seed);
-            let sketch = Sketch {
-                ground: s.ground,
-                terrain: s.terrain.clone(),
-                motion: s.drawn.strokes.clone(),
-                ..Sketch::default()
-            };
+            let sketch = scene::sample(layout, seed).sketch();
             let live = animate(&sketch).expect("reads").clip;
             let file = motion_doodle::synth::read(&sketch)
                 .expect("reads")

@@ -557,19 +557,25 @@ impl Renderer {
         self.generation
     }
 
-    /// Canvas-px bounds (min, max) that hold `figure` as drawn: each bone's
+    /// Canvas-px bounds (min, max) that hold a figure of `mesh` posed with
+    /// `bones` as drawn: each bone's
     /// disk moved by its skinning transform, with a margin for dual
     /// quaternion blending, which bends a vertex between two bones off the
     /// straight line between their placements (by under a tenth of their
     /// distance), and for antialiasing. `None` for a mesh not uploaded.
-    pub fn figure_bounds(&self, figure: &Figure) -> Option<(glam::Vec2, glam::Vec2)> {
-        let mesh = self.mesh(figure.mesh).ok()?;
+    pub fn figure_bounds(
+        &self,
+        mesh: MeshHandle,
+        bones: &[Rigid2],
+    ) -> Option<(glam::Vec2, glam::Vec2)> {
+        let mesh = self.mesh(mesh).ok()?;
         let mut out: Option<(glam::Vec2, glam::Vec2)> = None;
-        for (m, &(c, r)) in figure
-            .pose
-            .skinning_transforms(&mesh.rest_inverse)
-            .zip(&mesh.disks)
-        {
+        // The skinning transforms, as `RigPose::skinning_transforms`.
+        let transforms = bones
+            .iter()
+            .zip(&mesh.rest_inverse)
+            .map(|(b, inv)| *b * *inv);
+        for (m, &(c, r)) in transforms.zip(&mesh.disks) {
             let p = m.apply(c);
             let (lo, hi) = (p - glam::Vec2::splat(r), p + glam::Vec2::splat(r));
             out = Some(out.map_or((lo, hi), |(a, b)| (a.min(lo), b.max(hi))));

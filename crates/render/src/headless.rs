@@ -351,16 +351,8 @@ impl Offscreen {
             if same {
                 continue;
             }
-            add(self.renderer.figure_bounds(figure));
-            let was = doodle_figure::rig::RigPose {
-                bones: before.1.clone(),
-            };
-            add(self.renderer.figure_bounds(&super::gpu::Figure {
-                mesh: before.0,
-                pose: &was,
-                alpha: before.2,
-                skinning: before.3,
-            }));
+            add(self.renderer.figure_bounds(figure.mesh, &figure.pose.bones));
+            add(self.renderer.figure_bounds(before.0, &before.1));
         }
         let (lo, hi) = bounds?;
         let (a, b) = (to_target.to_target(lo), to_target.to_target(hi));

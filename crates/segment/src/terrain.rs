@@ -222,10 +222,7 @@ impl Flatten {
     /// stomp's V), read against it.
     fn dug(&self, s: Sample) -> Option<(f32, Option<usize>)> {
         let stroke = self.last_stroke;
-        let top = match stroke {
-            None => self.surface.ground(),
-            Some(i) => self.surface.top(i, s.x)?,
-        };
+        let top = self.surface.height(stroke, s.x)?;
         let depth = s.y - top;
         (depth > -self.band && depth <= self.dig).then_some((top, stroke))
     }
@@ -300,10 +297,7 @@ impl Flatten {
                 if let Some(r) = &self.run {
                     let rose = s.y < r.low - rise;
                     let stroke = r.at.last().and_then(|a| a.1);
-                    let top = match stroke {
-                        None => Some(self.surface.ground()),
-                        Some(i) => self.surface.top(i, s.x),
-                    };
+                    let top = self.surface.height(stroke, s.x);
                     let into = top.is_some_and(|top| s.y > top && s.y - top <= self.dig);
                     if into || rose {
                         self.confirm(out);
@@ -512,13 +506,13 @@ pub(crate) fn settle(m: &mut Motion, f: &Flatten, h: f32) {
     let end = |x: f32, (pos, b): (Vec2, f32)| {
         let at = f.surface_at(x, b);
         if (at.y - b).abs() <= f.band {
-            return (b, at.stroke, true);
+            return (b, at.stroke);
         }
         let under = f.surface.under(Vec2::new(x, pos.y), f.tolerance);
-        (under.y, under.stroke, true)
+        (under.y, under.stroke)
     };
-    let (y0, stroke0, known0) = end(m.x0, b0);
-    let (y1, stroke1, known1) = end(m.x1, b1);
+    let (y0, stroke0) = end(m.x0, b0);
+    let (y1, stroke1) = end(m.x1, b1);
     m.y0 = Some(y0);
     m.y1 = Some(y1);
     use MotionKind::*;
@@ -532,15 +526,13 @@ pub(crate) fn settle(m: &mut Motion, f: &Flatten, h: f32) {
     // height (a ramp drawn from the floor, on the ground line); a stroke's
     // own step faces and steep runs count as faces.
     let surface = f.surface();
-    let height = |s: Option<usize>, x: f32| match s {
-        None => Some(surface.ground()),
-        Some(i) => surface.top(i, x),
+    let runs_on = |s: Option<usize>, x: f32, y: f32| {
+        surface
+            .height(s, x)
+            .is_some_and(|v| (v - y).abs() <= f.band)
     };
-    let runs_on =
-        |s: Option<usize>, x: f32, y: f32| height(s, x).is_some_and(|v| (v - y).abs() <= f.band);
-    let one_surface = known0
-        && known1
-        && (stroke0 == stroke1 || runs_on(stroke0, m.x1, y1) || runs_on(stroke1, m.x0, y0));
+    let one_surface =
+        stroke0 == stroke1 || runs_on(stroke0, m.x1, y1) || runs_on(stroke1, m.x0, y0);
     let faced = |s: Option<usize>| s.is_some_and(|i| surface.face_between(i, m.x0, m.x1) > 0.0);
     let across_face = !one_surface || faced(stroke0) || faced(stroke1);
     let climbs = drop.abs() > MAX_STEP * h && across_face;

@@ -161,6 +161,15 @@ impl Surface {
         self.ground
     }
 
+    /// The y at x of one surface: the ground line (`None`) everywhere, a
+    /// terrain stroke (`Some(i)`) within its span.
+    pub fn height(&self, surface: Option<usize>, x: f32) -> Option<f32> {
+        match surface {
+            None => Some(self.ground),
+            Some(i) => self.top(i, x),
+        }
+    }
+
     /// Terrain stroke `i`'s top at x, if x is in its span.
     pub fn top(&self, i: usize, x: f32) -> Option<f32> {
         self.profiles.get(i)?.top(x).map(|t| t.0)

@@ -210,15 +210,9 @@ pub fn doodle_samples() -> Vec<Sample> {
 /// early): the sample is one of the 3.
 fn scene(name: &'static str, layout: Layout, seed: u64) -> Sample {
     let s = scene::sample(layout, seed);
-    let sketch = Sketch {
-        ground: s.ground,
-        terrain: s.terrain,
-        motion: s.drawn.strokes.clone(),
-        ..Sketch::default()
-    };
     Sample {
         name,
-        sketch,
+        sketch: s.sketch(),
         doodle: s.drawn,
         character: None,
     }

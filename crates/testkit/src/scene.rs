@@ -19,7 +19,7 @@ use super::doodle::{self, Doodle, DoodleSpec, Gesture};
 use super::hand::Rng;
 use super::hands::{self, Style};
 use super::quirks::Quirks;
-use doodle_sketch::{Direction, Facing, MotionKind, Sample, Stroke};
+use doodle_sketch::{Direction, Facing, MotionKind, Sample, Sketch, Stroke};
 use glam::Vec2;
 
 /// The three layouts of the held-out set.
@@ -53,6 +53,19 @@ pub struct Scene {
     pub terrain: Vec<Stroke>,
     pub spec: DoodleSpec,
     pub drawn: Doodle,
+}
+
+impl Scene {
+    /// The scene as a sketch file holds it: the built-in character, the
+    /// ground line, the terrain and the doodle.
+    pub fn sketch(&self) -> Sketch {
+        Sketch {
+            ground: self.ground,
+            terrain: self.terrain.clone(),
+            motion: self.drawn.strokes.clone(),
+            ..Sketch::default()
+        }
+    }
 }
 
 /// Where the doodle starts (x) and the ground line (y), canvas px.
