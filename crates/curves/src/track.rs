@@ -288,6 +288,17 @@ impl Uniform {
     }
 }
 
+/// Below this `u`, a segment's `t` is before its end: the hot path
+/// ([`Track::sample_uniform`]) tests `u` and never loads the end.
+///
+/// Why it is exact: with `d = fl(t₁ − t₀)` and `inv_dt = fl(1/d)`, any
+/// `t ≥ t₁` has `fl(t − t₀) ≥ d` (rounding is monotone), so
+/// `u = fl(fl(t − t₀)·inv_dt) ≥ fl(d·fl(1/d)) ≥ 1 − 2⁻²³`. A `u` under
+/// `1 − 2⁻²⁰` therefore means `t < t₁`: the segment holds `t`, and the
+/// sample is bit for bit the search's. The few times in the last 2⁻²⁰ of
+/// a segment take the slow path, which finds the segment by its end.
+const U_INSIDE: f32 = 1.0 - 1.0 / (1u32 << 20) as f32;
+
 /// Keys count as uniform when each is within this fraction of a step of
 /// `t₀ + i·Δt` (a lookup is then corrected by one segment at most).
 const UNIFORM_TOLERANCE: f32 = 1e-3;
@@ -470,15 +481,13 @@ impl<T: TrackValue> Track<T> {
         let i = u.guess(t);
         debug_assert!(i < self.segment_count());
         debug_assert_eq!(self.kinds[i], SegKind::Cubic);
-        // SAFETY: `guess` clamps its index to the last segment's, and the
-        // record after it (its end) exists.
-        let (s, end) = unsafe {
-            (
-                self.segments.get_unchecked(i),
-                self.segments.get_unchecked(i + 1),
-            )
-        };
-        (t >= s.t0 && t < end.t0).then(|| T::cubic(&s.c, s.u(t)).finish())
+        // SAFETY: `guess` clamps its index to the last segment's.
+        let s = unsafe { self.segments.get_unchecked(i) };
+        let u = s.u(t);
+        // `t ≥ t₀` and `u < U_INSIDE` together prove that segment `i`
+        // holds `t` without reading where it ends (the next record, often
+        // another cache line): see [`U_INSIDE`].
+        (t >= s.t0 && u < U_INSIDE).then(|| T::cubic(&s.c, u).finish())
     }
 
     /// The value at `t`, by any path: outside the keys, at NaN, on uneven
@@ -649,6 +658,14 @@ mod tests {
             for t in [w[0], w[0].next_down(), w[0].next_up(), 0.5 * (w[0] + w[1])] {
                 ts.push(t);
             }
+            // The last ulps of the segment, where the hot path's `u` bound
+            // ([`U_INSIDE`]) hands over to the search.
+            let mut t = w[1];
+            for _ in 0..8 {
+                t = t.next_down();
+                ts.push(t);
+            }
+            ts.push(w[0] + (w[1] - w[0]) * U_INSIDE);
         }
         ts.push(times[times.len() - 1]);
         ts
@@ -659,12 +676,20 @@ mod tests {
     /// tolerance off its grid time), through `sample` and the cursor.
     #[test]
     fn uniform_lookup_is_the_search_bit_for_bit() {
-        for jitter in [0.0, 0.9 * UNIFORM_TOLERANCE] {
+        // A step of 1/30 s, and one whose `fl(d·fl(1/d))` rounds below 1
+        // (as 15% of steps do, though none of `i/30` and `i/60`): there
+        // `u` at a segment's end is under 1, which the hot path must not
+        // take for inside (`U_INSIDE`).
+        for (step, jitter) in [
+            (1.0 / 30.0, 0.0),
+            (1.0 / 30.0, 0.9 * UNIFORM_TOLERANCE),
+            (0.907_542_3, 0.0),
+        ] {
             let n = 200;
             let times: Vec<f32> = (0..n)
                 .map(|i| {
                     let off = if i % 3 == 1 { jitter } else { -jitter };
-                    (i as f32 + if i == 0 || i == n - 1 { 0.0 } else { off }) / 30.0
+                    (i as f32 + if i == 0 || i == n - 1 { 0.0 } else { off }) * step
                 })
                 .collect();
             let values: Vec<Vec2> = (0..n)

@@ -21,7 +21,7 @@ pub(super) enum SegKind {
 /// cost a load in each. It ends where the next record starts (the track
 /// keeps one more record, at the last key, for the last segment's end), and
 /// its kind is kept apart (`Track::kinds`): both are needed only off the
-/// hot path or, for the end, one load away. 40 bytes for a `Vec2` track,
+/// hot path, which proves a time inside from `u` alone (`U_INSIDE`). 40 bytes for a `Vec2` track,
 /// so 10,000 of them and a frame's worth of times stay in a 512 KB L2
 /// (48 bytes with the end and kind inside did not).
 #[derive(Debug, Clone, Copy, PartialEq)]
