@@ -63,3 +63,68 @@ fn a_partly_drawn_frame_is_the_whole_draw() {
         );
     }
 }
+
+/// While the pen moves, each gesture that turns final gives the window a
+/// new clip and nothing else: its film keeps its meshes (`Film::remake`),
+/// so the canvas is drawn again only where the character moves, not whole.
+/// A finished stroke makes the trail anew, and the picture is still the
+/// whole draw's.
+#[test]
+fn a_remade_film_keeps_what_did_not_change() {
+    if common::gpu_skipped("a_remade_film_keeps_what_did_not_change") {
+        return;
+    }
+    let sketch = Sketch::load(sample("walk")).unwrap();
+    let anim = motion_doodle::synth::read(&sketch).unwrap().synthesize();
+    // The same doodle, half drawn: what the window had a moment before.
+    let mut half = sketch.clone();
+    let n = half.motion[0].points.len();
+    half.motion[0].points.truncate(n / 2);
+    let (Some((mut screen, film)), Some((mut whole, full_film))) = (stage(&half), stage(&sketch))
+    else {
+        eprintln!("no GPU adapter: skipped");
+        return;
+    };
+    let look = Look::default();
+    let t = 0.25;
+    film.frame(t, f32::INFINITY, &look, |f| screen.render_changed(f))
+        .unwrap();
+
+    // A new clip only: no mesh is uploaded, the frame is not drawn whole.
+    let generation = screen.renderer().generation();
+    let mut clip = film.clip().clone();
+    clip.duration += 0.5;
+    let film = film
+        .remake(screen.renderer(), &half, &anim.character, clip)
+        .unwrap();
+    assert_eq!(screen.renderer().generation(), generation, "meshes kept");
+    let parts = screen.partial_draws();
+    film.frame(t, f32::INFINITY, &look, |f| screen.render_changed(f))
+        .unwrap();
+    assert_eq!(
+        screen.partial_draws(),
+        parts + 1,
+        "drawn in part or not at all"
+    );
+
+    // The stroke finished: the trail anew, the picture the whole draw's.
+    let film = film
+        .remake(
+            screen.renderer(),
+            &sketch,
+            &anim.character,
+            anim.clip.clone(),
+        )
+        .unwrap();
+    let end = film.clip().duration;
+    for t in [0.0, 0.5 * end, end] {
+        let a = film
+            .frame(t, f32::INFINITY, &look, |f| screen.render_changed(f))
+            .unwrap();
+        let b = full_film
+            .frame(t, f32::INFINITY, &look, |f| whole.render(f))
+            .unwrap();
+        let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+        assert_eq!(differ, 0, "at t = {t}: {differ} pixels differ");
+    }
+}

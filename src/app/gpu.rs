@@ -9,7 +9,7 @@
 //! exactly what `doodle render` would draw.
 
 use crate::render::film::{Film, Look};
-use crate::render::headless::{Offscreen, OffscreenOptions};
+use crate::render::headless::{Offscreen, OffscreenOptions, Redrawn};
 use crate::render::{Background, Frame, RenderError, View};
 use image::RgbaImage;
 use std::path::Path;
@@ -66,6 +66,29 @@ pub struct Gpu {
     /// Whether the panels are kept (`DOODLE_PANEL_CACHE=0` draws them
     /// every frame, to measure what keeping them saves).
     panels_cached: bool,
+    /// How the last frame presented came by its panels (for the frame log).
+    pub panels_were: PanelsWere,
+}
+
+/// How a frame's panels were drawn: what the frame log says of them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PanelsWere {
+    /// Drawn into the cache, then copied.
+    Drawn,
+    /// Copied from the cache as they were.
+    Kept,
+    /// Drawn on the surface with the rest of egui's frame (no cache).
+    Direct,
+}
+
+impl PanelsWere {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PanelsWere::Drawn => "drawn",
+            PanelsWere::Kept => "kept",
+            PanelsWere::Direct => "direct",
+        }
+    }
 }
 
 /// The panels (everything egui draws outside the canvas view) drawn into
@@ -110,6 +133,21 @@ fn fingerprint(primitives: &[egui::ClippedPrimitive]) -> u64 {
         }
     }
     h.finish()
+}
+
+/// Whether egui's texture changes can alter what the cached panels show.
+///
+/// The font atlas grows a few glyphs at a time as new text (a label, a
+/// number at a new subpixel offset) appears: a delta with a position
+/// writes only atlas space nothing used before, so the panels drawn from
+/// the old atlas look the same with the new one, and a panel that uses
+/// the new glyphs has new triangles (a new fingerprint) anyway. Keeping
+/// the panels through those deltas matters: while the character plays, the
+/// live time's digits bring one every few frames, and each would draw all
+/// the panels again. A whole texture replaced (no position: the atlas
+/// made anew, or a new image) or freed may change anything.
+fn stales_panels(textures: &egui::TexturesDelta) -> bool {
+    !textures.free.is_empty() || textures.set.values().flatten().any(|d| d.pos.is_none())
 }
 
 /// A number that differs on each call (for what must never match).
@@ -229,6 +267,7 @@ impl Gpu {
             copies_canvas,
             panels: None,
             panels_cached: std::env::var_os("DOODLE_PANEL_CACHE").is_none_or(|v| v != "0"),
+            panels_were: PanelsWere::Direct,
         })
     }
 
@@ -277,15 +316,14 @@ impl Gpu {
         t: f32,
         trail_until: f32,
         look: &Look,
-    ) -> Result<(), GpuError> {
+    ) -> Result<Redrawn, GpuError> {
         // Again only where it changed: while the character plays, the
         // rectangle it moves through (`Offscreen::submit_changed`).
         let canvas = &mut self.canvas;
-        match film {
+        Ok(match film {
             Some(film) => film.frame(t, trail_until, look, |frame| canvas.submit_changed(frame))?,
             None => canvas.submit_changed(&empty.frame())?,
-        }
-        Ok(())
+        })
     }
 
     /// The canvas drawn at clip time `t` and read back: the frames of
@@ -312,8 +350,8 @@ impl Gpu {
         screenshot: Option<&Path>,
     ) -> Result<Presented, GpuError> {
         // egui's textures (its font atlas) change even in a skipped frame;
-        // the panels drawn with the old ones are then stale.
-        if !textures.set.is_empty()
+        // the panels drawn with the old ones may then be stale.
+        if stales_panels(textures)
             && let Some(cache) = self.panels.as_mut()
         {
             cache.drawn = None;
@@ -383,9 +421,13 @@ impl Gpu {
             Some(i) if cached => paint.primitives.split_at(i),
             _ => (&[][..], paint.primitives),
         };
-        if cached {
-            self.draw_panels(under, &screen);
-        }
+        self.panels_were = if !cached {
+            PanelsWere::Direct
+        } else if self.draw_panels(under, &screen) {
+            PanelsWere::Drawn
+        } else {
+            PanelsWere::Kept
+        };
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -468,12 +510,12 @@ impl Gpu {
 
     /// Draws the panels into their cache, unless it holds them already
     /// (its own submission: egui's renderer holds one frame's buffers at a
-    /// time, and the overlay's come after).
+    /// time, and the overlay's come after). Returns whether it drew.
     fn draw_panels(
         &mut self,
         panels: &[egui::ClippedPrimitive],
         screen: &egui_wgpu::ScreenDescriptor,
-    ) {
+    ) -> bool {
         let size = wgpu::Extent3d {
             width: self.config.width,
             height: self.config.height,
@@ -501,10 +543,10 @@ impl Gpu {
         }
         let print = fingerprint(panels);
         let Some(cache) = self.panels.as_mut() else {
-            return;
+            return false;
         };
         if cache.drawn == Some(print) {
-            return;
+            return false;
         }
         let mut encoder = self
             .device
@@ -536,6 +578,7 @@ impl Gpu {
         self.queue
             .submit(extra.into_iter().chain([encoder.finish()]));
         cache.drawn = Some(print);
+        true
     }
 
     /// The part of the canvas picture to copy, and where to on the surface:

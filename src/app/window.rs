@@ -412,8 +412,9 @@ impl App {
             look: self.look,
             size: gpu.canvas.size(),
         };
+        let mut redrawn = crate::render::headless::Redrawn::Nothing;
         if self.last_canvas != Some(key) {
-            gpu.draw_canvas(self.film.as_ref(), &empty, t, until, &self.look)?;
+            redrawn = gpu.draw_canvas(self.film.as_ref(), &empty, t, until, &self.look)?;
             self.last_canvas = Some(key);
         }
         let canvas_done = Instant::now();
@@ -434,6 +435,7 @@ impl App {
             Some(on_screen),
             screenshot.as_deref(),
         )?;
+        let panels_were = gpu.panels_were;
         if let Some(path) = &screenshot {
             self.hooks
                 .log(format_args!("screenshot {}", path.display()));
@@ -446,13 +448,15 @@ impl App {
             self.frame_count += 1;
             let ms = start.elapsed().as_secs_f64() * 1000.0;
             self.hooks.log(format_args!(
-                "frame n={} ms={ms:.3} ui_ms={:.3} canvas_ms={:.3} interval_ms={:.3} drawing={} t={:.4}",
+                "frame n={} ms={ms:.3} ui_ms={:.3} canvas_ms={:.3} interval_ms={:.3} drawing={} t={:.4} canvas={} panels={}",
                 self.frame_count,
                 (ui_done - start).as_secs_f64() * 1000.0,
                 (canvas_done - ui_done).as_secs_f64() * 1000.0,
                 interval * 1000.0,
                 u8::from(self.session.is_drawing()),
-                self.playhead.t
+                self.playhead.t,
+                redrawn.as_str(),
+                panels_were.as_str(),
             ));
             // The lift is read at once, so the first frame presented after
             // it shows the clip grown by what the lift made final.
@@ -525,7 +529,7 @@ impl App {
     }
 
     /// Makes the film anew when the clip, the character or the finished
-    /// strokes changed.
+    /// strokes changed (keeping the meshes that did not).
     fn rebuild_film(&mut self) -> Result<(), AppError> {
         let generation = (self.session.generation(), self.interpolation);
         if self.film_generation == Some(generation) {
@@ -534,7 +538,13 @@ impl App {
         let Some(gpu) = self.gpu.as_mut() else {
             return Ok(());
         };
-        if let Some(old) = self.film.take() {
+        // The film is remade from the old one, keeping the meshes that
+        // still show the same (`Film::remake`), or let go without a
+        // character.
+        let mut old_film = self.film.take();
+        if self.session.character().is_err()
+            && let Some(old) = old_film.take()
+        {
             old.release(gpu.canvas.renderer());
         }
         if let Some(old) = self.bare_terrain.take() {
@@ -557,12 +567,12 @@ impl App {
             self.bare_terrain = Some(handle);
         }
         if let Ok(character) = self.session.character() {
-            let film = Film::new(
-                gpu.canvas.renderer(),
-                self.session.sketch(),
-                character,
-                super::curves::with_interpolation(self.session.clip(), self.interpolation),
-            )
+            let renderer = gpu.canvas.renderer();
+            let clip = super::curves::with_interpolation(self.session.clip(), self.interpolation);
+            let film = match old_film {
+                Some(old) => old.remake(renderer, sketch, character, clip),
+                None => Film::new(renderer, sketch, character, clip),
+            }
             .map_err(|e| AppError::Gpu(GpuError::Surface(e.to_string())))?;
             self.film = Some(film);
         }

@@ -60,6 +60,33 @@ pub struct Film {
     /// The world's strokes ([`Mesh::terrain`]), when the sketch has any.
     terrain: Option<MeshHandle>,
     follow: Follow,
+    /// What the meshes were made from, for [`Film::remake`].
+    sources: Sources,
+}
+
+/// What a film's meshes are made from. While the pen moves, each gesture
+/// that turns final changes the clip and nothing here: the window's film
+/// then keeps its meshes ([`Film::remake`]), so the renderer sees the same
+/// meshes and redraws only where the character moves
+/// (`Offscreen::submit_changed`), not the whole canvas.
+#[derive(Clone, Debug, PartialEq)]
+struct Sources {
+    character: Character,
+    /// The finished doodle strokes (the trail's).
+    motion: Vec<Stroke>,
+    /// The terrain's strokes, the ground line and the canvas height it
+    /// fills down to.
+    terrain: (Vec<Stroke>, f32, f32),
+}
+
+impl Sources {
+    fn of(sketch: &Sketch, character: &Character) -> Sources {
+        Sources {
+            character: character.clone(),
+            motion: sketch.motion.clone(),
+            terrain: (sketch.terrain.clone(), sketch.ground, sketch.canvas.height),
+        }
+    }
 }
 
 impl Film {
@@ -70,27 +97,24 @@ impl Film {
         character: &Character,
         clip: Clip,
     ) -> Result<Film, FilmError> {
-        let options = MeshOptions::default();
-        let mesh = Mesh::from_rig(&rig_of(character), &options)?;
-        let figure = renderer.upload_mesh(&mesh)?;
-        let origin = sketch.doodle_start().map_or(0.0, |s| s.t);
-        let strokes: Vec<Stroke> = sketch.motion.clone();
-        let trail = if strokes.is_empty() {
-            None
-        } else {
-            let mesh = Mesh::trail(&strokes, origin, &options)?;
-            Some(renderer.upload_mesh(&mesh)?)
+        let sources = Sources::of(sketch, character);
+        let figure = upload_figure(renderer, character)?;
+        let trail = match upload_trail(renderer, sketch) {
+            Ok(trail) => trail,
+            Err(e) => {
+                renderer.remove_mesh(figure);
+                return Err(e);
+            }
         };
-        let terrain = if sketch.terrain.is_empty() {
-            None
-        } else {
-            let mesh = Mesh::terrain(
-                &sketch.terrain,
-                sketch.ground,
-                sketch.canvas.height,
-                &options,
-            )?;
-            Some(renderer.upload_mesh(&mesh)?)
+        let terrain = match upload_terrain(renderer, sketch) {
+            Ok(terrain) => terrain,
+            Err(e) => {
+                renderer.remove_mesh(figure);
+                if let Some(trail) = trail {
+                    renderer.remove_mesh(trail);
+                }
+                return Err(e);
+            }
         };
         Ok(Film {
             terrain,
@@ -101,7 +125,46 @@ impl Film {
             ground: sketch.ground,
             figure,
             trail,
+            sources,
         })
+    }
+
+    /// The film of `sketch`, `character` and `clip`, made from this one:
+    /// each mesh whose sources are unchanged is kept on the renderer (and
+    /// the renderer's generation with it), the others are uploaded anew.
+    /// The window remakes its film so whenever the session changes.
+    pub fn remake(
+        self,
+        renderer: &mut Renderer,
+        sketch: &Sketch,
+        character: &Character,
+        clip: Clip,
+    ) -> Result<Film, FilmError> {
+        let sources = Sources::of(sketch, character);
+        if sources.character != self.sources.character || sources.terrain != self.sources.terrain {
+            // Rarely (a character or world stroke): all of it anew.
+            self.release(renderer);
+            return Film::new(renderer, sketch, character, clip);
+        }
+        let mut film = self;
+        if sources.motion != film.sources.motion {
+            // A finished doodle stroke: the trail anew.
+            let trail = match upload_trail(renderer, sketch) {
+                Ok(trail) => trail,
+                Err(e) => {
+                    film.release(renderer);
+                    return Err(e);
+                }
+            };
+            if let Some(old) = std::mem::replace(&mut film.trail, trail) {
+                renderer.remove_mesh(old);
+            }
+        }
+        film.follow = Follow::new(&clip, sketch.ground, character.height);
+        film.clip = clip;
+        film.canvas = Vec2::new(sketch.canvas.width, sketch.canvas.height);
+        film.sources = sources;
+        Ok(film)
     }
 
     /// Frees the film's meshes on the renderer (the window makes a new film
@@ -176,4 +239,36 @@ impl Film {
         };
         draw(&frame)
     }
+}
+
+fn upload_figure(renderer: &mut Renderer, character: &Character) -> Result<MeshHandle, FilmError> {
+    let mesh = Mesh::from_rig(&rig_of(character), &MeshOptions::default())?;
+    Ok(renderer.upload_mesh(&mesh)?)
+}
+
+/// The doodle's finished strokes as a trail, when there are any.
+fn upload_trail(renderer: &mut Renderer, sketch: &Sketch) -> Result<Option<MeshHandle>, FilmError> {
+    if sketch.motion.is_empty() {
+        return Ok(None);
+    }
+    let origin = sketch.doodle_start().map_or(0.0, |s| s.t);
+    let mesh = Mesh::trail(&sketch.motion, origin, &MeshOptions::default())?;
+    Ok(Some(renderer.upload_mesh(&mesh)?))
+}
+
+/// The world's strokes, when the sketch has any.
+fn upload_terrain(
+    renderer: &mut Renderer,
+    sketch: &Sketch,
+) -> Result<Option<MeshHandle>, FilmError> {
+    if sketch.terrain.is_empty() {
+        return Ok(None);
+    }
+    let mesh = Mesh::terrain(
+        &sketch.terrain,
+        sketch.ground,
+        sketch.canvas.height,
+        &MeshOptions::default(),
+    )?;
+    Ok(Some(renderer.upload_mesh(&mesh)?))
 }

@@ -99,6 +99,28 @@ impl Drawn {
     }
 }
 
+/// How much of the picture [`Offscreen::submit_changed`] drew again.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Redrawn {
+    /// All of it (the first frame, or more than the figures changed).
+    Whole,
+    /// The rectangle the moving figures were and are in.
+    Part,
+    /// Nothing: the picture already showed the frame.
+    Nothing,
+}
+
+impl Redrawn {
+    /// A word for the window's frame log.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Redrawn::Whole => "whole",
+            Redrawn::Part => "part",
+            Redrawn::Nothing => "none",
+        }
+    }
+}
+
 /// Set `DOODLE_PARTIAL=0` to draw every window frame whole (to measure
 /// what [`Offscreen::submit_changed`] saves).
 fn partial_redraws() -> bool {
@@ -307,7 +329,7 @@ impl Offscreen {
     /// changed, nothing. The picture is the whole draw's, pixel for pixel
     /// (`Renderer::draw_region`). The window draws its canvas so: a
     /// software rasterizer spends most of a frame on the whole canvas.
-    pub fn submit_changed(&mut self, frame: &Frame) -> Result<(), RenderError> {
+    pub fn submit_changed(&mut self, frame: &Frame) -> Result<Redrawn, RenderError> {
         self.take_error()?;
         let drawn = Drawn::of(frame, self.renderer.generation());
         let region = match &self.last {
@@ -320,7 +342,7 @@ impl Offscreen {
                 match self.changed_region(last, frame) {
                     Some(region) => Some(region),
                     // Nothing moved: the picture is already this frame.
-                    None => return Ok(()),
+                    None => return Ok(Redrawn::Nothing),
                 }
             }
             _ => None,
@@ -328,7 +350,11 @@ impl Offscreen {
         let encoder = self.encode_region(frame, region)?;
         self.queue.submit([encoder.finish()]);
         self.last = Some(drawn);
-        Ok(())
+        Ok(if region.is_some() {
+            Redrawn::Part
+        } else {
+            Redrawn::Whole
+        })
     }
 
     /// The target-px rectangle holding every figure of `frame` whose pose
