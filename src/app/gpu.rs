@@ -98,8 +98,139 @@ impl PanelsWere {
 /// the panels' text again).
 struct PanelCache {
     texture: wgpu::Texture,
-    /// What was drawn into it: [`fingerprint`] of the panels' triangles.
-    drawn: Option<u64>,
+    /// What was drawn into it, primitive by primitive; `None` when it
+    /// must be drawn whole.
+    drawn: Option<Vec<Piece>>,
+}
+
+/// One of egui's primitives as drawn into the panels' cache: its
+/// fingerprint and the rectangle (logical px) it can have coloured.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Piece {
+    print: u64,
+    reach: egui::Rect,
+}
+
+/// When the panels change, only the rectangles where their primitives
+/// changed are drawn again (the motions list growing by a line, the
+/// timeline's spans), each cleared to the background and every primitive
+/// drawn again clipped to it, in order: what a whole redraw makes there.
+/// Past this many rectangles (after merging those that overlap) they are
+/// drawn as one, their bounds.
+const MAX_DIRTY_RECTS: usize = 8;
+/// And when the rectangles cover more than this share of the window, the
+/// panels are drawn whole: clipping saves nothing then.
+const MAX_DIRTY_SHARE: f32 = 0.6;
+
+/// Each primitive's [`Piece`].
+fn pieces(primitives: &[egui::ClippedPrimitive]) -> Vec<Piece> {
+    primitives
+        .iter()
+        .map(|p| {
+            let reach = match &p.primitive {
+                egui::epaint::Primitive::Mesh(mesh) => {
+                    // One pixel more each side: a triangle's antialiased
+                    // edge and the rounding of the scissor.
+                    p.clip_rect.intersect(mesh.calc_bounds().expand(1.0))
+                }
+                egui::epaint::Primitive::Callback(_) => p.clip_rect,
+            };
+            Piece {
+                print: fingerprint(std::slice::from_ref(p)),
+                reach,
+            }
+        })
+        .collect()
+}
+
+/// Where `now` differs from `was`: the rectangles, whole pixels at
+/// `ppp`, that the primitives that changed (or came or went) covered or
+/// cover; `None` to draw everything.
+fn dirty_rects(
+    was: &[Piece],
+    now: &[Piece],
+    ppp: f32,
+    screen: egui::Rect,
+) -> Option<Vec<egui::Rect>> {
+    let mut rects: Vec<egui::Rect> = Vec::new();
+    for i in 0..was.len().max(now.len()) {
+        let (a, b) = (was.get(i), now.get(i));
+        if a == b {
+            continue;
+        }
+        for piece in [a, b].into_iter().flatten() {
+            let r = piece.reach.intersect(screen);
+            if r.is_positive() {
+                rects.push(r);
+            }
+        }
+    }
+    // Overlapping rectangles become their bounds, until none overlap.
+    let mut merged = true;
+    while merged {
+        merged = false;
+        'outer: for i in 0..rects.len() {
+            for j in i + 1..rects.len() {
+                if rects[i].intersects(rects[j]) {
+                    rects[i] = rects[i].union(rects[j]);
+                    rects.swap_remove(j);
+                    merged = true;
+                    break 'outer;
+                }
+            }
+        }
+    }
+    if rects.len() > MAX_DIRTY_RECTS {
+        let all = rects.iter().fold(egui::Rect::NOTHING, |a, r| a.union(*r));
+        rects = vec![all];
+    }
+    let area: f32 = rects.iter().map(|r| r.area()).sum();
+    if area > MAX_DIRTY_SHARE * screen.area() {
+        return None;
+    }
+    // Whole physical pixels, so the scissor egui sets is the rectangle.
+    let snap = |v: f32, round: fn(f32) -> f32| round(v * ppp) / ppp;
+    Some(
+        rects
+            .into_iter()
+            .map(|r| {
+                egui::Rect::from_min_max(
+                    egui::pos2(snap(r.min.x, f32::floor), snap(r.min.y, f32::floor)),
+                    egui::pos2(snap(r.max.x, f32::ceil), snap(r.max.y, f32::ceil)),
+                )
+            })
+            .collect(),
+    )
+}
+
+/// The primitives that draw `panels` again within `rects` only: each
+/// rectangle cleared to the background colour, then every primitive that
+/// reaches into it, clipped to it.
+fn clipped_to(
+    panels: &[egui::ClippedPrimitive],
+    reach: &[Piece],
+    rects: &[egui::Rect],
+) -> Vec<egui::ClippedPrimitive> {
+    let [r, g, b, _] = BACKGROUND_RGB;
+    let mut out = Vec::new();
+    for &rect in rects {
+        let mut clear = egui::Mesh::default();
+        clear.add_colored_rect(rect, egui::Color32::from_rgb(r, g, b));
+        out.push(egui::ClippedPrimitive {
+            clip_rect: rect,
+            primitive: egui::epaint::Primitive::Mesh(clear),
+        });
+        for (p, piece) in panels.iter().zip(reach) {
+            let clip = p.clip_rect.intersect(rect);
+            if clip.is_positive() && piece.reach.intersects(rect) {
+                out.push(egui::ClippedPrimitive {
+                    clip_rect: clip,
+                    primitive: p.primitive.clone(),
+                });
+            }
+        }
+    }
+    out
 }
 
 /// egui's output for one frame, and where on it the canvas overlay starts
@@ -160,11 +291,12 @@ fn rand_u64() -> u64 {
 /// The colour around the canvas and under the panels: egui's dark panel
 /// colour (27, 27, 27), as the surface is cleared to it.
 pub const BACKGROUND: wgpu::Color = wgpu::Color {
-    r: 27.0 / 255.0,
-    g: 27.0 / 255.0,
-    b: 27.0 / 255.0,
+    r: BACKGROUND_RGB[0] as f64 / 255.0,
+    g: BACKGROUND_RGB[1] as f64 / 255.0,
+    b: BACKGROUND_RGB[2] as f64 / 255.0,
     a: 1.0,
 };
+const BACKGROUND_RGB: [u8; 4] = [27, 27, 27, 255];
 
 /// Where the canvas is on screen, in logical px: its whole rectangle, and
 /// the part of it that is visible (inside the scrolled view).
@@ -541,13 +673,29 @@ impl Gpu {
                 drawn: None,
             });
         }
-        let print = fingerprint(panels);
+        let now = pieces(panels);
         let Some(cache) = self.panels.as_mut() else {
             return false;
         };
-        if cache.drawn == Some(print) {
+        if cache.drawn.as_ref() == Some(&now) {
             return false;
         }
+        let whole = egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(size.width as f32, size.height as f32) / screen.pixels_per_point,
+        );
+        let rects = cache
+            .drawn
+            .as_ref()
+            .and_then(|was| dirty_rects(was, &now, screen.pixels_per_point, whole));
+        let clipped;
+        let (primitives, load) = match &rects {
+            Some(rects) => {
+                clipped = clipped_to(panels, &now, rects);
+                (&clipped[..], wgpu::LoadOp::Load)
+            }
+            None => (panels, wgpu::LoadOp::Clear(BACKGROUND)),
+        };
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -555,7 +703,7 @@ impl Gpu {
             });
         let extra =
             self.egui
-                .update_buffers(&self.device, &self.queue, &mut encoder, panels, screen);
+                .update_buffers(&self.device, &self.queue, &mut encoder, primitives, screen);
         let view = cache.texture.create_view(&Default::default());
         {
             let mut pass = encoder
@@ -566,18 +714,18 @@ impl Gpu {
                         resolve_target: None,
                         depth_slice: None,
                         ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(BACKGROUND),
+                            load,
                             store: wgpu::StoreOp::Store,
                         },
                     })],
                     ..Default::default()
                 })
                 .forget_lifetime();
-            self.egui.render(&mut pass, panels, screen);
+            self.egui.render(&mut pass, primitives, screen);
         }
         self.queue
             .submit(extra.into_iter().chain([encoder.finish()]));
-        cache.drawn = Some(print);
+        cache.drawn = Some(now);
         true
     }
 
@@ -762,4 +910,58 @@ fn configuration(
             .unwrap_or(wgpu::CompositeAlphaMode::Auto),
         view_formats: vec![],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn piece(print: u64, x0: f32, y0: f32, x1: f32, y1: f32) -> Piece {
+        Piece {
+            print,
+            reach: egui::Rect::from_min_max(egui::pos2(x0, y0), egui::pos2(x1, y1)),
+        }
+    }
+
+    const SCREEN: egui::Rect = egui::Rect {
+        min: egui::Pos2::ZERO,
+        max: egui::pos2(1000.0, 500.0),
+    };
+
+    #[test]
+    fn only_what_changed_is_drawn_again() {
+        let was = [
+            piece(1, 0.0, 0.0, 100.0, 500.0),
+            piece(2, 900.0, 10.0, 950.0, 20.5),
+        ];
+        // The second primitive changed and moved: where it was and is,
+        // merged as they overlap, in whole pixels.
+        let now = [was[0], piece(3, 905.0, 15.0, 960.0, 30.0)];
+        let rects = dirty_rects(&was, &now, 1.0, SCREEN).unwrap();
+        assert_eq!(
+            rects,
+            vec![egui::Rect::from_min_max(
+                egui::pos2(900.0, 10.0),
+                egui::pos2(960.0, 30.0)
+            )]
+        );
+        // Nothing changed: nothing to draw.
+        assert_eq!(dirty_rects(&was, &was, 1.0, SCREEN), Some(vec![]));
+        // A primitive gone: where it was.
+        let rects = dirty_rects(&was, &was[..1], 1.0, SCREEN).unwrap();
+        assert_eq!(
+            rects,
+            vec![egui::Rect::from_min_max(
+                egui::pos2(900.0, 10.0),
+                egui::pos2(950.0, 21.0)
+            )]
+        );
+    }
+
+    #[test]
+    fn most_of_the_window_changed_is_drawn_whole() {
+        let was = [piece(1, 0.0, 0.0, 800.0, 500.0)];
+        let now = [piece(2, 0.0, 0.0, 800.0, 500.0)];
+        assert_eq!(dirty_rects(&was, &now, 1.0, SCREEN), None);
+    }
 }
