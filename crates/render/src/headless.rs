@@ -40,6 +40,9 @@ pub struct Offscreen {
     height: u32,
     /// The multisampled target, when drawing with more than one sample.
     msaa: Option<wgpu::TextureView>,
+    /// Resolves a partial redraw's region alone (`shaders/resolve.wgsl`),
+    /// when drawing with more than one sample.
+    resolver: Option<Resolver>,
     /// The single-sample picture that is copied out.
     resolve: wgpu::Texture,
     resolve_view: wgpu::TextureView,
@@ -171,7 +174,18 @@ impl Offscreen {
         let max = device.limits().max_texture_dimension_2d;
         check_size(options.width, options.height, max)?;
         let targets = Targets::new(&device, options.width, options.height, sample_count, format);
+        // Only on a software rasterizer, where resolving the whole target
+        // costs more than drawing a playing character's region, and where
+        // the shader's resolve is the render pass's to the bit (tested on
+        // lavapipe: `tests/render_partial.rs`); a GPU resolves in its own
+        // way, cheaply.
+        let resolver = targets
+            .msaa
+            .as_ref()
+            .filter(|_| info.device_type == wgpu::DeviceType::Cpu)
+            .map(|msaa| Resolver::new(&device, format, msaa));
         let offscreen = Offscreen {
+            resolver,
             device,
             queue,
             info,
@@ -230,6 +244,9 @@ impl Offscreen {
             self.format,
         );
         (self.width, self.height) = (width, height);
+        if let (Some(resolver), Some(msaa)) = (self.resolver.as_mut(), t.msaa.as_ref()) {
+            resolver.bind(&self.device, msaa);
+        }
         self.msaa = t.msaa;
         self.resolve = t.resolve;
         self.resolve_view = t.resolve_view;
@@ -426,13 +443,24 @@ impl Offscreen {
                 label: Some("doodle offscreen"),
             });
         match &self.msaa {
-            Some(msaa) => self.renderer.draw_region(
-                &mut encoder,
-                msaa,
-                Some(&self.resolve_view),
-                frame,
-                region,
-            )?,
+            Some(msaa) => {
+                // A region is resolved alone, after its draw.
+                let resolve = match (region, &self.resolver) {
+                    (Some(_), Some(_)) => None,
+                    _ => Some(&self.resolve_view),
+                };
+                self.renderer
+                    .draw_region(&mut encoder, msaa, resolve, frame, region)?;
+                if let (Some(region), Some(resolver)) = (region, &self.resolver) {
+                    resolver.resolve(
+                        &self.queue,
+                        &mut encoder,
+                        &self.resolve_view,
+                        region,
+                        (self.width, self.height),
+                    );
+                }
+            }
             None => {
                 self.renderer
                     .draw_region(&mut encoder, &self.resolve_view, None, frame, region)?
@@ -534,7 +562,8 @@ impl Targets {
         let msaa = (samples > 1).then(|| {
             texture(
                 samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
+                // Read by the resolve of a partial redraw.
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
                 "doodle offscreen samples",
             )
             .create_view(&Default::default())
@@ -562,6 +591,151 @@ impl Targets {
             readback,
             padded_row,
         }
+    }
+}
+
+/// Resolves a rectangle of the multisampled target into the picture
+/// (`shaders/resolve.wgsl`).
+struct Resolver {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    region: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl Resolver {
+    fn new(device: &wgpu::Device, format: wgpu::TextureFormat, msaa: &wgpu::TextureView) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("doodle resolve.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../../shaders/resolve.wgsl").into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("doodle resolve layout"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: wgpu::BufferSize::new(16),
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: true,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let region = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("doodle resolve region"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("doodle resolve pipeline layout"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("doodle resolve"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let bind_group = Self::bind_group(device, &layout, &region, msaa);
+        Resolver {
+            pipeline,
+            layout,
+            region,
+            bind_group,
+        }
+    }
+
+    fn bind_group(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        region: &wgpu::Buffer,
+        msaa: &wgpu::TextureView,
+    ) -> wgpu::BindGroup {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("doodle resolve bind group"),
+            layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: region.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(msaa),
+                },
+            ],
+        })
+    }
+
+    /// A new multisampled target (after a resize).
+    fn bind(&mut self, device: &wgpu::Device, msaa: &wgpu::TextureView) {
+        self.bind_group = Self::bind_group(device, &self.layout, &self.region, msaa);
+    }
+
+    /// Resolves `[x, y, width, height]` (target px) into `picture`.
+    fn resolve(
+        &self,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        picture: &wgpu::TextureView,
+        [x, y, w, h]: [u32; 4],
+        (tw, th): (u32, u32),
+    ) {
+        let ndc_x = |px: u32| 2.0 * px as f32 / tw as f32 - 1.0;
+        let ndc_y = |px: u32| 1.0 - 2.0 * px as f32 / th as f32;
+        let rect = [ndc_x(x), ndc_y(y), ndc_x(x + w), ndc_y(y + h)];
+        queue.write_buffer(&self.region, 0, bytemuck::cast_slice(&rect));
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("doodle resolve"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: picture,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            ..Default::default()
+        });
+        pass.set_scissor_rect(x, y, w, h);
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.draw(0..6, 0..1);
     }
 }
 
