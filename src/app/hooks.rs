@@ -2,8 +2,12 @@
 //! variable and off by default:
 //!
 //! - `DOODLE_LOG=PATH`: one line per frame presented, `frame n=… ms=…
-//!   interval_ms=… drawing=0|1 t=…` (`ms`: the frame's work, from the
-//!   start of the redraw to present), and one line per event: `ready
+//!   ui_ms=… canvas_ms=… interval_ms=… drawing=0|1 t=… canvas=whole|part|none
+//!   panels=drawn|kept|direct` (`ms`: the frame's work, from the start of
+//!   the redraw to present; `canvas`: how much of the canvas picture was
+//!   drawn again; `panels`: drawn into their cache (whole or where they
+//!   changed), copied from it, or drawn with the rest of egui's frame), and
+//!   one line per event: `ready
 //!   adapter=…`, `canvas x=… y=… zoom=… ppp=…` (the canvas origin in
 //!   logical window pixels, whenever it moves), `motion kind=… t0=…`,
 //!   `lift latency_ms=…` (pen-up to the first frame presented with the
