@@ -3,10 +3,11 @@
 //!
 //! - `DOODLE_LOG=PATH`: one line per frame presented, `frame n=… ms=…
 //!   ui_ms=… canvas_ms=… interval_ms=… drawing=0|1 t=… canvas=whole|part|none
-//!   panels=drawn|kept|direct` (`ms`: the frame's work, from the start of
+//!   panels=drawn|kept|direct uploads=N` (`ms`: the frame's work, from the start of
 //!   the redraw to present; `canvas`: how much of the canvas picture was
 //!   drawn again; `panels`: drawn into their cache (whole or where they
-//!   changed), copied from it, or drawn with the rest of egui's frame), and
+//!   changed), copied from it, or drawn with the rest of egui's frame;
+//!   `uploads`: egui textures sent to the GPU, its font atlas as it grows), and
 //!   one line per event: `ready
 //!   adapter=…`, `canvas x=… y=… zoom=… ppp=…` (the canvas origin in
 //!   logical window pixels, whenever it moves), `motion kind=… t0=…`,
@@ -31,6 +32,9 @@
 //! - `DOODLE_PANEL_CACHE=0`: the panels drawn every frame instead of kept
 //!   in a texture while they stay the same (`gpu.rs`), to measure what
 //!   keeping them saves.
+//! - `DOODLE_WARM_GLYPHS=0`: glyphs rasterized as texts first need them,
+//!   with sub-pixel binning, as egui does by default, instead of all at
+//!   the first frame (`fonts.rs`), to measure what warming them saves.
 //!
 //! F12 writes a screenshot of the window, `doodle-screenshot-N.png` in the
 //! current folder (or in `DOODLE_SCREENSHOTS=DIR`).
@@ -46,6 +50,8 @@ pub struct Hooks {
     pub live_clip: Option<PathBuf>,
     pub screenshots: PathBuf,
     shots: usize,
+    /// Whether the glyphs are rasterized at the first frame (`fonts.rs`).
+    pub warm_glyphs: bool,
 }
 
 impl Hooks {
@@ -65,6 +71,7 @@ impl Hooks {
             live_clip: path("DOODLE_LIVE_CLIP"),
             screenshots: path("DOODLE_SCREENSHOTS").unwrap_or_else(|| PathBuf::from(".")),
             shots: 0,
+            warm_glyphs: std::env::var_os("DOODLE_WARM_GLYPHS").is_none_or(|v| v != "0"),
         }
     }
 

@@ -22,6 +22,7 @@ mod colours;
 pub mod commands;
 pub mod curves;
 mod dialogs;
+mod fonts;
 pub mod gpu;
 pub mod hooks;
 mod live;

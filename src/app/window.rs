@@ -211,6 +211,9 @@ impl App {
         app.egui_ctx.global_style_mut(|s| {
             s.visuals.panel_fill = egui::Color32::TRANSPARENT;
         });
+        if app.hooks.warm_glyphs {
+            super::fonts::configure(&app.egui_ctx);
+        }
         app
     }
 
@@ -362,9 +365,13 @@ impl App {
             .map(|s| s.take_egui_input(&window))
             .unwrap_or_default();
         let ctx = self.egui_ctx.clone();
+        let warm_glyphs = self.hooks.warm_glyphs;
         let output = ctx.run_ui(raw, |ui| {
             // (Each pass, should egui run this twice in one frame.)
             super::live::begin_frame(ui.ctx());
+            if warm_glyphs {
+                super::fonts::warm(ui.ctx());
+            }
             self.ui(ui)
         });
         let live = super::live::painted(&ctx);
@@ -420,6 +427,7 @@ impl App {
         let canvas_done = Instant::now();
         let screenshot = self.dialogs.screenshot.take();
         let mut textures = output.textures_delta;
+        let uploads = textures.set.len();
         let on_screen = super::gpu::OnScreen {
             canvas: self.place.rect,
             visible: self.place.visible,
@@ -448,7 +456,7 @@ impl App {
             self.frame_count += 1;
             let ms = start.elapsed().as_secs_f64() * 1000.0;
             self.hooks.log(format_args!(
-                "frame n={} ms={ms:.3} ui_ms={:.3} canvas_ms={:.3} interval_ms={:.3} drawing={} t={:.4} canvas={} panels={}",
+                "frame n={} ms={ms:.3} ui_ms={:.3} canvas_ms={:.3} interval_ms={:.3} drawing={} t={:.4} canvas={} panels={} uploads={uploads}",
                 self.frame_count,
                 (ui_done - start).as_secs_f64() * 1000.0,
                 (canvas_done - ui_done).as_secs_f64() * 1000.0,
