@@ -202,13 +202,21 @@ impl Skeleton {
     /// For bone b with parent p and accumulated turn Δ: start_b = start_p +
     /// turn(rest_start_b − rest_start_p, Δ_p), Δ_b = Δ_p + angle_b, and each
     /// point q of b at rest goes to start_b + turn(q − rest_start_b, Δ_b).
+    ///
+    /// Each turn's rotation is computed once and reused for everything it
+    /// turns (a bone's end and centre, its children's start joints): the
+    /// same arithmetic as [`turn`] each time, with 19 sine–cosine pairs
+    /// (23 before, with the compiler's own reuse).
     pub fn forward(&self, pose: &Pose) -> Posed {
         let mut joints = self.joints;
         let mut frames = [BoneFrame {
             origin: pose.root,
             angle: 0.0,
         }; Bone::COUNT];
+        // Each bone's accumulated turn Δ, and the rotation `turn` makes of
+        // it, once a child asks (the leaves have none).
         let mut delta = [0.0f32; Bone::COUNT];
+        let mut delta_turn: [Option<Vec2>; Bone::COUNT] = [None; Bone::COUNT];
         let (mut com, mut mass) = (Vec2::ZERO, 0.0f32);
         for b in Bone::ALL {
             let rest = &self.bones[b as usize];
@@ -216,10 +224,12 @@ impl Skeleton {
                 None => (pose.root, pose.angle(b)),
                 Some(p) => {
                     let parent = &self.bones[p as usize];
-                    let dp = delta[p as usize];
                     let offset = rest.frame.origin - parent.frame.origin;
+                    let dp = delta[p as usize];
+                    let rotation =
+                        *delta_turn[p as usize].get_or_insert_with(|| Vec2::from_angle(-dp));
                     (
-                        frames[p as usize].origin + turn(offset, dp),
+                        frames[p as usize].origin + rotation.rotate(offset),
                         dp + pose.angle(b),
                     )
                 }
@@ -229,10 +239,11 @@ impl Skeleton {
                 origin: start,
                 angle: rest.frame.angle + d,
             };
+            let rotation = Vec2::from_angle(-frame.angle);
             frames[b as usize] = frame;
             joints[b.start() as usize] = start;
-            joints[b.end() as usize] = frame.to_world(Vec2::new(rest.length, 0.0));
-            com += frame.to_world(rest.centre) * rest.mass;
+            joints[b.end() as usize] = start + rotation.rotate(Vec2::new(rest.length, 0.0));
+            com += (start + rotation.rotate(rest.centre)) * rest.mass;
             mass += rest.mass;
         }
         let com = if mass > 0.0 {
