@@ -30,7 +30,16 @@ pub const MAX_KEY_STEP: f32 = 2.0 * std::f32::consts::PI / 3.0;
 #[inline]
 pub fn wrap_angle(a: f32) -> f32 {
     use std::f32::consts::{PI, TAU};
-    let w = (a + PI).rem_euclid(TAU) - PI;
+    let shifted = a + PI;
+    // Within [0, 2π) the remainder is `shifted` itself, exactly (fmod is
+    // exact and the divisor is larger), and most angles wrapped are already
+    // within a half turn: the division-free test skips an `fmodf` call,
+    // which the synthesizer makes tens of times a key.
+    let w = if (0.0..TAU).contains(&shifted) {
+        shifted
+    } else {
+        shifted.rem_euclid(TAU)
+    } - PI;
     if w <= -PI { w + TAU } else { w }
 }
 

@@ -320,10 +320,15 @@ impl<T: TrackValue> Track<T> {
             keys[i].value = keys[i].value.align(prev);
         }
         fill_tangents(&mut keys);
-        let (mut segments, kinds): (Vec<Segment<T>>, Vec<SegKind>) = keys
-            .windows(2)
-            .map(|w| Segment::between(&w[0], &w[1]))
-            .unzip();
+        // (Room for the end segment from the start: pushed onto the exact
+        // vector `unzip` makes, it reallocated and copied every segment.)
+        let mut segments = Vec::with_capacity(keys.len());
+        let mut kinds = Vec::with_capacity(keys.len() - 1);
+        for w in keys.windows(2) {
+            let (segment, kind) = Segment::between(&w[0], &w[1]);
+            segments.push(segment);
+            kinds.push(kind);
+        }
         segments.push(Segment::end(&keys[keys.len() - 1]));
         let times = keys.iter().map(|k| k.time).collect();
         let uniform = uniform_step(&keys, &kinds);
