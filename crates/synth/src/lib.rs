@@ -296,17 +296,21 @@ impl Synth {
         let interp = Interp::Hermite;
         // A pose that is not finite (a degenerate skeleton) keeps the last
         // good one: the clip must always be valid.
+        // (The first sample stands whatever it is: there is no good one
+        // before it.)
         let body_at = |t: f32| plan.body(t);
-        let mut last = self.rig.pose(&body_at(start));
+        let mut last = None;
         self.last_body = body_at(end);
         let samples: Vec<(f32, doodle_character::Pose)> = times
             .into_iter()
             .map(|t| {
                 let pose = self.rig.pose(&body_at(t));
-                if pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite()) {
-                    last = pose;
+                if last.is_none()
+                    || pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite())
+                {
+                    last = Some(pose);
                 }
-                (t, last)
+                (t, last.unwrap_or(pose))
             })
             .collect();
         let end_state = plan.end();

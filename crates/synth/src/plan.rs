@@ -7,12 +7,13 @@ use super::body::{Anatomy, Body, FootGoal};
 use super::library::{Gait, Library, Upper};
 use super::reach::ADAPT;
 use super::swing::{LegAngles, Swing};
-use doodle_character::{Joint, Side};
+use doodle_character::{Joint, Posed, Side};
 use doodle_curves::smoothstep as smooth;
 use doodle_curves::{Curve, TimingCurve};
 use doodle_segment::Motion;
 use doodle_sketch::MotionKind;
 use glam::Vec2;
+use std::cell::OnceCell;
 use std::f32::consts::{PI, TAU};
 
 /// Where a motion leaves the body, for the next to start from.
@@ -353,6 +354,13 @@ pub struct Plan<'a> {
     /// gathers to its push-off spot in the crouch, in joint space (near,
     /// far), once prepared.
     gather: [Option<Swing>; 2],
+    /// A flip's centres of mass relative to the pelvis at the flight's
+    /// ends ([`Plan::com_path`]), and its tuck placed and posed at the
+    /// fold's end and at the unfold's start ([`Plan::flip`]): the same at
+    /// every key of the flip, so worked out once, when first asked (each
+    /// is a pose and its forward kinematics).
+    flip_ends: OnceCell<[Vec2; 2]>,
+    flip_tucks: OnceCell<[(Body, Posed); 2]>,
 }
 
 impl<'a> Plan<'a> {
@@ -437,6 +445,8 @@ impl<'a> Plan<'a> {
             toe_off: None,
             takeoff: [None; 2],
             gather: [None; 2],
+            flip_ends: OnceCell::new(),
+            flip_tucks: OnceCell::new(),
         };
         plan.release = plan.find_release();
         plan
@@ -560,7 +570,7 @@ impl<'a> Plan<'a> {
     fn prepare_takeoff(&mut self) {
         let a = self.gait.takeoff;
         let duration = self.t1 - self.t0;
-        for side in self.flight_feet().0 {
+        for &side in self.flight_feet().0 {
             let (from, to) = (self.start_ankle(side), self.pushoff(side));
             if !matches!(self.start.feet[idx(side)], Foot::Air { .. }) || from.distance(to) <= 0.5 {
                 continue;
@@ -580,7 +590,7 @@ impl<'a> Plan<'a> {
         }
         let t = self.t0 + (a - 1e-4).max(0.0) * (self.t1 - self.t0);
         let body = self.body(t);
-        for side in self.flight_feet().0 {
+        for &side in self.flight_feet().0 {
             if let FootGoal::Planted { toe, .. } = body.feet[idx(side)]
                 && let Some(lift) = self.rig.planted_lift(&body, side)
             {
@@ -1180,14 +1190,22 @@ impl<'a> Plan<'a> {
 
     /// Which feet push off and land: both for a jump, the lead for a hop,
     /// the lead off and the other down for a leap.
-    fn flight_feet(&self) -> (Vec<Side>, Vec<Side>) {
-        match self.motion.kind {
-            MotionKind::Hop => (vec![self.start.lead], vec![self.start.lead]),
-            MotionKind::Leap => (vec![self.start.lead], vec![self.swing]),
-            MotionKind::Fall if matches!(self.start.feet[idx(self.swing)], Foot::Air { .. }) => {
-                (vec![self.start.lead], vec![Side::Near, Side::Far])
+    /// (Static lists, not vectors: this is asked several times a key.)
+    fn flight_feet(&self) -> (&'static [Side], &'static [Side]) {
+        const BOTH: &[Side] = &[Side::Near, Side::Far];
+        let one = |side: Side| -> &'static [Side] {
+            match side {
+                Side::Near => &[Side::Near],
+                Side::Far => &[Side::Far],
             }
-            _ => (vec![Side::Near, Side::Far], vec![Side::Near, Side::Far]),
+        };
+        match self.motion.kind {
+            MotionKind::Hop => (one(self.start.lead), one(self.start.lead)),
+            MotionKind::Leap => (one(self.start.lead), one(self.swing)),
+            MotionKind::Fall if matches!(self.start.feet[idx(self.swing)], Foot::Air { .. }) => {
+                (one(self.start.lead), BOTH)
+            }
+            _ => (BOTH, BOTH),
         }
     }
 
@@ -1531,17 +1549,22 @@ impl<'a> Plan<'a> {
         // (turning with the body about its pelvis), not where it was left
         // in the world: an ankle held there while the body turned some 15°
         // a key about it bent the knees 30° in the unfold's first key.
-        let (at, k) = if leaving {
-            (FOLD, 1.0 - smooth(w / FOLD))
+        let k = if leaving {
+            1.0 - smooth(w / FOLD)
         } else {
-            (UNFOLD, smooth((w - UNFOLD) / (1.0 - UNFOLD)))
+            smooth((w - UNFOLD) / (1.0 - UNFOLD))
         };
-        let tucked = self.flip_body(at);
-        let tucked = self.above_floor(Body {
-            pelvis: self.com_path(at) - self.com_of(&tucked),
-            ..tucked
+        let tucks = self.flip_tucks.get_or_init(|| {
+            [FOLD, UNFOLD].map(|at| {
+                let tucked = self.flip_body(at);
+                let tucked = self.above_floor(Body {
+                    pelvis: self.com_path(at) - self.com_of(&tucked),
+                    ..tucked
+                });
+                (tucked, self.rig.skeleton.forward(&self.rig.pose(&tucked)))
+            })
         });
-        let posed = self.rig.skeleton.forward(&self.rig.pose(&tucked));
+        let (tucked, posed) = &tucks[usize::from(!leaving)];
         // (Leaving, the tuck the feet rise to is where the fold's end will
         // hold it: held in the body's frame there, a back flip's knees
         // bent 55° in a key as its feet left.)
@@ -1675,8 +1698,10 @@ impl<'a> Plan<'a> {
         let lift_off = self.pushoff(self.flight_feet().0[0]);
         let lo = Vec2::new(lift_off.x + rig.pelvis_over_ankle.x, self.stand_y());
         let td = rig.pelvis_on(self.x1, rig.level(self.x1, self.y1));
-        let c0 = lo + self.com_of(&self.flip_body(0.0));
-        let c1 = td + self.com_of(&self.flip_body(1.0));
+        let [e0, e1] = *self
+            .flip_ends
+            .get_or_init(|| [0.0, 1.0].map(|w| self.com_of(&self.flip_body(w))));
+        let (c0, c1) = (lo + e0, td + e1);
         let (xc, hc) = match self.motion.loop_centre {
             Some(c) => (c.x, c.y),
             None => (0.5 * (c0.x + c1.x), self.motion.height * LOOP_CENTRE_SHARE),

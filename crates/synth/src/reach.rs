@@ -158,8 +158,8 @@ impl Anatomy {
     }
 
     /// How far the planted legs' hips are past their ranges with the
-    /// pelvis at `pelvis` and the trunk leaning `lean`, radians, or their
-    /// feet out of reach, in legs (0: neither).
+    /// pelvis at `pelvis` and the trunk leaning `lean`, radians (0:
+    /// neither).
     fn overreach(&self, body: &Body, pelvis: Vec2, lean: f32) -> f32 {
         let torso = body.turn - self.fwd * lean;
         let hip = pelvis + turn(self.hip, torso);
@@ -168,10 +168,7 @@ impl Anatomy {
             let FootGoal::Planted { toe, heel } = body.feet[i] else {
                 continue;
             };
-            let (leg, lift) = self.plant(side, hip, toe, heel);
-            // A foot the leg cannot reach even on its toe: lower.
-            let short = hip.distance(self.ankle_for(toe, lift)) - (self.thigh + self.shin) * 0.999;
-            let _ = short;
+            let (leg, _) = self.plant(side, hip, toe, heel);
             let bone = Bone::of(Link::UpperLeg, side);
             let a = wrap(screen_angle(leg.knee - hip) - self.skeleton.rest_angle(bone) - torso);
             let read = wrap(self.rest.hip[i] + self.fwd * a);
