@@ -1,4 +1,15 @@
 //! Synthesizing a 60-second doodle, and one frame's pose from the clip.
+//!
+//! The bar (issue 14): under 5 ms, and under 0.5 µs. Measured with
+//! `cargo bench --bench synth -- --warm-up-time 1 --measurement-time 3`
+//! on the shared 2-core AMD EPYC VM at load average 4.9–5.2, this bench's
+//! binary at e776582 and after the synth-speed round run in turn (medians
+//! of three runs each): 42–51 ms → 25–29 ms, and 1.26–1.56 µs →
+//! 0.79–1.28 µs. Under that load the times move by half from run to run;
+//! callgrind's instruction counts do not: 114.5 M → 73.5 M a synthesis and
+//! its clip, 3,480 → 3,340 a frame's pose. (Idle, the start measured
+//! 19–26 ms and 0.47–0.64 µs.) `docs/motion.md`, "What is left", says
+//! where the time goes now.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use doodle_testkit::doodle;
