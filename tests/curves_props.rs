@@ -97,11 +97,13 @@ proptest! {
     #[test]
     fn centripetal_has_no_cusps(pts in doodle(4, 10)) {
         // Yuksel et al. 2011: with α = ½ the speed never vanishes inside a
-        // segment (a cusp would need it to).
+        // segment (a cusp would need it to). At a key it may: where the
+        // doodle turns back on itself (the key after next on the key
+        // before), the tangent there is zero, and rightly so.
         let c = CatmullRom::new(&pts, Parameterization::Centripetal).unwrap();
         for i in 0..pts.len() - 1 {
             let chord = pts[i].distance(pts[i + 1]);
-            for k in 0..=50 {
+            for k in 1..50 {
                 let v = c.segment(i).deriv(k as f64 / 50.0).length();
                 prop_assert!(v > 1e-6 * chord, "speed {} in segment {}", v, i);
             }
