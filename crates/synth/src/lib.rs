@@ -31,6 +31,7 @@ mod pipeline;
 mod plan;
 mod reach;
 mod sampler;
+mod snap;
 mod swing;
 
 /// An angle wrapped into (−π, π] (the curves library's).
@@ -311,6 +312,7 @@ impl Synth {
             .collect();
         let end_state = plan.end();
         drop(plan);
+        let samples = self.eased(samples);
         self.push_samples(&samples, interp, true);
         self.state = end_state;
         self.spans.push(Span {
@@ -344,6 +346,39 @@ impl Synth {
             }
         }
         clip
+    }
+
+    /// A motion's samples with their legs' key-to-key snaps eased
+    /// ([`snap::ease`]), judged against the clip's last two keys.
+    fn eased(
+        &self,
+        mut samples: Vec<(f32, doodle_character::Pose)>,
+    ) -> Vec<(f32, doodle_character::Pose)> {
+        let kept = self.position.keys.len().min(2);
+        let mut poses: Vec<doodle_character::Pose> = (self.position.keys.len() - kept
+            ..self.position.keys.len())
+            .map(|i| {
+                let mut pose = doodle_character::Pose::at(self.position.keys[i].value);
+                for (bone, keys) in &self.joints {
+                    pose.set_angle(*bone, keys.keys[i].value);
+                }
+                pose
+            })
+            .collect();
+        let skip = usize::from(
+            self.position
+                .keys
+                .last()
+                .zip(samples.first())
+                .is_some_and(|(k, s)| (k.time - s.0).abs() < 1e-6),
+        );
+        let first = poses.len();
+        poses.extend(samples[skip..].iter().map(|s| s.1));
+        snap::ease(&self.rig, self.settings.rate, &mut poses, first);
+        for (s, p) in samples[skip..].iter_mut().zip(&poses[first..]) {
+            s.1 = *p;
+        }
+        samples
     }
 
     /// Holds the last key's values until the next key: its segment becomes

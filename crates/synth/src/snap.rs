@@ -1,0 +1,178 @@
+//! Key-to-key snaps of a leg eased over a few keys where its foot is in
+//! the air.
+//!
+//! Each key of a leg is solved on its own from that key's goal (a free
+//! foot's reach, a planted foot's IK, a clamp at a joint's limit), so where
+//! the goal changes regime between two keys (a foot taking off or touching
+//! down, the first keys of a jump after a walk, a clamp that engages) the
+//! solution can switch in one key: a snap, issue 14's key-to-key spike (a
+//! key step over [`SNAP_STEP`] and more than [`SNAP_RATIO`] times both of
+//! its neighbours). A body does not switch so: the leg turns from the one
+//! solution to the other over a few keys. So, after a motion's keys are
+//! solved, a snap of a leg's angles is spread over the keys on the side of
+//! the snap where the foot is in the air, the leg cross-faded in joint space
+//! from the pose before the snap to the poses after it (or from the poses
+//! before it to the pose after). The side where the foot is on the ground is
+//! never touched, so a planted foot keeps its contact (no skate), and a
+//! cross-fade of two poses within the joint limits is within them (a
+//! joint's reading is linear in its bone's angle, docs/motion.md).
+//!
+//! Only this motion's keys change, and never its last (the next motion
+//! starts from it), so appending motions one by one still gives the same
+//! clip as synthesizing them at once.
+
+use super::body::Anatomy;
+use doodle_character::{Bone, Joint, Pose, Side};
+use doodle_curves::planar::wrap_angle as wrap;
+use doodle_sketch::Link;
+
+/// Issue 14's spike: a key step over this many degrees…
+const SNAP_STEP: f32 = 30.0;
+/// …and more than this many times each of the steps beside it.
+const SNAP_RATIO: f32 = 2.5;
+
+/// The most an eased snap turns a joint in one key, degrees a second: the
+/// fastest a swinging knee bends and straightens (the plan's `KNEE_RATE`,
+/// about a sprint's, Mann & Hagy 1980), so an eased snap is as fast as a
+/// leg turns and no faster.
+const EASED_RATE: f32 = 1350.0;
+
+/// The fewest key steps a snap is spread over: two halves it.
+const LEAST_STEPS: usize = 2;
+
+/// How far above the floor a foot's toe and ankle must be, px, for the leg
+/// to count as in the air: over the half pixel that counts as on the
+/// ground (`tests/synth_bar.rs`'s skate) and the free foot's 0.6 px
+/// clearance (`body.rs`), so no key that stands on the ground, or nearly,
+/// is eased, and none is eased onto it.
+const AIRBORNE: f32 = 1.0;
+
+/// Halvings of an eased key's cross-fade tried when the full one would
+/// bring its foot within [`AIRBORNE`] of the floor.
+const GUARD_HALVINGS: usize = 3;
+
+/// Passes over a motion's keys: easing one snap can leave a smaller one
+/// beside it.
+const PASSES: usize = 4;
+
+/// A leg's three bones: thigh, shank, foot.
+fn bones(side: Side) -> [Bone; 3] {
+    [
+        Bone::of(Link::UpperLeg, side),
+        Bone::of(Link::LowerLeg, side),
+        Bone::of(Link::Foot, side),
+    ]
+}
+
+/// `a` turned toward `b` by the share `w` (the shorter way).
+fn lerp(a: f32, b: f32, w: f32) -> f32 {
+    a + w * wrap(b - a)
+}
+
+/// The leg's angles at one key.
+fn leg(pose: &Pose, side: Side) -> [f32; 3] {
+    bones(side).map(|b| pose.angle(b))
+}
+
+/// How far the foot of `side` is above the floor under it, px (the lower
+/// of its toe and ankle).
+fn clearance(rig: &Anatomy, pose: &Pose, side: Side) -> f32 {
+    let (ankle, toe) = match side {
+        Side::Near => (Joint::NearAnkle, Joint::NearToe),
+        Side::Far => (Joint::FarAnkle, Joint::FarToe),
+    };
+    let posed = rig.skeleton.forward(pose);
+    [ankle, toe]
+        .map(|j| {
+            let p = posed.joint(j);
+            rig.floor_under(p) - p.y
+        })
+        .into_iter()
+        .fold(f32::INFINITY, f32::min)
+}
+
+/// Eases the snaps of both legs in `poses`, a motion's keys (1 / `rate`
+/// apart) from index `first` on (those before are the clip's keys
+/// already, kept as they are).
+pub(crate) fn ease(rig: &Anatomy, rate: f32, poses: &mut [Pose], first: usize) {
+    for side in [Side::Near, Side::Far] {
+        for _ in 0..PASSES {
+            if !ease_leg(rig, rate, poses, first, side) {
+                break;
+            }
+        }
+    }
+}
+
+/// One pass over one leg; returns whether a snap was eased.
+fn ease_leg(rig: &Anatomy, rate: f32, poses: &mut [Pose], first: usize, side: Side) -> bool {
+    let n = poses.len();
+    let step = |poses: &[Pose], k: usize| -> [f32; 3] {
+        let (a, b) = (leg(&poses[k - 1], side), leg(&poses[k], side));
+        [0, 1, 2].map(|j| wrap(b[j] - a[j]).abs().to_degrees())
+    };
+    let most_per_key = EASED_RATE / rate.max(1.0);
+    let mut eased = false;
+    // Step k runs from key k - 1 to key k; it needs a step on each side.
+    for k in 2..n.saturating_sub(1) {
+        let (before, at, after) = (step(poses, k - 1), step(poses, k), step(poses, k + 1));
+        let snap =
+            (0..3).any(|j| at[j] > SNAP_STEP && at[j] > SNAP_RATIO * before[j].max(after[j]));
+        if !snap {
+            continue;
+        }
+        let size = at.into_iter().fold(0.0f32, f32::max);
+        let steps = ((size / most_per_key).ceil() as usize).max(LEAST_STEPS);
+        let air = |poses: &[Pose], i: usize| clearance(rig, &poses[i], side) >= AIRBORNE;
+        // After the snap: keys k..k+steps-2 fade from key k-1's leg to
+        // their own; the last key of the motion is never changed.
+        let after_keys = (k..(k + steps - 1).min(n - 1))
+            .take_while(|&i| i >= first && air(poses, i))
+            .count();
+        // Before it: keys k-1 down to k-steps+1 fade from their own leg to
+        // key k's.
+        let before_keys = (0..steps - 1)
+            .map_while(|i| (k - 1).checked_sub(i))
+            .take_while(|&i| i >= first && air(poses, i))
+            .count();
+        if after_keys.max(before_keys) == 0 {
+            continue;
+        }
+        if after_keys >= before_keys {
+            let held = leg(&poses[k - 1], side);
+            let m = after_keys + 1;
+            for i in 0..after_keys {
+                let w = (i + 1) as f32 / m as f32;
+                fade(rig, &mut poses[k + i], side, held, 1.0 - w);
+            }
+        } else {
+            let held = leg(&poses[k], side);
+            let m = before_keys + 1;
+            for i in 0..before_keys {
+                let w = (m - 1 - i) as f32 / m as f32;
+                fade(rig, &mut poses[k - 1 - i], side, held, w);
+            }
+        }
+        eased = true;
+    }
+    eased
+}
+
+/// Turns the leg of `pose` toward `toward` by the share `w`, by less where
+/// the whole turn would bring its foot within [`AIRBORNE`] of the floor
+/// (it is above it before).
+fn fade(rig: &Anatomy, pose: &mut Pose, side: Side, toward: [f32; 3], w: f32) {
+    let own = leg(pose, side);
+    let mut w = w;
+    for _ in 0..=GUARD_HALVINGS {
+        let mut tried = *pose;
+        for (j, b) in bones(side).into_iter().enumerate() {
+            tried.set_angle(b, wrap(lerp(own[j], toward[j], w)));
+        }
+        if clearance(rig, &tried, side) >= AIRBORNE {
+            *pose = tried;
+            return;
+        }
+        w *= 0.5;
+    }
+}
