@@ -111,6 +111,22 @@ impl Anatomy {
         }
     }
 
+    /// Whether the hip, knee and ankle of `side` in `pose` read within
+    /// their ranges (the usual hip's: no leg of a leap's split).
+    pub(super) fn leg_within(&self, pose: &Pose, side: Side) -> bool {
+        let i = side_index(side);
+        [Link::UpperLeg, Link::LowerLeg, Link::Foot]
+            .into_iter()
+            .all(|link| {
+                let bone = Bone::of(link, side);
+                let Some((m, rest, s)) = self.reads(bone, i) else {
+                    return true;
+                };
+                let read = wrap(rest + s * pose.angle(bone));
+                self.range_of(m, Some(side), None).clamp_turn(read) == read
+            })
+    }
+
     /// A free leg whose hip would leave its range: the thigh stops at the
     /// limit, and the shank aims at the target; a foot that would then
     /// hang lower than its target folds up to its height instead (the

@@ -22,9 +22,10 @@
 //! clip as synthesizing them at once.
 
 use super::body::Anatomy;
-use doodle_character::{Bone, Joint, Pose, Side};
+use doodle_character::{Bone, Joint, Pose, Side, screen_angle};
 use doodle_curves::planar::wrap_angle as wrap;
 use doodle_sketch::Link;
+use glam::Vec2;
 
 /// Issue 14's spike: a key step over this many degrees…
 const SNAP_STEP: f32 = 30.0;
@@ -136,6 +137,7 @@ fn ease_leg(rig: &Anatomy, rate: f32, poses: &mut [Pose], first: usize, side: Si
             .take_while(|&i| i >= first && air(poses, i))
             .count();
         if after_keys.max(before_keys) == 0 {
+            eased |= ease_planted(rig, poses, first, side, k, steps);
             continue;
         }
         if after_keys >= before_keys {
@@ -172,6 +174,114 @@ fn fade(rig: &Anatomy, pose: &mut Pose, side: Side, toward: [f32; 3], w: f32) {
         if clearance(rig, &tried, side) >= AIRBORNE {
             *pose = tried;
             return;
+        }
+        w *= 0.5;
+    }
+}
+
+/// How close a foot's toe stays between two keys, px, for the foot to
+/// count as planted on the same spot in both.
+const SAME_SPOT: f32 = 0.01;
+
+/// The world positions of a leg's hip, toe and the foot's direction on
+/// screen (ankle to toe), radians.
+fn planted_at(rig: &Anatomy, pose: &Pose, side: Side) -> (Vec2, Vec2, f32) {
+    let (hip, ankle, toe) = match side {
+        Side::Near => (Joint::NearHip, Joint::NearAnkle, Joint::NearToe),
+        Side::Far => (Joint::FarHip, Joint::FarAnkle, Joint::FarToe),
+    };
+    let posed = rig.skeleton.forward(pose);
+    let (a, t) = (posed.joint(ankle), posed.joint(toe));
+    (posed.joint(hip), t, screen_angle(t - a))
+}
+
+/// A snap of a leg whose foot stands on the same spot on both sides of
+/// it (a stance leg whose heel lift settles on another solution from one
+/// key to the next, the first keys of a take-off's crouch): the foot's
+/// pitch about its planted toe is eased instead, over the keys after the
+/// snap that stand on that spot (or those before), and the leg solved
+/// to it by IK, so the toe never moves. A key is eased by less where the
+/// whole would take the leg out of reach or a joint out of its range, or
+/// the ankle toward the floor.
+fn ease_planted(
+    rig: &Anatomy,
+    poses: &mut [Pose],
+    first: usize,
+    side: Side,
+    k: usize,
+    steps: usize,
+) -> bool {
+    let n = poses.len();
+    let (_, toe, _) = planted_at(rig, &poses[k], side);
+    let on_spot =
+        |poses: &[Pose], i: usize| planted_at(rig, &poses[i], side).1.distance(toe) <= SAME_SPOT;
+    if !on_spot(poses, k - 1) {
+        return false;
+    }
+    let after_keys = (k..(k + steps - 1).min(n - 1))
+        .take_while(|&i| i >= first && on_spot(poses, i))
+        .count();
+    let before_keys = (0..steps - 1)
+        .map_while(|i| (k - 1).checked_sub(i))
+        .take_while(|&i| i >= first && on_spot(poses, i))
+        .count();
+    if after_keys.max(before_keys) == 0 {
+        return false;
+    }
+    if after_keys >= before_keys {
+        let held = planted_at(rig, &poses[k - 1], side).2;
+        let m = after_keys + 1;
+        for i in 0..after_keys {
+            let w = (i + 1) as f32 / m as f32;
+            pitch_toward(rig, &mut poses[k + i], side, held, 1.0 - w);
+        }
+    } else {
+        let held = planted_at(rig, &poses[k], side).2;
+        let m = before_keys + 1;
+        for i in 0..before_keys {
+            let w = (m - 1 - i) as f32 / m as f32;
+            pitch_toward(rig, &mut poses[k - 1 - i], side, held, w);
+        }
+    }
+    true
+}
+
+/// Turns the planted foot of `pose` about its toe toward the direction
+/// `toward` by the share `w`, the leg solved to the ankle it then has (by
+/// less, halving, where the leg would not reach, a joint would leave its
+/// range, or the ankle would come lower than it was or below the floor).
+fn pitch_toward(rig: &Anatomy, pose: &mut Pose, side: Side, toward: f32, w: f32) {
+    let (hip, toe, own) = planted_at(rig, pose, side);
+    let (ankle_j, knee_j) = match side {
+        Side::Near => (Joint::NearAnkle, Joint::NearKnee),
+        Side::Far => (Joint::FarAnkle, Joint::FarKnee),
+    };
+    let posed = rig.skeleton.forward(pose);
+    let (knee0, ankle0) = (posed.joint(knee_j), posed.joint(ankle_j));
+    let foot = toe.distance(ankle0);
+    let reach = (rig.thigh + rig.shin) * 0.999;
+    let (tw0, sw0) = (screen_angle(knee0 - hip), screen_angle(ankle0 - knee0));
+    let [b_thigh, b_shin, b_foot] = bones(side);
+    let mut w = w;
+    for _ in 0..=GUARD_HALVINGS {
+        let dir = lerp(own, toward, w);
+        let ankle = toe - foot * Vec2::new(dir.cos(), -dir.sin());
+        let lowest = ankle0.y.max(rig.floor_under(ankle) - AIRBORNE);
+        if hip.distance(ankle) <= reach && ankle.y <= lowest + 1e-3 {
+            let leg = super::ik::solve(hip, ankle, rig.thigh, rig.shin, rig.fwd);
+            let (tw, sw) = (
+                screen_angle(leg.knee - hip),
+                screen_angle(leg.ankle - leg.knee),
+            );
+            let (dt, ds, df) = (wrap(tw - tw0), wrap(sw - sw0), wrap(dir - own));
+            let mut tried = *pose;
+            tried.set_angle(b_thigh, wrap(pose.angle(b_thigh) + dt));
+            tried.set_angle(b_shin, wrap(pose.angle(b_shin) + ds - dt));
+            tried.set_angle(b_foot, wrap(pose.angle(b_foot) + df - ds));
+            if rig.leg_within(&tried, side) {
+                *pose = tried;
+                return;
+            }
         }
         w *= 0.5;
     }
