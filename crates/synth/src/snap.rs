@@ -179,12 +179,8 @@ fn fade(rig: &Anatomy, pose: &mut Pose, side: Side, toward: [f32; 3], w: f32) {
     }
 }
 
-/// How close a foot's toe stays between two keys, px, for the foot to
-/// count as planted on the same spot in both.
-const SAME_SPOT: f32 = 0.01;
-
-/// The world positions of a leg's hip, toe and the foot's direction on
-/// screen (ankle to toe), radians.
+/// A leg's hip and toe and the foot's direction on screen (ankle to
+/// toe), radians.
 fn planted_at(rig: &Anatomy, pose: &Pose, side: Side) -> (Vec2, Vec2, f32) {
     let (hip, ankle, toe) = match side {
         Side::Near => (Joint::NearHip, Joint::NearAnkle, Joint::NearToe),
@@ -195,14 +191,15 @@ fn planted_at(rig: &Anatomy, pose: &Pose, side: Side) -> (Vec2, Vec2, f32) {
     (posed.joint(hip), t, screen_angle(t - a))
 }
 
-/// A snap of a leg whose foot stands on the same spot on both sides of
-/// it (a stance leg whose heel lift settles on another solution from one
-/// key to the next, the first keys of a take-off's crouch): the foot's
-/// pitch about its planted toe is eased instead, over the keys after the
-/// snap that stand on that spot (or those before), and the leg solved
-/// to it by IK, so the toe never moves. A key is eased by less where the
-/// whole would take the leg out of reach or a joint out of its range, or
-/// the ankle toward the floor.
+/// A snap of a leg whose foot is on the ground on both sides of it (a
+/// stance leg whose heel lift settles on another solution from one key to
+/// the next, the first keys of a take-off's crouch, a shuffle's sliding
+/// foot): the foot's pitch about its toe is eased instead, over the keys
+/// on one side of the snap whose foot is on the ground, each key's leg
+/// solved by IK to the ankle its own toe then gives, so no toe moves
+/// (no skate, none through the floor). A key is eased by less where the
+/// whole would take the leg out of reach or a joint out of its range;
+/// the side that eases the snap further is kept.
 fn ease_planted(
     rig: &Anatomy,
     poses: &mut [Pose],
@@ -212,44 +209,60 @@ fn ease_planted(
     steps: usize,
 ) -> bool {
     let n = poses.len();
-    let (_, toe, _) = planted_at(rig, &poses[k], side);
-    let on_spot =
-        |poses: &[Pose], i: usize| planted_at(rig, &poses[i], side).1.distance(toe) <= SAME_SPOT;
-    if !on_spot(poses, k - 1) {
+    let grounded = |poses: &[Pose], i: usize| clearance(rig, &poses[i], side) < AIRBORNE;
+    if !grounded(poses, k - 1) || !grounded(poses, k) {
         return false;
     }
     let after_keys = (k..(k + steps - 1).min(n - 1))
-        .take_while(|&i| i >= first && on_spot(poses, i))
+        .take_while(|&i| i >= first && grounded(poses, i))
         .count();
     let before_keys = (0..steps - 1)
         .map_while(|i| (k - 1).checked_sub(i))
-        .take_while(|&i| i >= first && on_spot(poses, i))
+        .take_while(|&i| i >= first && grounded(poses, i))
         .count();
-    if after_keys.max(before_keys) == 0 {
-        return false;
-    }
-    if after_keys >= before_keys {
-        let held = planted_at(rig, &poses[k - 1], side).2;
+    let snap_of = |poses: &[Pose]| {
+        let (a, b) = (leg(&poses[k - 1], side), leg(&poses[k], side));
+        (0..3)
+            .map(|j| wrap(b[j] - a[j]).abs())
+            .fold(0.0f32, f32::max)
+    };
+    let mut best: Option<(f32, Vec<Pose>)> = None;
+    if after_keys > 0 {
+        let mut tried = poses.to_vec();
+        let held = planted_at(rig, &tried[k - 1], side).2;
         let m = after_keys + 1;
         for i in 0..after_keys {
             let w = (i + 1) as f32 / m as f32;
-            pitch_toward(rig, &mut poses[k + i], side, held, 1.0 - w);
+            pitch_toward(rig, &mut tried[k + i], side, held, 1.0 - w);
         }
-    } else {
-        let held = planted_at(rig, &poses[k], side).2;
+        best = Some((snap_of(&tried), tried));
+    }
+    if before_keys > 0 {
+        let mut tried = poses.to_vec();
+        let held = planted_at(rig, &tried[k], side).2;
         let m = before_keys + 1;
         for i in 0..before_keys {
             let w = (m - 1 - i) as f32 / m as f32;
-            pitch_toward(rig, &mut poses[k - 1 - i], side, held, w);
+            pitch_toward(rig, &mut tried[k - 1 - i], side, held, w);
+        }
+        let size = snap_of(&tried);
+        if best.as_ref().is_none_or(|b| size < b.0) {
+            best = Some((size, tried));
         }
     }
-    true
+    match best {
+        Some((size, tried)) if size < snap_of(poses) - 1e-4 => {
+            poses.copy_from_slice(&tried);
+            true
+        }
+        _ => false,
+    }
 }
 
-/// Turns the planted foot of `pose` about its toe toward the direction
-/// `toward` by the share `w`, the leg solved to the ankle it then has (by
-/// less, halving, where the leg would not reach, a joint would leave its
-/// range, or the ankle would come lower than it was or below the floor).
+/// Turns the foot of `pose` about its toe toward the direction `toward`
+/// by the share `w`, the leg solved to the ankle it then has (by less,
+/// halving, where the leg would not reach, a joint would leave its range,
+/// or the ankle would come within [`AIRBORNE`] of the floor).
 fn pitch_toward(rig: &Anatomy, pose: &mut Pose, side: Side, toward: f32, w: f32) {
     let (hip, toe, own) = planted_at(rig, pose, side);
     let (ankle_j, knee_j) = match side {
