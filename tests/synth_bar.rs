@@ -18,8 +18,9 @@ const FPS: f64 = 60.0;
 /// (190 on motion-2; 202 once merged with reading-2, whose reading gives
 /// some generated doodles other motions, 200 after the toe-off fixes of
 /// the merge; 102 on motion-3 after the take-offs, flips' unfolds,
-/// absorbs and sit-backs: docs/motion.md, "What is left".)
-const SPIKE_RATCHET: usize = 98;
+/// absorbs and sit-backs; 98 before snaps were eased, 40 after:
+/// `crates/synth/src/snap.rs`, docs/motion.md, "What is left".)
+const SPIKE_RATCHET: usize = 40;
 
 struct Case {
     name: String,

@@ -111,20 +111,19 @@ impl Anatomy {
         }
     }
 
-    /// Whether the hip, knee and ankle of `side` in `pose` read within
-    /// their ranges (the usual hip's: no leg of a leap's split).
-    pub(super) fn leg_within(&self, pose: &Pose, side: Side) -> bool {
+    /// How far the hip, knee and ankle of `side` in `pose` read outside
+    /// their ranges, radians (0 inside; the usual hip's range, no leg of a
+    /// leap's split).
+    pub(super) fn leg_excess(&self, pose: &Pose, side: Side) -> [f32; 3] {
         let i = side_index(side);
-        [Link::UpperLeg, Link::LowerLeg, Link::Foot]
-            .into_iter()
-            .all(|link| {
-                let bone = Bone::of(link, side);
-                let Some((m, rest, s)) = self.reads(bone, i) else {
-                    return true;
-                };
-                let read = wrap(rest + s * pose.angle(bone));
-                self.range_of(m, Some(side), None).clamp_turn(read) == read
-            })
+        [Link::UpperLeg, Link::LowerLeg, Link::Foot].map(|link| {
+            let bone = Bone::of(link, side);
+            let Some((m, rest, s)) = self.reads(bone, i) else {
+                return 0.0;
+            };
+            let read = wrap(rest + s * pose.angle(bone));
+            wrap(self.range_of(m, Some(side), None).clamp_turn(read) - read).abs()
+        })
     }
 
     /// A free leg whose hip would leave its range: the thigh stops at the

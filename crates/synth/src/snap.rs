@@ -162,7 +162,9 @@ fn ease_leg(rig: &Anatomy, rate: f32, poses: &mut [Pose], first: usize, side: Si
 
 /// Turns the leg of `pose` toward `toward` by the share `w`, by less where
 /// the whole turn would bring its foot within [`AIRBORNE`] of the floor
-/// (it is above it before).
+/// (it is above it before) or a joint further outside its range than it
+/// reads (a cross-fade of two poses within their ranges is within them,
+/// but over terrain a pose may stand outside, docs/terrain.md).
 fn fade(rig: &Anatomy, pose: &mut Pose, side: Side, toward: [f32; 3], w: f32) {
     let own = leg(pose, side);
     let mut w = w;
@@ -171,7 +173,8 @@ fn fade(rig: &Anatomy, pose: &mut Pose, side: Side, toward: [f32; 3], w: f32) {
         for (j, b) in bones(side).into_iter().enumerate() {
             tried.set_angle(b, wrap(lerp(own[j], toward[j], w)));
         }
-        if clearance(rig, &tried, side) >= AIRBORNE {
+        let (now, was) = (rig.leg_excess(&tried, side), rig.leg_excess(pose, side));
+        if clearance(rig, &tried, side) >= AIRBORNE && no_further_out(now, was) {
             *pose = tried;
             return;
         }
@@ -198,7 +201,8 @@ fn planted_at(rig: &Anatomy, pose: &Pose, side: Side) -> (Vec2, Vec2, f32) {
 /// on one side of the snap whose foot is on the ground, each key's leg
 /// solved by IK to the ankle its own toe then gives, so no toe moves
 /// (no skate, none through the floor). A key is eased by less where the
-/// whole would take the leg out of reach or a joint out of its range;
+/// whole would take the leg out of reach or a joint further out of its
+/// range;
 /// the side that eases the snap further is kept.
 fn ease_planted(
     rig: &Anatomy,
@@ -261,8 +265,11 @@ fn ease_planted(
 
 /// Turns the foot of `pose` about its toe toward the direction `toward`
 /// by the share `w`, the leg solved to the ankle it then has (by less,
-/// halving, where the leg would not reach, a joint would leave its range,
-/// or the ankle would come within [`AIRBORNE`] of the floor).
+/// halving, where the leg would not reach, a joint would read further
+/// outside its range than it does, or the ankle would come within
+/// [`AIRBORNE`] of the floor). A planted ankle is the usual limit: its
+/// heel lift is what keeps it within its dorsiflexion (`Anatomy::plant`),
+/// so most stance snaps that remain are that lift settling.
 fn pitch_toward(rig: &Anatomy, pose: &mut Pose, side: Side, toward: f32, w: f32) {
     let (hip, toe, own) = planted_at(rig, pose, side);
     let (ankle_j, knee_j) = match side {
@@ -291,11 +298,19 @@ fn pitch_toward(rig: &Anatomy, pose: &mut Pose, side: Side, toward: f32, w: f32)
             tried.set_angle(b_thigh, wrap(pose.angle(b_thigh) + dt));
             tried.set_angle(b_shin, wrap(pose.angle(b_shin) + ds - dt));
             tried.set_angle(b_foot, wrap(pose.angle(b_foot) + df - ds));
-            if rig.leg_within(&tried, side) {
+            let (now, was) = (rig.leg_excess(&tried, side), rig.leg_excess(pose, side));
+            if no_further_out(now, was) {
                 *pose = tried;
                 return;
             }
         }
         w *= 0.5;
     }
+}
+
+/// Whether a leg whose joints read `now` outside their kept ranges reads
+/// no further outside than `was`, or within the limits themselves (the
+/// kept range is the limit less [`MARGIN`](super::limits::MARGIN)).
+fn no_further_out(now: [f32; 3], was: [f32; 3]) -> bool {
+    (0..3).all(|j| now[j] <= was[j].max(super::limits::MARGIN) + 1e-6)
 }
