@@ -111,6 +111,21 @@ impl Anatomy {
         }
     }
 
+    /// How far the hip, knee and ankle of `side` in `pose` read outside
+    /// their ranges, radians (0 inside; the usual hip's range, no leg of a
+    /// leap's split).
+    pub(super) fn leg_excess(&self, pose: &Pose, side: Side) -> [f32; 3] {
+        let i = side_index(side);
+        [Link::UpperLeg, Link::LowerLeg, Link::Foot].map(|link| {
+            let bone = Bone::of(link, side);
+            let Some((m, rest, s)) = self.reads(bone, i) else {
+                return 0.0;
+            };
+            let read = wrap(rest + s * pose.angle(bone));
+            wrap(self.range_of(m, Some(side), None).clamp_turn(read) - read).abs()
+        })
+    }
+
     /// A free leg whose hip would leave its range: the thigh stops at the
     /// limit, and the shank aims at the target; a foot that would then
     /// hang lower than its target folds up to its height instead (the
