@@ -1,9 +1,7 @@
 // Paper over a region of the canvas: the clear of a partial redraw
-// (crates/render/src/gpu.rs, `Renderer::draw_region`). Two triangles cover
-// the region's rectangle exactly (a triangle over the whole target, left
-// to the scissor, painted a column past the scissor's left edge on
-// lavapipe). Depth 1.0 is the depth buffer's clear value, so the strokes
-// drawn after it test as after a clear.
+// (crates/render/src/gpu.rs, `Renderer::draw_region`), over the region's
+// rectangle exactly (rect.wgsl). Depth 1.0 is the depth buffer's clear
+// value, so the strokes drawn after it test as after a clear.
 
 struct Paper {
     colour: vec4<f32>,
@@ -15,14 +13,7 @@ struct Paper {
 
 @vertex
 fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    // Corners 0 1 2, 2 1 3 of the rectangle.
-    let corner = array<vec2<u32>, 6>(
-        vec2<u32>(0u, 0u), vec2<u32>(1u, 0u), vec2<u32>(0u, 1u),
-        vec2<u32>(0u, 1u), vec2<u32>(1u, 0u), vec2<u32>(1u, 1u),
-    )[i];
-    let x = select(paper.rect.x, paper.rect.z, corner.x == 1u);
-    let y = select(paper.rect.y, paper.rect.w, corner.y == 1u);
-    return vec4<f32>(x, y, 1.0, 1.0);
+    return rect_corner(paper.rect, i, 1.0);
 }
 
 @fragment

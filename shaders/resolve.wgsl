@@ -3,9 +3,7 @@
 // of its samples, as the render pass's own resolve makes it. A render
 // pass resolves its whole target, which on a software rasterizer costs
 // more than drawing the small region a playing character moves through;
-// this resolves the region alone. Two triangles cover the region exactly
-// (as in clear.wgsl: lavapipe paints past a scissor's edge for a triangle
-// over the whole target).
+// this resolves the region alone, covered exactly (rect.wgsl).
 
 struct Region {
     // The region in normalised device coordinates: left, top, right, bottom.
@@ -17,13 +15,7 @@ struct Region {
 
 @vertex
 fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    let corner = array<vec2<u32>, 6>(
-        vec2<u32>(0u, 0u), vec2<u32>(1u, 0u), vec2<u32>(0u, 1u),
-        vec2<u32>(0u, 1u), vec2<u32>(1u, 0u), vec2<u32>(1u, 1u),
-    )[i];
-    let x = select(region.rect.x, region.rect.z, corner.x == 1u);
-    let y = select(region.rect.y, region.rect.w, corner.y == 1u);
-    return vec4<f32>(x, y, 0.0, 1.0);
+    return rect_corner(region.rect, i, 0.0);
 }
 
 @fragment

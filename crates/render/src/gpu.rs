@@ -305,6 +305,53 @@ fn multisample(count: u32) -> wgpu::MultisampleState {
     }
 }
 
+/// What differs between the pipelines that draw a rectangle given by a
+/// uniform (the paper's clear here, the region's resolve in `headless`).
+pub(crate) struct RectPipeline<'a> {
+    pub label: &'a str,
+    pub shader: &'a wgpu::ShaderModule,
+    pub layout: &'a wgpu::BindGroupLayout,
+    pub format: wgpu::TextureFormat,
+    pub depth_stencil: Option<wgpu::DepthStencilState>,
+    pub multisample: wgpu::MultisampleState,
+}
+
+/// A pipeline whose vertex shader makes a rectangle from the vertex index
+/// alone (no vertex buffers) and whose colour replaces the target's, not
+/// blended: what a clear or a resolve writes.
+pub(crate) fn rect_pipeline(device: &wgpu::Device, p: RectPipeline) -> wgpu::RenderPipeline {
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(p.label),
+        bind_group_layouts: &[Some(p.layout)],
+        immediate_size: 0,
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(p.label),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: p.shader,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: p.depth_stencil,
+        multisample: p.multisample,
+        fragment: Some(wgpu::FragmentState {
+            module: p.shader,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: p.format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
 /// The pipeline that paints paper (and the depth buffer's clear value)
 /// over a region: a partial redraw's clear.
 struct ClearPass {
@@ -317,7 +364,13 @@ impl ClearPass {
     fn new(device: &wgpu::Device, format: wgpu::TextureFormat, sample_count: u32) -> Self {
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("doodle clear.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../../shaders/clear.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                concat!(
+                    include_str!("../../../shaders/rect.wgsl"),
+                    include_str!("../../../shaders/clear.wgsl")
+                )
+                .into(),
+            ),
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("doodle clear layout"),
@@ -346,38 +399,18 @@ impl ClearPass {
                 resource: paper.as_entire_binding(),
             }],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("doodle clear pipeline layout"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("doodle clear"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
+        let pipeline = rect_pipeline(
+            device,
+            RectPipeline {
+                label: "doodle clear",
+                shader: &shader,
+                layout: &layout,
+                format,
+                // Depth 1.0 written whatever was there: the clear value.
+                depth_stencil: Some(depth_writing(wgpu::CompareFunction::Always)),
+                multisample: multisample(sample_count),
             },
-            primitive: wgpu::PrimitiveState::default(),
-            // Depth 1.0 written whatever was there: the clear value.
-            depth_stencil: Some(depth_writing(wgpu::CompareFunction::Always)),
-            multisample: multisample(sample_count),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                // Replaced, not blended: what a clear writes.
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         ClearPass {
             pipeline,
             paper,

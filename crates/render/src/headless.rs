@@ -607,7 +607,13 @@ impl Resolver {
     fn new(device: &wgpu::Device, format: wgpu::TextureFormat, msaa: &wgpu::TextureView) -> Self {
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("doodle resolve.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../../shaders/resolve.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                concat!(
+                    include_str!("../../../shaders/rect.wgsl"),
+                    include_str!("../../../shaders/resolve.wgsl")
+                )
+                .into(),
+            ),
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("doodle resolve layout"),
@@ -640,36 +646,17 @@ impl Resolver {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("doodle resolve pipeline layout"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("doodle resolve"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
+        let pipeline = super::gpu::rect_pipeline(
+            device,
+            super::gpu::RectPipeline {
+                label: "doodle resolve",
+                shader: &shader,
+                layout: &layout,
+                format,
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         let bind_group = Self::bind_group(device, &layout, &region, msaa);
         Resolver {
             pipeline,
