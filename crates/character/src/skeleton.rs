@@ -112,11 +112,34 @@ impl Posed {
     }
 }
 
+/// What forward kinematics needs of one bone, worked out once from the
+/// rest pose: [`Skeleton::forward`] runs every frame of playback, and
+/// looking up the hierarchy (`Bone::parent`, `start`, `end` are matches)
+/// and re-deriving rest offsets there cost more than its arithmetic.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Chain {
+    /// The parent's index in [`Bone::ALL`]; `None` for the root.
+    parent: Option<usize>,
+    /// The start joint's rest offset from the parent's start joint.
+    offset: Vec2,
+    /// The start and end joints' indices.
+    start: usize,
+    end: usize,
+    /// Whether some bone hangs from this one, so that its accumulated turn
+    /// is needed as a rotation (the leaves' is not).
+    has_children: bool,
+}
+
 /// The skeleton at rest, as drawn.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Skeleton {
     joints: [Vec2; Joint::COUNT],
     bones: [BoneRest; Bone::COUNT],
+    /// The hierarchy and rest offsets, indexed like `bones`.
+    chain: [Chain; Bone::COUNT],
+    /// Every bone's mass summed in `Bone::ALL` order (the order, and so
+    /// the rounding, that the centre of mass sums in).
+    total_mass: f32,
     /// y of the lowest point of the foot stroke as drawn (the sole).
     sole: f32,
 }
@@ -142,9 +165,23 @@ impl Skeleton {
                 centre: frame.to_local(centre),
             }
         });
+        let chain = Bone::ALL.map(|b| {
+            let parent = b.parent().map(|p| p as usize);
+            let origin = |i: usize| bones[i].frame.origin;
+            Chain {
+                parent,
+                offset: parent.map_or(Vec2::ZERO, |p| origin(b as usize) - origin(p)),
+                start: b.start() as usize,
+                end: b.end() as usize,
+                has_children: Bone::ALL.iter().any(|c| c.parent() == Some(b)),
+            }
+        });
+        let total_mass = bones.iter().fold(0.0f32, |sum, b| sum + b.mass);
         Skeleton {
             joints,
             bones,
+            chain,
+            total_mass,
             sole,
         }
     }
@@ -208,54 +245,53 @@ impl Skeleton {
     /// same arithmetic as [`turn`] each time, with 19 sine–cosine pairs
     /// (23 before, with the compiler's own reuse).
     pub fn forward(&self, pose: &Pose) -> Posed {
-        let mut joints = self.joints;
-        let mut frames = [BoneFrame {
-            origin: pose.root,
-            angle: 0.0,
-        }; Bone::COUNT];
+        // Filled in place (the result, not locals copied into it at the
+        // end: two copies of its arrays a call). Joints no bone moves stay
+        // at rest.
+        let mut posed = Posed {
+            joints: self.joints,
+            frames: [BoneFrame {
+                origin: pose.root,
+                angle: 0.0,
+            }; Bone::COUNT],
+            com: Vec2::ZERO,
+        };
+        let Posed { joints, frames, .. } = &mut posed;
         // Each bone's accumulated turn Δ, and the rotation `turn` makes of
-        // it, once a child asks (the leaves have none).
+        // it where a child needs it (the leaves' is never read). Bone::ALL
+        // lists parents first, so a parent's entries are set before its
+        // children read them.
         let mut delta = [0.0f32; Bone::COUNT];
-        let mut delta_turn: [Option<Vec2>; Bone::COUNT] = [None; Bone::COUNT];
-        let (mut com, mut mass) = (Vec2::ZERO, 0.0f32);
-        for b in Bone::ALL {
-            let rest = &self.bones[b as usize];
-            let (start, d) = match b.parent() {
-                None => (pose.root, pose.angle(b)),
-                Some(p) => {
-                    let parent = &self.bones[p as usize];
-                    let offset = rest.frame.origin - parent.frame.origin;
-                    let dp = delta[p as usize];
-                    let rotation =
-                        *delta_turn[p as usize].get_or_insert_with(|| Vec2::from_angle(-dp));
-                    (
-                        frames[p as usize].origin + rotation.rotate(offset),
-                        dp + pose.angle(b),
-                    )
-                }
+        let mut delta_turn = [Vec2::X; Bone::COUNT];
+        let mut com = Vec2::ZERO;
+        for (i, (rest, chain)) in self.bones.iter().zip(&self.chain).enumerate() {
+            let (start, d) = match chain.parent {
+                None => (pose.root, pose.angles[i]),
+                Some(p) => (
+                    frames[p].origin + delta_turn[p].rotate(chain.offset),
+                    delta[p] + pose.angles[i],
+                ),
             };
-            delta[b as usize] = d;
+            delta[i] = d;
+            if chain.has_children {
+                delta_turn[i] = Vec2::from_angle(-d);
+            }
             let frame = BoneFrame {
                 origin: start,
                 angle: rest.frame.angle + d,
             };
             let rotation = Vec2::from_angle(-frame.angle);
-            frames[b as usize] = frame;
-            joints[b.start() as usize] = start;
-            joints[b.end() as usize] = start + rotation.rotate(Vec2::new(rest.length, 0.0));
+            frames[i] = frame;
+            joints[chain.start] = start;
+            joints[chain.end] = start + rotation.rotate(Vec2::new(rest.length, 0.0));
             com += (start + rotation.rotate(rest.centre)) * rest.mass;
-            mass += rest.mass;
         }
-        let com = if mass > 0.0 {
-            com / mass
+        posed.com = if self.total_mass > 0.0 {
+            com / self.total_mass
         } else {
-            joints[Joint::Pelvis as usize]
+            posed.joint(Joint::Pelvis)
         };
-        Posed {
-            joints,
-            frames,
-            com,
-        }
+        posed
     }
 
     /// The rest pose moved so that both ankles are at `x` and the sole (the
