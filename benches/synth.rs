@@ -10,6 +10,15 @@
 //! its clip, 3,480 → 3,340 a frame's pose. (Idle, the start measured
 //! 19–26 ms and 0.47–0.64 µs.) `docs/motion.md`, "What is left", says
 //! where the time goes now.
+//!
+//! Round 2 (synth-speed2, against d5386f0; callgrind): a frame's pose
+//! 3,343 → 2,967 instructions (`Sampler::pose` 886, `Skeleton::forward`
+//! 2,458 → 2,081, of which about 870 are 19 `sincosf` calls), a synthesis
+//! and its clip 73.4 M → 72.5 M. The two bench binaries run in turn at
+//! load average 4.7–5.2 (under load, so only a rough guide): 0.80–0.81 µs
+//! → 0.72 µs a frame (medians of two runs), 18.3 → 14.5 ms the 60 s
+//! doodle (one run each; most of that gap is the load, not the 1% fewer
+//! instructions).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use doodle_testkit::doodle;
