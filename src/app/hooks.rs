@@ -32,9 +32,6 @@
 //! - `DOODLE_PANEL_CACHE=0`: the panels drawn every frame instead of kept
 //!   in a texture while they stay the same (`gpu.rs`), to measure what
 //!   keeping them saves.
-//! - `DOODLE_WARM_GLYPHS=0`: glyphs rasterized as texts first need them,
-//!   with sub-pixel binning, as egui does by default, instead of all at
-//!   the first frame (`fonts.rs`), to measure what warming them saves.
 //!
 //! F12 writes a screenshot of the window, `doodle-screenshot-N.png` in the
 //! current folder (or in `DOODLE_SCREENSHOTS=DIR`).
@@ -50,8 +47,6 @@ pub struct Hooks {
     pub live_clip: Option<PathBuf>,
     pub screenshots: PathBuf,
     shots: usize,
-    /// Whether the glyphs are rasterized at the first frame (`fonts.rs`).
-    pub warm_glyphs: bool,
 }
 
 impl Hooks {
@@ -71,7 +66,6 @@ impl Hooks {
             live_clip: path("DOODLE_LIVE_CLIP"),
             screenshots: path("DOODLE_SCREENSHOTS").unwrap_or_else(|| PathBuf::from(".")),
             shots: 0,
-            warm_glyphs: std::env::var_os("DOODLE_WARM_GLYPHS").is_none_or(|v| v != "0"),
         }
     }
 

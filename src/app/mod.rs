@@ -22,7 +22,6 @@ mod colours;
 pub mod commands;
 pub mod curves;
 mod dialogs;
-mod fonts;
 pub mod gpu;
 pub mod hooks;
 mod live;

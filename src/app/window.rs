@@ -211,9 +211,6 @@ impl App {
         app.egui_ctx.global_style_mut(|s| {
             s.visuals.panel_fill = egui::Color32::TRANSPARENT;
         });
-        if app.hooks.warm_glyphs {
-            super::fonts::configure(&app.egui_ctx);
-        }
         app
     }
 
@@ -365,13 +362,9 @@ impl App {
             .map(|s| s.take_egui_input(&window))
             .unwrap_or_default();
         let ctx = self.egui_ctx.clone();
-        let warm_glyphs = self.hooks.warm_glyphs;
         let output = ctx.run_ui(raw, |ui| {
             // (Each pass, should egui run this twice in one frame.)
             super::live::begin_frame(ui.ctx());
-            if warm_glyphs {
-                super::fonts::warm(ui.ctx());
-            }
             self.ui(ui)
         });
         let live = super::live::painted(&ctx);
