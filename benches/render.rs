@@ -55,7 +55,7 @@ fn cpu(c: &mut Criterion) {
                         background: Background::Paper,
                         ground: Some(600.0),
                         terrain: None,
-                        trail: None,
+                        trail: &[],
                         figures: &figures,
                     };
                     off.renderer()
@@ -122,16 +122,16 @@ fn gpu(c: &mut Criterion) {
         background: Background::Paper,
         ground: Some(ground),
         terrain: None,
-        trail: Some(TrailDraw {
+        trail: &[TrailDraw {
             mesh: trail,
             until: f32::INFINITY,
-        }),
+        }],
         figures: &figures,
     };
     let clear = Frame {
         ground: None,
         terrain: None,
-        trail: None,
+        trail: &[],
         figures: &[],
         ..full
     };

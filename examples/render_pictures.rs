@@ -54,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         background: Background::Paper,
         ground: None,
         terrain: None,
-        trail: None,
+        trail: &[],
         figures: &figures,
     };
     save(&mut off, &frame, &docs.join("skinning-dqs-vs-lbs.png"))?;
@@ -99,10 +99,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         background: Background::Paper,
         ground: Some(ground),
         terrain: None,
-        trail: Some(TrailDraw {
+        trail: &[TrailDraw {
             mesh: trail,
             until: now,
-        }),
+        }],
         figures: &figures,
     };
     save(&mut off, &frame, &docs.join("render-walk-onion.png"))

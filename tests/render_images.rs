@@ -43,7 +43,7 @@ fn frame<'a>(view: View, figures: &'a [Figure<'a>]) -> Frame<'a> {
         background: Background::Paper,
         ground: None,
         terrain: None,
-        trail: None,
+        trail: &[],
         figures,
     }
 }
@@ -374,20 +374,20 @@ fn the_trail_shows_what_was_drawn_by_then() {
     };
     // Until 1 s: the pen had reached x = 40 + 60·2 = 160.
     let f = Frame {
-        trail: Some(TrailDraw {
+        trail: &[TrailDraw {
             mesh: trail,
             until: 1.0,
-        }),
+        }],
         ..frame(View::fit(320.0, 240.0), &[])
     };
     let img = off.render(&f).unwrap();
     assert!(trail_px(&img, 40, 150) > 100);
     assert_eq!(trail_px(&img, 165, 320), 0);
     let all = Frame {
-        trail: Some(TrailDraw {
+        trail: &[TrailDraw {
             mesh: trail,
             until: f32::INFINITY,
-        }),
+        }],
         ..f
     };
     let img = off.render(&all).unwrap();
@@ -508,10 +508,10 @@ fn matches_the_reference_picture() {
     let f = Frame {
         ground: Some(GROUND),
         terrain: None,
-        trail: Some(TrailDraw {
+        trail: &[TrailDraw {
             mesh: trail,
             until: 1.5,
-        }),
+        }],
         ..frame(View::fit(320.0, 240.0), &figures)
     };
     let img = off.render(&f).unwrap();

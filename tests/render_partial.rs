@@ -128,3 +128,59 @@ fn a_remade_film_keeps_what_did_not_change() {
         assert_eq!(differ, 0, "at t = {t}: {differ} pixels differ");
     }
 }
+
+/// The pen lifts: the finished stroke adds its own trail mesh, the strokes
+/// before keep theirs, and the canvas is drawn again only where the new
+/// stroke lies and the character moves, the picture still the whole
+/// draw's. (The window's pen-up frame: a whole redraw of the canvas was
+/// most of it on a software rasterizer.)
+#[test]
+fn a_finished_stroke_is_drawn_where_it_lies() {
+    if common::gpu_skipped("a_finished_stroke_is_drawn_where_it_lies") {
+        return;
+    }
+    let sketch = Sketch::load(sample("two-strokes")).unwrap();
+    assert!(
+        sketch.motion.len() >= 2,
+        "the sample has two doodle strokes"
+    );
+    let anim = motion_doodle::synth::read(&sketch).unwrap().synthesize();
+    // What the window had before the last lift: the strokes before it.
+    let mut before = sketch.clone();
+    before.motion.pop();
+    let (Some((mut screen, film)), Some((mut whole, full_film))) = (stage(&before), stage(&sketch))
+    else {
+        eprintln!("no GPU adapter: skipped");
+        return;
+    };
+    let look = Look::default();
+    let end = full_film.clip().duration;
+    film.frame(0.5 * end, f32::INFINITY, &look, |f| {
+        screen.render_changed(f)
+    })
+    .unwrap();
+    let film = film
+        .remake(
+            screen.renderer(),
+            &sketch,
+            &anim.character,
+            anim.clip.clone(),
+        )
+        .unwrap();
+    let parts = screen.partial_draws();
+    for (k, t) in [0.5 * end, 0.0, end].into_iter().enumerate() {
+        let a = film
+            .frame(t, f32::INFINITY, &look, |f| screen.render_changed(f))
+            .unwrap();
+        let b = full_film
+            .frame(t, f32::INFINITY, &look, |f| whole.render(f))
+            .unwrap();
+        let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+        assert_eq!(differ, 0, "at t = {t}: {differ} pixels differ");
+        assert_eq!(
+            screen.partial_draws(),
+            parts + k as u64 + 1,
+            "the frame at t = {t} after the lift is drawn in part"
+        );
+    }
+}

@@ -864,7 +864,7 @@ impl EmptyCanvas {
             background: Background::Paper,
             ground: Some(self.ground),
             terrain: self.terrain,
-            trail: None,
+            trail: &[],
             figures: &[],
         }
     }

@@ -56,7 +56,8 @@ pub struct Film {
     canvas: Vec2,
     ground: f32,
     figure: MeshHandle,
-    trail: Option<MeshHandle>,
+    /// The doodle's strokes, a mesh each (a finished stroke adds one).
+    trail: Vec<MeshHandle>,
     /// The world's strokes ([`Mesh::terrain`]), when the sketch has any.
     terrain: Option<MeshHandle>,
     follow: Follow,
@@ -99,20 +100,15 @@ impl Film {
     ) -> Result<Film, FilmError> {
         let sources = Sources::of(sketch, character);
         let figure = upload_figure(renderer, character)?;
-        let trail = match upload_trail(renderer, sketch) {
-            Ok(trail) => trail,
-            Err(e) => {
-                renderer.remove_mesh(figure);
-                return Err(e);
-            }
-        };
+        let mut trail = Vec::new();
+        if let Err(e) = upload_trail(renderer, sketch, &mut trail) {
+            release(renderer, [figure].into_iter().chain(trail));
+            return Err(e);
+        }
         let terrain = match upload_terrain(renderer, sketch) {
             Ok(terrain) => terrain,
             Err(e) => {
-                renderer.remove_mesh(figure);
-                if let Some(trail) = trail {
-                    renderer.remove_mesh(trail);
-                }
+                release(renderer, [figure].into_iter().chain(trail));
                 return Err(e);
             }
         };
@@ -148,16 +144,16 @@ impl Film {
         }
         let mut film = self;
         if sources.motion != film.sources.motion {
-            // A finished doodle stroke: the trail anew.
-            let trail = match upload_trail(renderer, sketch) {
-                Ok(trail) => trail,
-                Err(e) => {
-                    film.release(renderer);
-                    return Err(e);
-                }
-            };
-            if let Some(old) = std::mem::replace(&mut film.trail, trail) {
-                renderer.remove_mesh(old);
+            // A finished doodle stroke adds its mesh, and the strokes before
+            // keep theirs (the window then draws only where it lies); any
+            // other change (an undo, a cut) makes the trail anew.
+            let old = &film.sources.motion;
+            if !sources.motion.starts_with(old) {
+                release(renderer, film.trail.drain(..));
+            }
+            if let Err(e) = upload_trail(renderer, sketch, &mut film.trail) {
+                film.release(renderer);
+                return Err(e);
             }
         }
         film.follow = Follow::new(&clip, sketch.ground, character.height);
@@ -170,13 +166,13 @@ impl Film {
     /// Frees the film's meshes on the renderer (the window makes a new film
     /// whenever the doodle or the clip changes).
     pub fn release(self, renderer: &mut Renderer) {
-        renderer.remove_mesh(self.figure);
-        if let Some(trail) = self.trail {
-            renderer.remove_mesh(trail);
-        }
-        if let Some(terrain) = self.terrain {
-            renderer.remove_mesh(terrain);
-        }
+        release(
+            renderer,
+            [self.figure]
+                .into_iter()
+                .chain(self.trail)
+                .chain(self.terrain),
+        );
     }
 
     pub fn clip(&self) -> &Clip {
@@ -212,6 +208,14 @@ impl Film {
             .collect();
         let figures: Vec<Figure> =
             super::gpu::onion_skin(self.figure, &before, &current, &after, look.skinning, 0.35);
+        let trail: Vec<TrailDraw> = self
+            .trail
+            .iter()
+            .map(|&mesh| TrailDraw {
+                mesh,
+                until: trail_until,
+            })
+            .collect();
         // The torso's frame starts at the pelvis.
         let centre = current.bones[Bone::Torso as usize].translation;
         let view = View {
@@ -231,10 +235,7 @@ impl Film {
             },
             ground: Some(self.ground),
             terrain: self.terrain,
-            trail: self.trail.map(|mesh| TrailDraw {
-                mesh,
-                until: trail_until,
-            }),
+            trail: &trail,
             figures: &figures,
         };
         draw(&frame)
@@ -247,13 +248,30 @@ fn upload_figure(renderer: &mut Renderer, character: &Character) -> Result<MeshH
 }
 
 /// The doodle's finished strokes as a trail, when there are any.
-fn upload_trail(renderer: &mut Renderer, sketch: &Sketch) -> Result<Option<MeshHandle>, FilmError> {
-    if sketch.motion.is_empty() {
-        return Ok(None);
-    }
+/// Uploads a trail mesh for each of the doodle's strokes past the `trail`
+/// already has.
+fn upload_trail(
+    renderer: &mut Renderer,
+    sketch: &Sketch,
+    trail: &mut Vec<MeshHandle>,
+) -> Result<(), FilmError> {
     let origin = sketch.doodle_start().map_or(0.0, |s| s.t);
-    let mesh = Mesh::trail(&sketch.motion, origin, &MeshOptions::default())?;
-    Ok(Some(renderer.upload_mesh(&mesh)?))
+    for stroke in sketch.motion.iter().skip(trail.len()) {
+        let mesh = Mesh::trail(
+            std::slice::from_ref(stroke),
+            origin,
+            &MeshOptions::default(),
+        )?;
+        trail.push(renderer.upload_mesh(&mesh)?);
+    }
+    Ok(())
+}
+
+/// Frees `meshes` on the renderer.
+fn release(renderer: &mut Renderer, meshes: impl IntoIterator<Item = MeshHandle>) {
+    for mesh in meshes {
+        renderer.remove_mesh(mesh);
+    }
 }
 
 /// The world's strokes, when the sketch has any.

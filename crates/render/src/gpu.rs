@@ -111,7 +111,10 @@ pub struct Frame<'a> {
     /// The world's strokes, a mesh from [`Mesh::terrain`]: its fill is
     /// drawn under the ground line, its ink over it, both under the trail.
     pub terrain: Option<MeshHandle>,
-    pub trail: Option<TrailDraw>,
+    /// The doodle's strokes, a mesh each, drawn in order at one depth, as
+    /// one mesh of them all would be (so a finished stroke adds a mesh and
+    /// the strokes before keep theirs).
+    pub trail: &'a [TrailDraw],
     /// Drawn in order, each on top of the ones before.
     pub figures: &'a [Figure<'a>],
 }
@@ -171,6 +174,9 @@ struct GpuMesh {
     /// moved by their bones' skinning transforms (its bounds for a partial
     /// redraw, [`Renderer::figure_bounds`]).
     disks: Vec<(glam::Vec2, f32)>,
+    /// The box (canvas px, rest pose) holding every vertex: where an
+    /// unmoved mesh such as a trail stroke draws ([`Renderer::mesh_bounds`]).
+    rest_box: Option<(glam::Vec2, glam::Vec2)>,
 }
 
 impl GpuMesh {
@@ -208,8 +214,10 @@ impl GpuMesh {
             (vertices, indices)
         });
         let mut boxes = vec![None::<(glam::Vec2, glam::Vec2)>; mesh.rest_inverse.len()];
+        let mut rest_box = None::<(glam::Vec2, glam::Vec2)>;
         for v in &mesh.vertices {
             let p = glam::Vec2::from(v.position);
+            rest_box = Some(rest_box.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
             for (&b, &w) in v.bones.iter().zip(&v.weights) {
                 if w > 0.0 {
                     let b = &mut boxes[b as usize];
@@ -232,6 +240,7 @@ impl GpuMesh {
             front: mesh.front.clone(),
             rest_inverse: mesh.rest_inverse.clone(),
             disks,
+            rest_box,
         })
     }
 }
@@ -280,9 +289,14 @@ pub struct Renderer {
     calls: Vec<Call>,
     /// Paper over a region, for a partial redraw (`shaders/clear.wgsl`).
     clear: ClearPass,
-    /// Counts every change to the meshes and the palette, so a partial
-    /// redraw knows the picture it draws over was drawn with the same.
+    /// Counts every change to the meshes and the palette.
     generation: u64,
+    /// Counts the changes that can make a handle drawn before show
+    /// something else: a mesh removed (its slot goes to the next upload)
+    /// and a palette set. An upload alone leaves every handle drawn before
+    /// as it was, so a partial redraw over a picture of the same epoch
+    /// draws the same things under the same handles.
+    epoch: u64,
 }
 
 /// Depth written by every draw, tested by `compare`.
@@ -527,6 +541,7 @@ impl Renderer {
             calls: Vec::new(),
             clear: ClearPass::new(device, format, sample_count),
             generation: 0,
+            epoch: 0,
         })
     }
 
@@ -583,11 +598,18 @@ impl Renderer {
     pub fn set_palette(&mut self, palette: Palette) {
         self.palette = palette;
         self.generation += 1;
+        self.epoch += 1;
     }
 
     /// Changes with every mesh uploaded or removed and every palette set.
     pub fn generation(&self) -> u64 {
         self.generation
+    }
+
+    /// Changes with every mesh removed and every palette set, not with an
+    /// upload: while it stays, every handle shows what it showed.
+    pub fn epoch(&self) -> u64 {
+        self.epoch
     }
 
     /// Canvas-px bounds (min, max) that hold a figure of `mesh` posed with
@@ -622,6 +644,16 @@ impl Renderer {
         })
     }
 
+    /// Canvas-px bounds (min, max) that hold `mesh` drawn unmoved (a trail
+    /// stroke, the terrain), with the antialiasing margin of
+    /// [`Renderer::figure_bounds`]. `None` for a mesh not uploaded or
+    /// without vertices.
+    pub fn mesh_bounds(&self, mesh: MeshHandle) -> Option<(glam::Vec2, glam::Vec2)> {
+        let (lo, hi) = self.mesh(mesh).ok()?.rest_box?;
+        let margin = glam::Vec2::splat(FIGURE_MARGIN_PX);
+        Some((lo - margin, hi + margin))
+    }
+
     /// Uploads a mesh ([`Mesh::from_rig`] or [`Mesh::trail`]) once; frames
     /// then name it by the handle.
     pub fn upload_mesh(&mut self, mesh: &Mesh) -> Result<MeshHandle, RenderError> {
@@ -648,6 +680,7 @@ impl Renderer {
             *slot = None;
         }
         self.generation += 1;
+        self.epoch += 1;
     }
 
     fn mesh(&self, handle: MeshHandle) -> Result<&GpuMesh, RenderError> {
@@ -671,8 +704,10 @@ impl Renderer {
         // its ink. Without terrain the depths are what they always were.
         let count = usize::from(frame.ground.is_some_and(f32::is_finite))
             + 2 * usize::from(frame.terrain.is_some())
-            + usize::from(frame.trail.is_some())
+            + frame.trail.len()
             + frame.figures.len();
+        // Depth layers: a draw each, but the trail's strokes share one.
+        let layers = count + usize::from(!frame.trail.is_empty()) - frame.trail.len();
         // One slot a draw, in one buffer the device must be able to make.
         let limits = self.device.limits();
         let max = (limits.max_buffer_size.min(1 << 30) / self.stride) as usize;
@@ -681,17 +716,24 @@ impl Renderer {
             self.staging = staging;
             return Err(RenderError::TooManyDraws { got: count, max });
         }
-        // Depths 1 − (2k+1)·step (far layer) and one step less (front).
-        let step = 1.0 / (2 * count + 2) as f32;
+        // Depths 1 − (2k+1)·step for layer k (far part) and one step less
+        // (front).
+        let step = 1.0 / (2 * layers + 2) as f32;
+        let mut layer = 0;
         let result = (|| {
+            // `same_layer`: at the depth of the draw before.
             let mut push = |mesh: Option<MeshHandle>,
                             part: Part,
                             transforms: &mut dyn Iterator<Item = Rigid2>,
                             mode: Skinning,
                             until: f32,
-                            alpha: f32| {
+                            alpha: f32,
+                            same_layer: bool| {
                 let k = calls.len();
-                let depth = 1.0 - (2 * k + 1) as f32 * step;
+                if k > 0 && !same_layer {
+                    layer += 1;
+                }
+                let depth = 1.0 - (2 * layer + 1) as f32 * step;
                 let params = [depth, mode.shader_mode(), until, alpha.clamp(0.0, 1.0)];
                 let start = staging.len();
                 staging.extend_from_slice(bytemuck::cast_slice(&params));
@@ -716,6 +758,7 @@ impl Renderer {
                     Skinning::Dqs,
                     f32::INFINITY,
                     1.0,
+                    false,
                 );
             }
             if let Some(y) = frame.ground.filter(|y| y.is_finite()) {
@@ -727,6 +770,7 @@ impl Renderer {
                     Skinning::Dqs,
                     f32::INFINITY,
                     1.0,
+                    false,
                 );
             }
             if let Some(terrain) = frame.terrain {
@@ -737,9 +781,10 @@ impl Renderer {
                     Skinning::Dqs,
                     f32::INFINITY,
                     1.0,
+                    false,
                 );
             }
-            if let Some(trail) = frame.trail {
+            for (i, trail) in frame.trail.iter().enumerate() {
                 self.mesh(trail.mesh)?;
                 // NaN shows nothing (NaN comparisons fail the other way).
                 let until = if trail.until.is_nan() {
@@ -754,6 +799,7 @@ impl Renderer {
                     Skinning::Dqs,
                     until,
                     1.0,
+                    i > 0,
                 );
             }
             for figure in frame.figures {
@@ -780,6 +826,7 @@ impl Renderer {
                     figure.skinning,
                     f32::INFINITY,
                     alpha,
+                    false,
                 );
             }
             Ok(())

@@ -62,24 +62,26 @@ pub struct Offscreen {
 /// A frame as drawn, owned, to compare the next with.
 #[derive(Clone, Debug, PartialEq)]
 struct Drawn {
-    generation: u64,
+    /// The renderer's [`Renderer::epoch`]: while it stays, every handle
+    /// drawn shows what it showed.
+    epoch: u64,
     view: View,
     background: Background,
     ground: Option<f32>,
     terrain: Option<MeshHandle>,
-    trail: Option<TrailDraw>,
+    trail: Vec<TrailDraw>,
     figures: Vec<(MeshHandle, Vec<Rigid2>, f32, Skinning)>,
 }
 
 impl Drawn {
-    fn of(frame: &Frame, generation: u64) -> Drawn {
+    fn of(frame: &Frame, epoch: u64) -> Drawn {
         Drawn {
-            generation,
+            epoch,
             view: frame.view,
             background: frame.background,
             ground: frame.ground,
             terrain: frame.terrain,
-            trail: frame.trail,
+            trail: frame.trail.to_vec(),
             figures: frame
                 .figures
                 .iter()
@@ -88,17 +90,22 @@ impl Drawn {
         }
     }
 
-    /// Whether everything but the figures' poses is the same: then only
-    /// where the figures were and are has changed.
-    fn same_but_figures(&self, other: &Drawn) -> bool {
-        self.generation == other.generation
-            && self.view == other.view
-            && self.background == other.background
-            && self.ground.map(f32::to_bits) == other.ground.map(f32::to_bits)
-            && self.terrain == other.terrain
-            && self.trail.map(|t| (t.mesh, t.until.to_bits()))
-                == other.trail.map(|t| (t.mesh, t.until.to_bits()))
-            && self.figures.len() == other.figures.len()
+    /// When `now` differs from this picture only in the figures' poses and
+    /// in doodle strokes added after the trail's last (a finished stroke),
+    /// the added strokes (often none): then only where the figures were and
+    /// are, and where the added strokes lie, has changed. `None` when more
+    /// changed.
+    fn strokes_added<'a>(&self, now: &'a Drawn) -> Option<&'a [TrailDraw]> {
+        let key = |t: &TrailDraw| (t.mesh, t.until.to_bits());
+        let kept = now.trail.get(..self.trail.len())?;
+        let same = self.epoch == now.epoch
+            && self.view == now.view
+            && self.background == now.background
+            && self.ground.map(f32::to_bits) == now.ground.map(f32::to_bits)
+            && self.terrain == now.terrain
+            && self.figures.len() == now.figures.len()
+            && self.trail.iter().map(key).eq(kept.iter().map(key));
+        same.then(|| &now.trail[self.trail.len()..])
     }
 }
 
@@ -348,15 +355,17 @@ impl Offscreen {
     /// software rasterizer spends most of a frame on the whole canvas.
     pub fn submit_changed(&mut self, frame: &Frame) -> Result<Redrawn, RenderError> {
         self.take_error()?;
-        let drawn = Drawn::of(frame, self.renderer.generation());
-        let region = match &self.last {
-            Some(last)
-                if partial_redraws()
-                    && frame.background == Background::Paper
-                    && last.same_but_figures(&drawn) =>
-            {
+        let drawn = Drawn::of(frame, self.renderer.epoch());
+        let added = match &self.last {
+            Some(last) if partial_redraws() && frame.background == Background::Paper => {
+                last.strokes_added(&drawn)
+            }
+            _ => None,
+        };
+        let region = match (&self.last, added) {
+            (Some(last), Some(added)) => {
                 self.partial += 1;
-                match self.changed_region(last, frame) {
+                match self.changed_region(last, frame, added) {
                     Some(region) => Some(region),
                     // Nothing moved: the picture is already this frame.
                     None => return Ok(Redrawn::Nothing),
@@ -375,9 +384,10 @@ impl Offscreen {
     }
 
     /// The target-px rectangle holding every figure of `frame` whose pose
-    /// differs from `last`'s, where it was and where it is; `None` when
-    /// none differs or the rectangle is empty.
-    fn changed_region(&self, last: &Drawn, frame: &Frame) -> Option<[u32; 4]> {
+    /// differs from `last`'s, where it was and where it is, and the trail
+    /// strokes `added`; `None` when nothing differs or the rectangle is
+    /// empty.
+    fn changed_region(&self, last: &Drawn, frame: &Frame, added: &[TrailDraw]) -> Option<[u32; 4]> {
         let size = (self.width, self.height);
         let to_target = frame.view.transform(size);
         let mut bounds: Option<(glam::Vec2, glam::Vec2)> = None;
@@ -396,6 +406,9 @@ impl Offscreen {
             }
             add(self.renderer.figure_bounds(figure.mesh, &figure.pose.bones));
             add(self.renderer.figure_bounds(before.0, &before.1));
+        }
+        for stroke in added {
+            add(self.renderer.mesh_bounds(stroke.mesh));
         }
         let (lo, hi) = bounds?;
         let (a, b) = (to_target.to_target(lo), to_target.to_target(hi));
@@ -428,7 +441,7 @@ impl Offscreen {
 
     fn encode(&mut self, frame: &Frame) -> Result<wgpu::CommandEncoder, RenderError> {
         let encoder = self.encode_region(frame, None)?;
-        self.last = Some(Drawn::of(frame, self.renderer.generation()));
+        self.last = Some(Drawn::of(frame, self.renderer.epoch()));
         Ok(encoder)
     }
 
