@@ -23,6 +23,12 @@ fn stage(sketch: &Sketch) -> Option<(Offscreen, Film)> {
     Some((screen, film))
 }
 
+/// The partly drawn picture `a` is the whole draw `b`, pixel for pixel.
+fn assert_same(a: &image::RgbaImage, b: &image::RgbaImage, at: &str) {
+    let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+    assert_eq!(differ, 0, "{at}: {differ} pixels differ");
+}
+
 #[test]
 fn a_partly_drawn_frame_is_the_whole_draw() {
     if common::gpu_skipped("a_partly_drawn_frame_is_the_whole_draw") {
@@ -53,8 +59,7 @@ fn a_partly_drawn_frame_is_the_whole_draw() {
             let b = film_b
                 .frame(t, f32::INFINITY, &look, |f| whole.render(f))
                 .unwrap();
-            let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
-            assert_eq!(differ, 0, "{name} at t = {t}: {differ} pixels differ");
+            assert_same(&a, &b, &format!("{name} at t = {t}"));
         }
         assert!(
             partly.partial_draws() as usize >= frames / 2,
@@ -124,8 +129,7 @@ fn a_remade_film_keeps_what_did_not_change() {
         let b = full_film
             .frame(t, f32::INFINITY, &look, |f| whole.render(f))
             .unwrap();
-        let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
-        assert_eq!(differ, 0, "at t = {t}: {differ} pixels differ");
+        assert_same(&a, &b, &format!("at t = {t}"));
     }
 }
 
@@ -175,8 +179,7 @@ fn a_finished_stroke_is_drawn_where_it_lies() {
         let b = full_film
             .frame(t, f32::INFINITY, &look, |f| whole.render(f))
             .unwrap();
-        let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
-        assert_eq!(differ, 0, "at t = {t}: {differ} pixels differ");
+        assert_same(&a, &b, &format!("at t = {t}"));
         assert_eq!(
             screen.partial_draws(),
             parts + k as u64 + 1,
