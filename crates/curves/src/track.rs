@@ -604,7 +604,20 @@ fn uniform_step<T: TrackValue>(keys: &[Key<T>], kinds: &[SegKind]) -> Option<Uni
 /// Fills `None` tangents by the rules in the module docs.
 fn fill_tangents<T: TrackValue>(keys: &mut [Key<T>]) {
     let n = keys.len();
-    if n < 2 {
+    // Whether key `i`'s segments (the one before it, the one after) are of
+    // kind `x`.
+    let touches = |keys: &[Key<T>], i: usize, x: Interp| {
+        (i > 0 && keys[i - 1].interp == x) || (i + 1 < n && keys[i].interp == x)
+    };
+    let wants = |keys: &[Key<T>], i: usize| {
+        keys[i].tangent.is_none()
+            && (touches(keys, i, Interp::Hermite) || touches(keys, i, Interp::CatmullRom))
+    };
+    // Keys that bring their tangents (the synthesizer's all do), and keys
+    // whose segments use none (a rotation track's slerps), need no monotone
+    // tangents of the whole track: computing them anyway was a third of
+    // the time of building a synthesized clip's tracks.
+    if n < 2 || !(0..n).any(|i| wants(keys, i)) {
         return;
     }
     let ts: Vec<f32> = keys.iter().map(|k| k.time).collect();
@@ -614,12 +627,9 @@ fn fill_tangents<T: TrackValue>(keys: &mut [Key<T>]) {
         if keys[i].tangent.is_some() {
             continue;
         }
-        let before = i.checked_sub(1).map(|j| keys[j].interp);
-        let after = (i + 1 < n).then_some(keys[i].interp);
-        let touches = |x: Interp| before == Some(x) || after == Some(x);
-        keys[i].tangent = if touches(Interp::Hermite) {
+        keys[i].tangent = if touches(keys, i, Interp::Hermite) {
             Some(mono[i])
-        } else if touches(Interp::CatmullRom) {
+        } else if touches(keys, i, Interp::CatmullRom) {
             let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
             Some((vs[b] - vs[a]) * (1.0 / (ts[b] - ts[a])))
         } else {

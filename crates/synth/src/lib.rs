@@ -504,7 +504,13 @@ fn rotation_keys(angles: &[Key<f32>]) -> Vec<Key<Quat>> {
     let mut rotation: Vec<Key<Quat>> = Vec::with_capacity(angles.len());
     for (i, k) in angles.iter().enumerate() {
         let prev = i.checked_sub(1).map(|j| &angles[j]);
-        if let Some(p) = prev.filter(|p| p.interp != Interp::Constant) {
+        // (Two keys at most MAX_KEY_STEP apart, nearly all of them, have
+        // nothing between them: not split, which made both ends into
+        // rotations again and a vector for none.)
+        let splits = |p: &&Key<f32>| {
+            p.interp != Interp::Constant && (k.value - p.value).abs() > MAX_KEY_STEP
+        };
+        if let Some(p) = prev.filter(splits) {
             let ends = [(p.time, p.value), (k.time, k.value)];
             let split = planar_quat_keys(&ends, MAX_KEY_STEP).expect("finite keys");
             let inner = &split[1..split.len() - 1];
