@@ -55,16 +55,19 @@ pub fn tangents<V: VectorSpace>(ts: &[V::Scalar], vs: &[V]) -> Vec<V> {
     if n < 2 {
         return vec![V::ZERO; n];
     }
-    let secant = |i: usize| (vs[i + 1] - vs[i]) * (V::Scalar::ONE / (ts[i + 1] - ts[i]));
+    // Each secant once (an interior key reads the two either side of it).
+    let secants: Vec<V> = (0..n - 1)
+        .map(|i| (vs[i + 1] - vs[i]) * (V::Scalar::ONE / (ts[i + 1] - ts[i])))
+        .collect();
     (0..n)
         .map(|k| match k {
-            0 => secant(0),
-            k if k == n - 1 => secant(n - 2),
+            0 => secants[0],
+            k if k == n - 1 => secants[n - 2],
             k => clamped_tangent(
                 ts[k] - ts[k - 1],
                 ts[k + 1] - ts[k],
-                secant(k - 1),
-                secant(k),
+                secants[k - 1],
+                secants[k],
             ),
         })
         .collect()
