@@ -139,9 +139,20 @@ impl Carry {
         }
     }
 
+    /// Whether the carry has faded out `since` seconds into its motion:
+    /// [`Carry::apply`] then leaves the body as it is.
+    fn faded(&self, since: f32) -> bool {
+        Carry::fade(since) <= 0.0
+    }
+
+    /// How much of the carry is left `since` seconds into its motion.
+    fn fade(since: f32) -> f32 {
+        1.0 - smoothstep(since / CARRY)
+    }
+
     /// `body` at `since` seconds into its motion, carried.
     fn apply(&self, mut body: Body, since: f32) -> Body {
-        let fade = 1.0 - smoothstep(since / CARRY);
+        let fade = Carry::fade(since);
         if fade <= 0.0 {
             return body;
         }
@@ -299,13 +310,12 @@ impl Synth {
         // good one: the clip must always be valid.
         // (The first sample stands whatever it is: there is no good one
         // before it.)
-        let body_at = |t: f32| plan.body(t);
         let mut last = None;
-        self.last_body = body_at(end);
+        self.last_body = plan.body(end);
         let samples: Vec<(f32, doodle_character::Pose)> = times
             .into_iter()
             .map(|t| {
-                let pose = self.rig.pose(&body_at(t));
+                let pose = plan.pose(t);
                 if last.is_none()
                     || pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite())
                 {

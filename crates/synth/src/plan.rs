@@ -7,7 +7,7 @@ use super::body::{Anatomy, Body, FootGoal};
 use super::library::{Gait, Library, Upper};
 use super::reach::ADAPT;
 use super::swing::{LegAngles, Swing};
-use doodle_character::{Joint, Posed, Side};
+use doodle_character::{Bone, Joint, Pose, Posed, Side};
 use doodle_curves::smoothstep as smooth;
 use doodle_curves::{Curve, TimingCurve};
 use doodle_segment::Motion;
@@ -199,6 +199,14 @@ const UNFOLD: f32 = 0.8;
 /// How far above the floor a flip's tucked feet stay, px: just over what
 /// counts as on the ground (0.5 px).
 const FLIP_CLEARANCE: f32 = 0.6;
+
+/// How far a joint of a pose moved by d may lie from that joint posed at
+/// the origin plus d, in f32::EPSILON times the pelvis's height plus twice
+/// the furthest joint's from it ([`Plan::above_floor`]): each of the
+/// additions along a chain of bones from the pelvis (fewer than
+/// [`Bone::COUNT`]), and the move itself, rounds by half an ulp both ways,
+/// and twice that again covers the rounding of the test that uses it.
+const MOVED_ROUNDING: f32 = 2.0 * (Bone::COUNT + 1) as f32;
 
 /// Seconds the arms and head of an airborne motion lag its pelvis: three
 /// frames at 60 fps.
@@ -774,17 +782,34 @@ impl<'a> Plan<'a> {
         self.carry.apply(self.body_raw(t), t - self.t0)
     }
 
+    /// The pose at clip time t: [`Anatomy::pose`] of [`Plan::body`], or
+    /// the pose the plan already made of that body (a flip's tucked
+    /// flight, once the carry has faded).
+    pub fn pose(&self, t: f32) -> Pose {
+        let since = t - self.t0;
+        match self.body_posed(t) {
+            (_, Some(pose)) if self.carry.faded(since) => pose,
+            (body, _) => self.rig.pose(&self.carry.apply(body, since)),
+        }
+    }
+
     /// The body at clip time t as this motion plans it.
     pub fn body_raw(&self, t: f32) -> Body {
+        self.body_posed(t).0
+    }
+
+    /// [`Plan::body_raw`], and its pose where working it out posed it.
+    fn body_posed(&self, t: f32) -> (Body, Option<Pose>) {
         let u = ((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0);
         use MotionKind::*;
-        match self.motion.kind {
+        let body = match self.motion.kind {
             Walk | Tiptoe | Stomp | StompInPlace => self.step(u, t),
             Shuffle => self.shuffle(u, t),
             Pause => self.hold(t),
             Hop | Jump | Leap | JumpInPlace | Fall => self.flight(u, t),
-            FrontFlip | BackFlip => self.flip(u, t),
-        }
+            FrontFlip | BackFlip => return self.flip(u, t),
+        };
+        (body, None)
     }
 
     /// The state the motion ends in.
@@ -1506,31 +1531,28 @@ impl<'a> Plan<'a> {
     }
 
     /// A jump that turns a whole turn per loop about the centre of mass,
-    /// the centre of mass passing through the drawn loop's centre.
-    fn flip(&self, u: f32, t: f32) -> Body {
+    /// the centre of mass passing through the drawn loop's centre; and in
+    /// the tucked flight, the body's pose ([`Plan::flip_placed`]).
+    fn flip(&self, u: f32, t: f32) -> (Body, Option<Pose>) {
         let g = self.gait;
         let (a, b) = (g.takeoff, 1.0 - g.landing);
         if u < a {
-            return self.flight(u, t);
+            return (self.flight(u, t), None);
         }
         if u > b {
             // Landed: upright, with the whole turn kept (the clip's angles
             // are unwrapped; dropping the turn here would spin the body
             // back through 2π between two keys).
-            return Body {
+            let landed = Body {
                 turn: self.flip_turn(1.0),
                 ..self.flight(u, t)
             };
+            return (landed, None);
         }
         let w = (u - a) / (b - a);
-        let body = self.flip_body(w);
-        // Where the centre of mass is, then the pelvis that puts it there.
-        let placed = self.above_floor(Body {
-            pelvis: self.com_path(w) - self.com_of(&body),
-            ..body
-        });
+        let (placed, pose) = self.flip_placed(w);
         if (FOLD..=UNFOLD).contains(&w) {
-            return placed;
+            return (placed, Some(pose));
         }
         // Leaving the ground the feet go from where they pushed off to the
         // tuck, and coming down from the tuck to the landing spot, starting
@@ -1556,12 +1578,8 @@ impl<'a> Plan<'a> {
         };
         let tucks = self.flip_tucks.get_or_init(|| {
             [FOLD, UNFOLD].map(|at| {
-                let tucked = self.flip_body(at);
-                let tucked = self.above_floor(Body {
-                    pelvis: self.com_path(at) - self.com_of(&tucked),
-                    ..tucked
-                });
-                (tucked, self.rig.skeleton.forward(&self.rig.pose(&tucked)))
+                let (tucked, pose) = self.flip_placed(at);
+                (tucked, self.rig.skeleton.forward(&pose))
             })
         });
         let (tucked, posed) = &tucks[usize::from(!leaving)];
@@ -1598,34 +1616,80 @@ impl<'a> Plan<'a> {
                 pitch: tuck_pitch * (1.0 - k) + lift * k,
             };
         }
-        Body { feet, ..placed }
+        (Body { feet, ..placed }, None)
+    }
+
+    /// A flip's tucked body at flight time w placed in the world: its
+    /// centre of mass on the flight's path ([`Plan::com_path`]), raised
+    /// where its feet would not clear the floor ([`Plan::above_floor`]);
+    /// and its pose.
+    ///
+    /// The tucked body is posed by angles alone: [`Anatomy::pose`] adapts
+    /// to planted feet only and a tucked leg is set by its flexions, so the
+    /// pelvis only places the pose. One pose at the origin therefore gives
+    /// the centre of mass, the feet and the placed pose, where three were
+    /// posed a key (and a tucked key's pose once more by the synthesizer).
+    fn flip_placed(&self, w: f32) -> (Body, Pose) {
+        let body = self.flip_body(w);
+        let pose = self.rig.pose(&body);
+        let at_origin = self.rig.skeleton.forward(&pose);
+        let placed_at = |pelvis: Vec2| {
+            let placed = Body { pelvis, ..body };
+            let mut pose = pose;
+            pose.root = pelvis + body.shift;
+            debug_assert_eq!(
+                pose,
+                self.rig.pose(&placed),
+                "a tucked pose moves with its pelvis"
+            );
+            (placed, pose)
+        };
+        // Where the centre of mass is, then the pelvis that puts it there.
+        let (placed, moved) = placed_at(self.com_path(w) - at_origin.com);
+        placed_at(self.above_floor(placed, &moved, &at_origin).pelvis)
     }
 
     /// `body` raised until its feet clear the floor by
     /// [`FLIP_CLEARANCE`]: a low loop's tuck turns its feet through the
-    /// bottom of the turn.
-    fn above_floor(&self, body: Body) -> Body {
-        let posed = self.rig.skeleton.forward(&self.rig.pose(&body));
-        let lowest = [
+    /// bottom of the turn. `pose` is its pose, `at_origin` the forward
+    /// kinematics of that pose moved to the origin.
+    fn above_floor(&self, body: Body, pose: &Pose, at_origin: &Posed) -> Body {
+        const FEET: [Joint; 4] = [
             Joint::NearAnkle,
             Joint::NearToe,
             Joint::FarAnkle,
             Joint::FarToe,
-        ]
-        .map(|j| posed.joint(j).y)
-        .into_iter()
-        .fold(f32::MIN, f32::max);
+        ];
+        let lowest_of = |posed: &Posed| {
+            FEET.map(|j| posed.joint(j).y)
+                .into_iter()
+                .fold(f32::MIN, f32::max)
+        };
+        let floor = self.rig.ground - FLIP_CLEARANCE;
+        if self.rig.surface.is_none() {
+            // Clear of the floor by more than the rounding: posed where it
+            // stands, each foot joint is the one posed at the origin moved
+            // by the pelvis, but for how the additions along its leg round
+            // ([`MOVED_ROUNDING`]), so these feet clear it there too, the
+            // body is not raised, and its forward kinematics are not
+            // needed (most of a flip's keys: feet tucked well up).
+            let lowest = lowest_of(at_origin);
+            let reach = at_origin
+                .joints
+                .iter()
+                .map(|p| p.y.abs())
+                .fold(0.0, f32::max);
+            let margin = MOVED_ROUNDING * f32::EPSILON * (body.pelvis.y.abs() + 2.0 * reach);
+            if body.pelvis.y + lowest < floor - margin {
+                return body;
+            }
+        }
+        let posed = self.rig.skeleton.forward(pose);
         let below = if self.rig.surface.is_none() {
-            lowest - (self.rig.ground - FLIP_CLEARANCE)
+            lowest_of(&posed) - floor
         } else {
             // Over terrain, each foot joint against the surface under it.
-            [
-                Joint::NearAnkle,
-                Joint::NearToe,
-                Joint::FarAnkle,
-                Joint::FarToe,
-            ]
-            .map(|j| {
+            FEET.map(|j| {
                 let p = posed.joint(j);
                 p.y - (self.rig.floor_under(p) - FLIP_CLEARANCE)
             })
