@@ -6,6 +6,7 @@ use super::ik;
 use super::library::Upper;
 use super::limits::Limits;
 use super::measure::{Angles, Gauge};
+use super::reach::Planted;
 use doodle_character::{Bone, Joint, Pose, Side, Skeleton, screen_angle, turn};
 use doodle_curves::planar::wrap_angle as wrap;
 use doodle_sketch::Surface;
@@ -320,7 +321,8 @@ impl Anatomy {
         let fwd = self.fwd;
         let u = &body.upper;
         let lean = self.lean_within(u.lean);
-        let (pelvis, lean) = self.adapt(body, lean);
+        let mut planted = Planted::default();
+        let (pelvis, lean) = self.adapt_with(body, lean, &mut planted);
         let pelvis = pelvis + body.shift;
         let mut pose = Pose::at(pelvis);
         let torso = body.turn - fwd * lean;
@@ -349,6 +351,7 @@ impl Anatomy {
                 body.turn,
                 body.feet[i],
                 body.split,
+                &mut planted,
             );
         }
         let planted = body.feet.map(|f| matches!(f, FootGoal::Planted { .. }));
@@ -364,9 +367,10 @@ impl Anatomy {
         let FootGoal::Planted { toe, heel } = body.feet[i] else {
             return None;
         };
-        let (pelvis, lean) = self.adapt(body, self.lean_within(body.upper.lean));
+        let mut planted = Planted::default();
+        let (pelvis, lean) = self.adapt_with(body, self.lean_within(body.upper.lean), &mut planted);
         let hip = pelvis + body.shift + turn(self.hip, body.turn - self.fwd * lean);
-        Some(self.plant(side, hip, toe, heel).1)
+        Some(planted.plant(self, side, hip, toe, heel).1)
     }
 
     /// A planted leg: the heel raised until the leg reaches the ankle (the
@@ -515,6 +519,7 @@ impl Anatomy {
         root: f32,
         goal: FootGoal,
         split: Option<Side>,
+        planted: &mut Planted,
     ) {
         use doodle_sketch::Link;
         let sk = &self.skeleton;
@@ -557,7 +562,7 @@ impl Anatomy {
                 (tw - r_thigh, sw - r_shin, -self.fwd * pitch)
             }
             FootGoal::Planted { toe, heel } => {
-                let (leg, lift) = self.plant(side, hip, toe, heel);
+                let (leg, lift) = planted.plant(self, side, hip, toe, heel);
                 // A hip still past its range once the body has adapted
                 // ([`Anatomy::adapt`]) would be clamped with the leg below
                 // it turning rigidly about the hip, which swung a trailing

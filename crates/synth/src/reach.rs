@@ -56,6 +56,55 @@ pub const ADAPT: Adaptation = Adaptation {
 /// 102 spikes, against 105 at 20° and 109 at 10°.)
 const SIT_FULL_AT: f32 = 40.0;
 
+/// The planted legs solved while one body is posed, the last of each side
+/// kept: [`Anatomy::plant`] is a function of its side, hip, toe and heel
+/// alone, and the adaptation solves each planted leg at every pelvis it
+/// tries ([`Anatomy::adapt`]), after which the pose solves it once more,
+/// mostly at the pelvis the adaptation started from and kept.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Planted {
+    last: [Option<PlantedLeg>; 2],
+}
+
+/// One planted leg solved: what [`Anatomy::plant`] was given, and gave.
+#[derive(Clone, Copy, Debug)]
+struct PlantedLeg {
+    hip: Vec2,
+    toe: Vec2,
+    heel: f32,
+    solved: (super::ik::Leg, f32),
+}
+
+impl Planted {
+    /// [`Anatomy::plant`], or the leg of that side last solved here for the
+    /// same hip, toe and heel (bit for bit, so the very same result).
+    pub(super) fn plant(
+        &mut self,
+        rig: &Anatomy,
+        side: Side,
+        hip: Vec2,
+        toe: Vec2,
+        heel: f32,
+    ) -> (super::ik::Leg, f32) {
+        let same =
+            |a: Vec2, b: Vec2| a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits();
+        let last = &mut self.last[side_index(side)];
+        if let Some(leg) = last
+            .filter(|l| same(l.hip, hip) && same(l.toe, toe) && l.heel.to_bits() == heel.to_bits())
+        {
+            return leg.solved;
+        }
+        let solved = rig.plant(side, hip, toe, heel);
+        *last = Some(PlantedLeg {
+            hip,
+            toe,
+            heel,
+            solved,
+        });
+        solved
+    }
+}
+
 impl Anatomy {
     /// What a bone's pose angle reads at its joint: the measure, the rest
     /// reading and the sign (reading = rest + sign · angle).
@@ -175,7 +224,7 @@ impl Anatomy {
     /// How far the planted legs' hips are past their ranges with the
     /// pelvis at `pelvis` and the trunk leaning `lean`, radians (0:
     /// neither).
-    fn overreach(&self, body: &Body, pelvis: Vec2, lean: f32) -> f32 {
+    fn overreach(&self, body: &Body, pelvis: Vec2, lean: f32, planted: &mut Planted) -> f32 {
         let torso = body.turn - self.fwd * lean;
         let hip = pelvis + turn(self.hip, torso);
         let mut worst = 0.0f32;
@@ -183,7 +232,7 @@ impl Anatomy {
             let FootGoal::Planted { toe, heel } = body.feet[i] else {
                 continue;
             };
-            let (leg, _) = self.plant(side, hip, toe, heel);
+            let (leg, _) = planted.plant(self, side, hip, toe, heel);
             let bone = Bone::of(Link::UpperLeg, side);
             let a = wrap(screen_angle(leg.knee - hip) - self.skeleton.rest_angle(bone) - torso);
             let read = wrap(self.rest.hip[i] + self.fwd * a);
@@ -200,17 +249,22 @@ impl Anatomy {
     /// reading falls as the pelvis lowers: the knee bends forward of the
     /// hip–ankle line faster than that line tilts back).
     pub(super) fn adapt(&self, body: &Body, lean: f32) -> (Vec2, f32) {
+        self.adapt_with(body, lean, &mut Planted::default())
+    }
+
+    /// [`Anatomy::adapt`], the planted legs it solves kept in `planted`.
+    pub(super) fn adapt_with(&self, body: &Body, lean: f32, planted: &mut Planted) -> (Vec2, f32) {
         if let Some((more, w)) = body.leaving.filter(|l| l.1 > 0.0) {
             // At least what is left of the toe-off's lean.
             let up = Body {
                 leaving: None,
                 ..*body
             };
-            let (pelvis, l) = self.adapt(&up, lean);
+            let (pelvis, l) = self.adapt_with(&up, lean, planted);
             return (pelvis, l.max(lean + more * w));
         }
         let Some((side, w)) = body.landing.filter(|l| l.1 < 1.0) else {
-            return self.adapt_planted(body, lean);
+            return self.adapt_planted(body, lean, planted);
         };
         // As if the landing foot were still in the air, and as if it were
         // down, blended.
@@ -219,14 +273,14 @@ impl Anatomy {
             ankle: Vec2::ZERO,
             pitch: 0.0,
         };
-        let (p0, l0) = self.adapt_planted(&up, lean);
-        let (p1, l1) = self.adapt_planted(body, lean);
+        let (p0, l0) = self.adapt_planted(&up, lean, planted);
+        let (p1, l1) = self.adapt_planted(body, lean, planted);
         (p0.lerp(p1, w), l0 + (l1 - l0) * w)
     }
 
     /// [`Anatomy::adapt`] to every planted foot.
-    fn adapt_planted(&self, body: &Body, lean: f32) -> (Vec2, f32) {
-        let (pelvis, lean) = self.adapt_hips(body, lean);
+    fn adapt_planted(&self, body: &Body, lean: f32, planted: &mut Planted) -> (Vec2, f32) {
+        let (pelvis, lean) = self.adapt_hips(body, lean, planted);
         if !body.sit || self.dorsiflexion(body, pelvis, lean) <= 0.0 {
             return (pelvis, lean);
         }
@@ -274,9 +328,9 @@ impl Anatomy {
     }
 
     /// [`Anatomy::adapt`] for the hips alone: leaning, then lowering.
-    fn adapt_hips(&self, body: &Body, lean: f32) -> (Vec2, f32) {
+    fn adapt_hips(&self, body: &Body, lean: f32, planted: &mut Planted) -> (Vec2, f32) {
         let pelvis = body.pelvis;
-        let over = self.overreach(body, pelvis, lean);
+        let over = self.overreach(body, pelvis, lean, planted);
         if over <= 0.0 {
             return (pelvis, lean);
         }
@@ -285,18 +339,18 @@ impl Anatomy {
         // lean just short of enough sent the body to lower itself, which
         // may bend a trailing knee onto its toe in one key.)
         let lean = lean + (over * ADAPT.lean_over).min(ADAPT.lean).min(room);
-        if self.overreach(body, pelvis, lean) <= 0.0 {
+        if self.overreach(body, pelvis, lean, planted) <= 0.0 {
             return (pelvis, lean);
         }
         let down = |d: f32| pelvis + Vec2::new(0.0, d);
         let most = ADAPT.drop * (self.thigh + self.shin);
         let (mut lo, mut hi) = (0.0f32, most);
-        if self.overreach(body, down(hi), lean) > 0.0 {
+        if self.overreach(body, down(hi), lean, planted) > 0.0 {
             return (down(hi), lean);
         }
         for _ in 0..ADAPT.steps {
             let mid = 0.5 * (lo + hi);
-            if self.overreach(body, down(mid), lean) > 0.0 {
+            if self.overreach(body, down(mid), lean, planted) > 0.0 {
                 lo = mid;
             } else {
                 hi = mid;
