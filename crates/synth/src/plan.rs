@@ -701,7 +701,12 @@ impl<'a> Plan<'a> {
 
     /// The pelvis of a step at u.
     fn pelvis_at(&self, u: f32, t: f32) -> Vec2 {
-        let s = self.progress(u);
+        self.pelvis_for(self.progress(u), self.upper(u, t).bob)
+    }
+
+    /// The pelvis of a step at progress s, the upper body's bob `bob`
+    /// (for a key that has worked both out already).
+    fn pelvis_for(&self, s: f32, bob: f32) -> Vec2 {
         let x = if self.motion.kind == MotionKind::StompInPlace {
             self.start.pelvis.x
         } else {
@@ -725,7 +730,7 @@ impl<'a> Plan<'a> {
             s
         };
         let base = self.y0 + (self.y1 - self.y0) * handed;
-        Vec2::new(x, base - self.rig.stand + self.upper(u, t).bob * self.rig.h)
+        Vec2::new(x, base - self.rig.stand + bob * self.rig.h)
     }
 
     /// The motion's progress at clip time t: the pen's own where it has one.
@@ -929,7 +934,7 @@ impl<'a> Plan<'a> {
         let upper = self.upper(u, t);
         let kind = self.motion.kind;
         let in_place = kind == MotionKind::StompInPlace;
-        let pelvis = self.pelvis_at(u, t);
+        let pelvis = self.pelvis_for(s, upper.bob);
         // The swing foot: from where it was to the landing. A planted one
         // first rolls onto its toe (pre-swing: the toe stays put while the
         // heel rises), then leaves pitched as it rolled.

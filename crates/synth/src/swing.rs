@@ -159,22 +159,27 @@ impl Anatomy {
             let toe = ankle + doodle_character::turn(self.foot, -self.fwd * pitch);
             ((ankle.y - floor(ankle)).max(toe.y - floor(toe)), pitch)
         };
-        let flexed = |d: f32| (flex + 0.5 * d, knee + d, lowest(d).1);
-        if lowest(0.0).0 <= 0.0 {
-            return flexed(0.0);
+        // (The foot's pitch as the leg is flexed, so each flexion's lowest
+        // point is worked out once.)
+        let flexed = |d: f32, pitch: f32| (flex + 0.5 * d, knee + d, pitch);
+        let (below, pitch) = lowest(0.0);
+        if below <= 0.0 {
+            return flexed(0.0, pitch);
         }
         let (mut lo, mut hi) = (0.0f32, CLEAR_MOST);
-        if lowest(hi).0 > 0.0 {
-            return flexed(hi);
+        let (below, mut hi_pitch) = lowest(hi);
+        if below > 0.0 {
+            return flexed(hi, hi_pitch);
         }
         for _ in 0..CLEAR_STEPS {
             let mid = 0.5 * (lo + hi);
-            if lowest(mid).0 > 0.0 {
+            let (below, pitch) = lowest(mid);
+            if below > 0.0 {
                 lo = mid;
             } else {
-                hi = mid;
+                (hi, hi_pitch) = (mid, pitch);
             }
         }
-        flexed(hi)
+        flexed(hi, hi_pitch)
     }
 }
