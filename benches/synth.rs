@@ -1,24 +1,18 @@
 //! Synthesizing a 60-second doodle, and one frame's pose from the clip.
 //!
-//! The bar (issue 14): under 5 ms, and under 0.5 µs. Measured with
-//! `cargo bench --bench synth -- --warm-up-time 1 --measurement-time 3`
-//! on the shared 2-core AMD EPYC VM at load average 4.9–5.2, this bench's
-//! binary at e776582 and after the synth-speed round run in turn (medians
-//! of three runs each): 42–51 ms → 25–29 ms, and 1.26–1.56 µs →
-//! 0.79–1.28 µs. Under that load the times move by half from run to run;
-//! callgrind's instruction counts do not: 114.5 M → 73.5 M a synthesis and
-//! its clip, 3,480 → 3,340 a frame's pose. (Idle, the start measured
-//! 19–26 ms and 0.47–0.64 µs.) `docs/motion.md`, "What is left", says
-//! where the time goes now.
-//!
-//! Round 2 (synth-speed2, against d5386f0; callgrind): a frame's pose
-//! 3,343 → 2,967 instructions (`Sampler::pose` 886, `Skeleton::forward`
-//! 2,458 → 2,081, of which about 870 are 19 `sincosf` calls), a synthesis
-//! and its clip 73.4 M → 72.5 M. The two bench binaries run in turn at
-//! load average 4.7–5.2 (under load, so only a rough guide): 0.80–0.81 µs
-//! → 0.72 µs a frame (medians of two runs), 18.3 → 14.5 ms the 60 s
-//! doodle (one run each; most of that gap is the load, not the 1% fewer
-//! instructions).
+//! The bar (issue 14): under 5 ms, and under 0.5 µs, on the idle 2-core
+//! AMD EPYC VM, measured with `cargo bench --bench synth -- --warm-up-time 1
+//! --measurement-time 3`. Not met. Idle at 61a8c1b: 11.8–15.5 ms and
+//! 337–414 ns. The third round (synth-speed3, against 61a8c1b), the two
+//! bench binaries run in turn three times each at load average 2.5–2.8
+//! (another build running): 16.8–19.5 ms → 13.7–16.8 ms (medians 18.0 →
+//! 14.8 ms); a frame's pose, its code unchanged, 0.59–0.79 µs both. The load
+//! moves the times from run to run; callgrind's counts it does not: a
+//! synthesis and its clip 72.8 M → 59.0 M instructions (114.5 M at e776582,
+//! before the first round), a frame's pose 2,967 (3,480 before the second).
+//! `docs/motion.md`, "What is left", says what the third round removed
+//! and where the time goes now; the earlier rounds' accounts are in this
+//! file's history.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use doodle_testkit::doodle;
