@@ -139,9 +139,20 @@ impl Carry {
         }
     }
 
+    /// Whether the carry has faded out `since` seconds into its motion:
+    /// [`Carry::apply`] then leaves the body as it is.
+    fn faded(&self, since: f32) -> bool {
+        Carry::fade(since) <= 0.0
+    }
+
+    /// How much of the carry is left `since` seconds into its motion.
+    fn fade(since: f32) -> f32 {
+        1.0 - smoothstep(since / CARRY)
+    }
+
     /// `body` at `since` seconds into its motion, carried.
     fn apply(&self, mut body: Body, since: f32) -> Body {
-        let fade = 1.0 - smoothstep(since / CARRY);
+        let fade = Carry::fade(since);
         if fade <= 0.0 {
             return body;
         }
@@ -299,13 +310,12 @@ impl Synth {
         // good one: the clip must always be valid.
         // (The first sample stands whatever it is: there is no good one
         // before it.)
-        let body_at = |t: f32| plan.body(t);
         let mut last = None;
-        self.last_body = body_at(end);
+        self.last_body = plan.body(end);
         let samples: Vec<(f32, doodle_character::Pose)> = times
             .into_iter()
             .map(|t| {
-                let pose = self.rig.pose(&body_at(t));
+                let pose = plan.pose(t);
                 if last.is_none()
                     || pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite())
                 {
@@ -504,7 +514,13 @@ fn rotation_keys(angles: &[Key<f32>]) -> Vec<Key<Quat>> {
     let mut rotation: Vec<Key<Quat>> = Vec::with_capacity(angles.len());
     for (i, k) in angles.iter().enumerate() {
         let prev = i.checked_sub(1).map(|j| &angles[j]);
-        if let Some(p) = prev.filter(|p| p.interp != Interp::Constant) {
+        // (Two keys at most MAX_KEY_STEP apart, nearly all of them, have
+        // nothing between them: not split, which made both ends into
+        // rotations again and a vector for none.)
+        let splits = |p: &&Key<f32>| {
+            p.interp != Interp::Constant && (k.value - p.value).abs() > MAX_KEY_STEP
+        };
+        if let Some(p) = prev.filter(splits) {
             let ends = [(p.time, p.value), (k.time, k.value)];
             let split = planar_quat_keys(&ends, MAX_KEY_STEP).expect("finite keys");
             let inner = &split[1..split.len() - 1];
