@@ -19,8 +19,11 @@ const FPS: f64 = 60.0;
 /// some generated doodles other motions, 200 after the toe-off fixes of
 /// the merge; 102 on motion-3 after the take-offs, flips' unfolds,
 /// absorbs and sit-backs; 98 before snaps were eased, 40 after:
-/// `crates/synth/src/snap.rs`, docs/motion.md, "What is left".)
-const SPIKE_RATCHET: usize = 40;
+/// `crates/synth/src/snap.rs`; 29 once a crouch rises out of its dip
+/// rather than fold a straight trailing leg onto its toe:
+/// `Anatomy::rise_within` in `crates/synth/src/reach.rs`; docs/motion.md,
+/// "What is left".)
+const SPIKE_RATCHET: usize = 29;
 
 struct Case {
     name: String,

@@ -394,22 +394,10 @@ impl Anatomy {
             ik::solve(hip, ankle, self.thigh, self.shin, self.fwd)
         };
         let short = |lift: f32| hip.distance(self.ankle_for(toe, lift)) > reach;
-        let mut floor = heel;
-        if short(heel) {
-            let (mut lo, mut hi) = (heel, top.max(heel));
-            if short(hi) {
-                return (solve(hi), hi);
-            }
-            for _ in 0..PLANT_BISECTIONS {
-                let mid = 0.5 * (lo + hi);
-                if short(mid) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            floor = hi;
-        }
+        let floor = match self.reach_lift(hip, toe, heel) {
+            Ok(floor) => floor,
+            Err(hi) => return (solve(hi), hi),
+        };
         let mut lift = floor;
         let mut leg = solve(lift);
         let rounds = if self.surface.is_none() {
@@ -435,6 +423,40 @@ impl Anatomy {
             leg = solve(lift);
         }
         (leg, lift)
+    }
+
+    /// The least heel lift, from `heel` up, at which a leg from `hip`
+    /// reaches a foot planted with its toe at `toe` (by bisection, as the
+    /// ankle nears the hip while the heel rises); `Err` with the most lift
+    /// (the ankle's plantarflexion) where even that does not reach.
+    pub(super) fn reach_lift(&self, hip: Vec2, toe: Vec2, heel: f32) -> Result<f32, f32> {
+        let reach = (self.thigh + self.shin) * 0.999;
+        let top = self.limits.kept(super::limits::Measure::Ankle).max - self.pitch_of(toe, 0.0);
+        let short = |lift: f32| hip.distance(self.ankle_for(toe, lift)) > reach;
+        if !short(heel) {
+            return Ok(heel);
+        }
+        let (mut lo, mut hi) = (heel, top.max(heel));
+        if short(hi) {
+            return Err(hi);
+        }
+        for _ in 0..PLANT_BISECTIONS {
+            let mid = 0.5 * (lo + hi);
+            if short(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Ok(hi)
+    }
+
+    /// The ankle's reading of a leg from `hip` to a foot planted at `toe`
+    /// with its heel raised by `lift`.
+    pub(super) fn planted_reading(&self, side: Side, hip: Vec2, toe: Vec2, lift: f32) -> f32 {
+        let ankle = self.ankle_for(toe, lift);
+        let leg = ik::solve(hip, ankle, self.thigh, self.shin, self.fwd);
+        self.ankle_reading(side, leg.ankle - leg.knee, self.pitch_of(toe, lift))
     }
 
     /// A free leg reaching for `target` within its limits, and the foot's

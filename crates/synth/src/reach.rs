@@ -37,6 +37,12 @@ pub struct Adaptation {
     pub sit: f32,
     /// How much more the trunk leans than the hip's excess.
     pub lean_over: f32,
+    /// The most a crouching body rises out of its dip where sitting back
+    /// leaves an ankle dorsiflexed past its range, in legs
+    /// ([`Anatomy::rise_within`]): a tenth, about the 3–5 px a walk's
+    /// trailing leg needs at a jump's first crouch keys (H 160); what is
+    /// left past it raises the heels as before.
+    pub rise: f32,
 }
 
 pub const ADAPT: Adaptation = Adaptation {
@@ -45,6 +51,7 @@ pub const ADAPT: Adaptation = Adaptation {
     steps: 12,
     sit: 0.3,
     lean_over: 1.25,
+    rise: 0.1,
 };
 
 /// The excess of dorsiflexion, degrees, for which a crouching body sits
@@ -240,7 +247,7 @@ impl Anatomy {
         let back = |d: f32| pelvis - Vec2::new(self.fwd * d.min(cap), 0.0);
         let (mut lo, mut hi) = (0.0f32, most);
         if self.dorsiflexion(body, back(hi), lean) > 0.0 {
-            return (back(hi), lean);
+            return (self.rise_within(body, back(hi), lean), lean);
         }
         for _ in 0..ADAPT.steps {
             let mid = 0.5 * (lo + hi);
@@ -250,7 +257,64 @@ impl Anatomy {
                 hi = mid;
             }
         }
-        (back(hi), lean)
+        (self.rise_within(body, back(hi), lean), lean)
+    }
+
+    /// What sitting back left of a crouching body's dorsiflexion, taken up
+    /// by the pelvis rising out of its dip, as little as suffices, rather
+    /// than by the heels (on the ground line; see [`ADAPT`]'s `rise`).
+    ///
+    /// A planted leg nearly straight at its ankle's dorsiflexion (a walk's
+    /// trailing leg, as a jump or a flip starts to crouch) cannot come up
+    /// on its toe gradually: raising the heel brings the ankle toward the
+    /// hip and bends the knee, which tilts the shank forward faster than
+    /// the heel lifts the foot, so the least lift within the ankle's range
+    /// is far up the toe (25–35°) and the knee bends 65° more. As the dip
+    /// starts, the leg switched to it in one key; sitting back barely
+    /// helps there (the hip nearing the ankle bends the knee as much as it
+    /// rights the leg). Kept out of the dip, the body lowers as its pelvis
+    /// comes back over the foot and the heel stays down. (Over terrain
+    /// the heels rise as before: there a jump's gathering foot, its swing
+    /// blind to the ramp ahead, dug 10 px under its clearance in a key once
+    /// the pelvis stood higher, and its knee flexed 57° in that key to
+    /// clear it, `sketches/ramp.ron`.)
+    fn rise_within(&self, body: &Body, pelvis: Vec2, lean: f32) -> Vec2 {
+        let up = |d: f32| pelvis - Vec2::new(0.0, d);
+        if self.surface.is_some() || !self.heel_dorsiflexes(body, pelvis, lean) {
+            return pelvis;
+        }
+        let (mut lo, mut hi) = (0.0f32, ADAPT.rise * (self.thigh + self.shin));
+        if self.heel_dorsiflexes(body, up(hi), lean) {
+            return up(hi);
+        }
+        for _ in 0..ADAPT.steps {
+            let mid = 0.5 * (lo + hi);
+            if self.heel_dorsiflexes(body, up(mid), lean) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        up(hi)
+    }
+
+    /// Whether a planted foot of `body`, the pelvis at `pelvis`, would
+    /// dorsiflex past its range on the least heel lift at which its leg
+    /// reaches (from the lift asked).
+    fn heel_dorsiflexes(&self, body: &Body, pelvis: Vec2, lean: f32) -> bool {
+        let torso = body.turn - self.fwd * lean;
+        let hip = pelvis + turn(self.hip, torso);
+        let min = self.limits.kept(Measure::Ankle).min;
+        [Side::Near, Side::Far]
+            .into_iter()
+            .enumerate()
+            .any(|(i, side)| {
+                let FootGoal::Planted { toe, heel } = body.feet[i] else {
+                    return false;
+                };
+                self.reach_lift(hip, toe, heel)
+                    .is_ok_and(|lift| self.planted_reading(side, hip, toe, lift) < min)
+            })
     }
 
     /// How far the planted ankles would dorsiflex past their range with
