@@ -6,7 +6,6 @@ use super::ik;
 use super::library::Upper;
 use super::limits::Limits;
 use super::measure::{Angles, Gauge};
-use super::reach::Planted;
 use doodle_character::{Bone, Joint, Pose, Side, Skeleton, screen_angle, turn};
 use doodle_curves::planar::wrap_angle as wrap;
 use doodle_sketch::Surface;
@@ -622,5 +621,54 @@ impl Anatomy {
         pose.set_angle(b_thigh, wrap(thigh_d - torso));
         pose.set_angle(b_shin, wrap(shin_d - thigh_d));
         pose.set_angle(b_foot, wrap(foot_d - shin_d));
+    }
+}
+
+/// The planted legs solved while one body is posed, the last of each side
+/// kept: [`Anatomy::plant`] is a function of its side, hip, toe and heel
+/// alone, and the adaptation solves each planted leg at every pelvis it
+/// tries ([`Anatomy::adapt`]), after which the pose solves it once more,
+/// mostly at the pelvis the adaptation started from and kept.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Planted {
+    last: [Option<PlantedLeg>; 2],
+}
+
+/// One planted leg solved: what [`Anatomy::plant`] was given, and gave.
+#[derive(Clone, Copy, Debug)]
+struct PlantedLeg {
+    hip: Vec2,
+    toe: Vec2,
+    heel: f32,
+    solved: (super::ik::Leg, f32),
+}
+
+impl Planted {
+    /// [`Anatomy::plant`], or the leg of that side last solved here for the
+    /// same hip, toe and heel (bit for bit, so the very same result).
+    pub(super) fn plant(
+        &mut self,
+        rig: &Anatomy,
+        side: Side,
+        hip: Vec2,
+        toe: Vec2,
+        heel: f32,
+    ) -> (super::ik::Leg, f32) {
+        let same =
+            |a: Vec2, b: Vec2| a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits();
+        let last = &mut self.last[super::measure::side_index(side)];
+        if let Some(leg) = last
+            .filter(|l| same(l.hip, hip) && same(l.toe, toe) && l.heel.to_bits() == heel.to_bits())
+        {
+            return leg.solved;
+        }
+        let solved = rig.plant(side, hip, toe, heel);
+        *last = Some(PlantedLeg {
+            hip,
+            toe,
+            heel,
+            solved,
+        });
+        solved
     }
 }

@@ -11,7 +11,7 @@
 //! parent bone, so the measure at one joint depends on that bone alone):
 //! the clamp is exact, and every export shows the same clamped pose.
 
-use super::body::{Anatomy, Body, FootGoal};
+use super::body::{Anatomy, Body, FootGoal, Planted};
 use super::limits::{Measure, Range};
 use super::measure::side_index;
 use doodle_character::{Bone, Pose, Side, screen_angle, turn};
@@ -62,55 +62,6 @@ pub const ADAPT: Adaptation = Adaptation {
 /// over four keys, not one. (Measured over the synthesizer bar's corpus:
 /// 102 spikes, against 105 at 20° and 109 at 10°.)
 const SIT_FULL_AT: f32 = 40.0;
-
-/// The planted legs solved while one body is posed, the last of each side
-/// kept: [`Anatomy::plant`] is a function of its side, hip, toe and heel
-/// alone, and the adaptation solves each planted leg at every pelvis it
-/// tries ([`Anatomy::adapt`]), after which the pose solves it once more,
-/// mostly at the pelvis the adaptation started from and kept.
-#[derive(Clone, Copy, Debug, Default)]
-pub(super) struct Planted {
-    last: [Option<PlantedLeg>; 2],
-}
-
-/// One planted leg solved: what [`Anatomy::plant`] was given, and gave.
-#[derive(Clone, Copy, Debug)]
-struct PlantedLeg {
-    hip: Vec2,
-    toe: Vec2,
-    heel: f32,
-    solved: (super::ik::Leg, f32),
-}
-
-impl Planted {
-    /// [`Anatomy::plant`], or the leg of that side last solved here for the
-    /// same hip, toe and heel (bit for bit, so the very same result).
-    pub(super) fn plant(
-        &mut self,
-        rig: &Anatomy,
-        side: Side,
-        hip: Vec2,
-        toe: Vec2,
-        heel: f32,
-    ) -> (super::ik::Leg, f32) {
-        let same =
-            |a: Vec2, b: Vec2| a.x.to_bits() == b.x.to_bits() && a.y.to_bits() == b.y.to_bits();
-        let last = &mut self.last[side_index(side)];
-        if let Some(leg) = last
-            .filter(|l| same(l.hip, hip) && same(l.toe, toe) && l.heel.to_bits() == heel.to_bits())
-        {
-            return leg.solved;
-        }
-        let solved = rig.plant(side, hip, toe, heel);
-        *last = Some(PlantedLeg {
-            hip,
-            toe,
-            heel,
-            solved,
-        });
-        solved
-    }
-}
 
 impl Anatomy {
     /// What a bone's pose angle reads at its joint: the measure, the rest
