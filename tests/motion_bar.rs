@@ -12,46 +12,12 @@
 //!   gestures from 80_000, drawn by another hand (faster and slower pens,
 //!   twice as shaky, more slant, pen lifts) that nothing was tuned on.
 
-use doodle_testkit::doodle::{self, Variety};
 use doodle_testkit::samples;
 use motion_doodle::export::bake;
 use motion_doodle::segment::Motion;
 use motion_doodle::sketch::{MotionKind, Sketch};
 use motion_doodle::synth::measure::Gauge;
 use motion_doodle::synth::{self, Animation};
-
-/// The hand of the held-out corpus.
-fn other_hand() -> Variety {
-    Variety {
-        speed: (1.8, 8.0),
-        unsteadiness: 2.0,
-        shear: 0.25,
-        drift: 0.035,
-        lift_chance: 0.08,
-        ..Variety::default()
-    }
-}
-
-fn held_out() -> Vec<(String, Sketch)> {
-    let hand = other_hand();
-    let mut out = Vec::new();
-    for (i, g) in doodle::vocabulary().into_iter().enumerate() {
-        for k in 0..4 {
-            let seed = 80_000 + 10 * i as u64 + k;
-            out.push((
-                format!("seed {seed}"),
-                samples::generated_with(seed, Some(g), &hand),
-            ));
-        }
-    }
-    for seed in 70_000..70_200 {
-        out.push((
-            format!("seed {seed}"),
-            samples::generated_with(seed, None, &hand),
-        ));
-    }
-    out
-}
 
 /// The bar's thresholds, degrees: a little looser than the limits, for
 /// measuring from joint positions.
@@ -234,7 +200,7 @@ fn assert_bar(t: &Tally) {
 
 #[test]
 fn held_out_doodles_move_within_the_human_range() {
-    let t = report("held out (another hand)", &held_out());
+    let t = report("held out (another hand)", &samples::held_out_corpus());
     assert!(t.envelope.1 >= 20, "too few short walk steps to judge");
     assert_bar(&t);
 }

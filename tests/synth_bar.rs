@@ -21,9 +21,11 @@ const FPS: f64 = 60.0;
 /// absorbs and sit-backs; 98 before snaps were eased, 40 after:
 /// `crates/synth/src/snap.rs`; 29 once a crouch rises out of its dip
 /// rather than fold a straight trailing leg onto its toe:
-/// `Anatomy::rise_within` in `crates/synth/src/reach.rs`; docs/motion.md,
-/// "What is left".)
-const SPIKE_RATCHET: usize = 29;
+/// `Anatomy::rise_within` in `crates/synth/src/reach.rs`; 15 once a
+/// stance leg's snap may be eased with the body rising onto its toe,
+/// `pitch_toward` in `crates/synth/src/snap.rs`; docs/motion.md, "What is
+/// left".)
+const SPIKE_RATCHET: usize = 15;
 
 struct Case {
     name: String,

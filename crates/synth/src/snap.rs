@@ -52,6 +52,19 @@ const AIRBORNE: f32 = 1.0;
 /// bring its foot within [`AIRBORNE`] of the floor.
 const GUARD_HALVINGS: usize = 3;
 
+/// The most the pelvis rises to ease a stance leg's snap, in legs
+/// ([`pitch_toward`]): 2–3 px for the built-in character, a rise onto the
+/// toe too small to read as a bob. (Measured over the synthesizer bar's
+/// corpus and, apart, the motion bar's held-out doodles: spikes 32 / 57
+/// without the rise, 18 / 44 at 0.02–0.03, 19 / 45 at 0.05, 24 / 53 at
+/// 0.1: a bigger rise, needed at once in one key, moves the other leg's
+/// angles by as much.)
+const RISE: f32 = 0.03;
+
+/// Halvings of the search for the least rise: 2⁻⁸ of it, a small part
+/// of a pixel.
+const RISE_STEPS: usize = 8;
+
 /// Passes over a motion's keys: easing one snap can leave a smaller one
 /// beside it.
 const PASSES: usize = 4;
@@ -70,6 +83,24 @@ fn lerp(a: f32, b: f32, w: f32) -> f32 {
     a + w * wrap(b - a)
 }
 
+/// A leg's joints: hip, knee, ankle, toe.
+fn joints(side: Side) -> [Joint; 4] {
+    match side {
+        Side::Near => [
+            Joint::NearHip,
+            Joint::NearKnee,
+            Joint::NearAnkle,
+            Joint::NearToe,
+        ],
+        Side::Far => [
+            Joint::FarHip,
+            Joint::FarKnee,
+            Joint::FarAnkle,
+            Joint::FarToe,
+        ],
+    }
+}
+
 /// The leg's angles at one key.
 fn leg(pose: &Pose, side: Side) -> [f32; 3] {
     bones(side).map(|b| pose.angle(b))
@@ -78,10 +109,7 @@ fn leg(pose: &Pose, side: Side) -> [f32; 3] {
 /// How far the foot of `side` is above the floor under it, px (the lower
 /// of its toe and ankle).
 fn clearance(rig: &Anatomy, pose: &Pose, side: Side) -> f32 {
-    let (ankle, toe) = match side {
-        Side::Near => (Joint::NearAnkle, Joint::NearToe),
-        Side::Far => (Joint::FarAnkle, Joint::FarToe),
-    };
+    let [_, _, ankle, toe] = joints(side);
     let posed = rig.skeleton.forward(pose);
     [ankle, toe]
         .map(|j| {
@@ -185,10 +213,7 @@ fn fade(rig: &Anatomy, pose: &mut Pose, side: Side, toward: [f32; 3], w: f32) {
 /// A leg's hip and toe and the foot's direction on screen (ankle to
 /// toe), radians.
 fn planted_at(rig: &Anatomy, pose: &Pose, side: Side) -> (Vec2, Vec2, f32) {
-    let (hip, ankle, toe) = match side {
-        Side::Near => (Joint::NearHip, Joint::NearAnkle, Joint::NearToe),
-        Side::Far => (Joint::FarHip, Joint::FarAnkle, Joint::FarToe),
-    };
+    let [hip, _, ankle, toe] = joints(side);
     let posed = rig.skeleton.forward(pose);
     let (a, t) = (posed.joint(ankle), posed.joint(toe));
     (posed.joint(hip), t, screen_angle(t - a))
@@ -269,43 +294,112 @@ fn ease_planted(
 /// outside its range than it does, or the ankle would come within
 /// [`AIRBORNE`] of the floor). A planted ankle is the usual limit: its
 /// heel lift is what keeps it within its dorsiflexion (`Anatomy::plant`),
-/// so most stance snaps that remain are that lift settling.
+/// so most stance snaps that remain are that lift settling. Where the
+/// turn reads past a limit only because the hip is too low for the leg
+/// to straighten (a leg near full reach bends its knee fastest as its
+/// heel first rises, and the bent knee tilts the shank past the ankle's
+/// dorsiflexion), the body rises onto that toe instead, as little as
+/// suffices and at most [`RISE`] of the leg, the other leg solved again
+/// to its own toe if it stands.
 fn pitch_toward(rig: &Anatomy, pose: &mut Pose, side: Side, toward: f32, w: f32) {
-    let (hip, toe, own) = planted_at(rig, pose, side);
-    let (ankle_j, knee_j) = match side {
-        Side::Near => (Joint::NearAnkle, Joint::NearKnee),
-        Side::Far => (Joint::FarAnkle, Joint::FarKnee),
-    };
+    let (_, toe, own) = planted_at(rig, pose, side);
     let posed = rig.skeleton.forward(pose);
-    let (knee0, ankle0) = (posed.joint(knee_j), posed.joint(ankle_j));
+    let ankle0 = posed.joint(joints(side)[2]);
     let foot = toe.distance(ankle0);
     let reach = (rig.thigh + rig.shin) * 0.999;
-    let (tw0, sw0) = (screen_angle(knee0 - hip), screen_angle(ankle0 - knee0));
-    let [b_thigh, b_shin, b_foot] = bones(side);
+    let was = [Side::Near, Side::Far].map(|s| rig.leg_excess(pose, s));
+    let other = match side {
+        Side::Near => Side::Far,
+        Side::Far => Side::Near,
+    };
+    // The other foot, if it stands: kept where it is as the pelvis rises.
+    let other_foot = (clearance(rig, pose, other) < AIRBORNE).then(|| {
+        let (_, _, dir) = planted_at(rig, pose, other);
+        (posed.joint(joints(other)[2]), dir)
+    });
     let mut w = w;
     for _ in 0..=GUARD_HALVINGS {
         let dir = lerp(own, toward, w);
         let ankle = toe - foot * Vec2::new(dir.cos(), -dir.sin());
         let lowest = ankle0.y.max(rig.floor_under(ankle) - AIRBORNE);
-        if hip.distance(ankle) <= reach && ankle.y <= lowest + 1e-3 {
-            let leg = super::ik::solve(hip, ankle, rig.thigh, rig.shin, rig.fwd);
-            let (tw, sw) = (
-                screen_angle(leg.knee - hip),
-                screen_angle(leg.ankle - leg.knee),
-            );
-            let (dt, ds, df) = (wrap(tw - tw0), wrap(sw - sw0), wrap(dir - own));
+        if ankle.y > lowest + 1e-3 {
+            w *= 0.5;
+            continue;
+        }
+        // The pose eased by `w` with the pelvis raised by `dy`, where
+        // both legs reach and read no further outside their ranges.
+        let eased = |dy: f32| -> Option<Pose> {
             let mut tried = *pose;
-            tried.set_angle(b_thigh, wrap(pose.angle(b_thigh) + dt));
-            tried.set_angle(b_shin, wrap(pose.angle(b_shin) + ds - dt));
-            tried.set_angle(b_foot, wrap(pose.angle(b_foot) + df - ds));
-            let (now, was) = (rig.leg_excess(&tried, side), rig.leg_excess(pose, side));
-            if no_further_out(now, was) {
-                *pose = tried;
+            tried.root.y -= dy;
+            solve_to(rig, &mut tried, side, ankle, dir, reach)?;
+            if dy > 0.0
+                && let Some((o_ankle, o_dir)) = other_foot
+            {
+                solve_to(rig, &mut tried, other, o_ankle, o_dir, reach)?;
+            }
+            [Side::Near, Side::Far]
+                .into_iter()
+                .enumerate()
+                .all(|(i, s)| no_further_out(rig.leg_excess(&tried, s), was[i]))
+                .then_some(tried)
+        };
+        if let Some(p) = eased(0.0) {
+            *pose = p;
+            return;
+        }
+        // The least rise that passes, by bisection, where the most does.
+        let most = RISE * reach;
+        if eased(most).is_some() {
+            let (mut lo, mut hi) = (0.0f32, most);
+            for _ in 0..RISE_STEPS {
+                let mid = 0.5 * (lo + hi);
+                if eased(mid).is_some() {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            if let Some(p) = eased(hi) {
+                *pose = p;
                 return;
             }
         }
         w *= 0.5;
     }
+}
+
+/// Sets the leg of `side` in `pose` so its ankle is at `ankle` and its
+/// foot points along `dir` on screen, solved by IK from its hip; `None`
+/// where the ankle is further than `reach` from the hip.
+fn solve_to(
+    rig: &Anatomy,
+    pose: &mut Pose,
+    side: Side,
+    ankle: Vec2,
+    dir: f32,
+    reach: f32,
+) -> Option<()> {
+    let [hip_j, knee_j, ankle_j, toe_j] = joints(side);
+    let posed = rig.skeleton.forward(pose);
+    let (hip, knee0, ankle0, toe0) = (
+        posed.joint(hip_j),
+        posed.joint(knee_j),
+        posed.joint(ankle_j),
+        posed.joint(toe_j),
+    );
+    if hip.distance(ankle) > reach {
+        return None;
+    }
+    let leg = super::ik::solve(hip, ankle, rig.thigh, rig.shin, rig.fwd);
+    let turned = |now: Vec2, was: Vec2| wrap(screen_angle(now) - screen_angle(was));
+    let dt = turned(leg.knee - hip, knee0 - hip);
+    let ds = turned(leg.ankle - leg.knee, ankle0 - knee0);
+    let df = wrap(dir - screen_angle(toe0 - ankle0));
+    let [b_thigh, b_shin, b_foot] = bones(side);
+    pose.set_angle(b_thigh, wrap(pose.angle(b_thigh) + dt));
+    pose.set_angle(b_shin, wrap(pose.angle(b_shin) + ds - dt));
+    pose.set_angle(b_foot, wrap(pose.angle(b_foot) + df - ds));
+    Some(())
 }
 
 /// Whether a leg whose joints read `now` outside their kept ranges reads

@@ -8,7 +8,7 @@
 //! `bar` for `doodle check`'s figures over the corpus, `dump FILE|SEED T0 T1`
 //! for the leg tracks' keys of one sketch.
 
-use doodle_character::Character;
+use doodle_character::{Character, Joint};
 use doodle_curves::AnyTrack;
 use doodle_segment::read_sketch;
 use doodle_sketch::Sketch;
@@ -30,7 +30,7 @@ fn main() {
     if args.iter().any(|a| a == "bar") {
         bar();
     }
-    if all || args.iter().any(|a| a == "spikes") {
+    if all || args.iter().any(|a| a == "spikes" || a == "held") {
         spikes(args.iter().any(|a| a == "list"));
     }
 }
@@ -102,7 +102,12 @@ fn bar() {
 }
 
 fn spikes(list: bool) {
-    let cases = corpus();
+    // `held`: the motion bar's held-out doodles, which nothing was tuned on.
+    let cases = if std::env::args().any(|a| a == "held") {
+        samples::held_out_corpus()
+    } else {
+        corpus()
+    };
     let mut by_kind: BTreeMap<String, usize> = BTreeMap::new();
     let mut by_track: BTreeMap<String, usize> = BTreeMap::new();
     let mut by_kind_track_u: BTreeMap<String, usize> = BTreeMap::new();
@@ -220,6 +225,25 @@ fn dump(file: &str, t0: f32, t1: f32) {
         if let Some(AnyTrack::Vec2(tr)) = anim.clip.tracks.get("root.position") {
             let p = tr.keys()[k].value;
             line += &format!("  root {:.1},{:.1}", p.x, p.y);
+        }
+        // The feet over the ground (y up): ankle and toe of each side.
+        let posed = anim
+            .character
+            .skeleton
+            .forward(&doodle_synth::Sampler::new(&anim.clip).pose(key.time));
+        let ground = anim.settings.ground;
+        for (a, t) in [
+            (Joint::FarAnkle, Joint::FarToe),
+            (Joint::NearAnkle, Joint::NearToe),
+        ] {
+            let (a, t) = (posed.joint(a), posed.joint(t));
+            line += &format!(
+                " | {:.0},{:.1} {:.0},{:.1}",
+                a.x,
+                ground - a.y,
+                t.x,
+                ground - t.y
+            );
         }
         println!("{line}");
     }

@@ -287,3 +287,35 @@ pub fn tuning_corpus() -> Vec<(String, Sketch)> {
     }
     cases
 }
+
+/// The hand of the motion bar's held-out doodles: faster, twice as
+/// unsteady, sheared and drifting, lifting the pen now and then; nothing
+/// in the synthesizer was tuned on it.
+pub fn held_out_hand() -> Variety {
+    Variety {
+        speed: (1.8, 8.0),
+        unsteadiness: 2.0,
+        shear: 0.25,
+        drift: 0.035,
+        lift_chance: 0.08,
+        ..Variety::default()
+    }
+}
+
+/// The motion bar's held-out doodles, named, in [`held_out_hand`]: four
+/// single gestures of each (kind, direction) of the vocabulary (seeds
+/// 80,000 + 10·i + k) and 200 mixed doodles (seeds 70,000–70,199).
+pub fn held_out_corpus() -> Vec<(String, Sketch)> {
+    let hand = held_out_hand();
+    let mut out = Vec::new();
+    for (i, g) in doodle::vocabulary().into_iter().enumerate() {
+        for k in 0..4 {
+            let seed = 80_000 + 10 * i as u64 + k;
+            out.push((format!("seed {seed}"), generated_with(seed, Some(g), &hand)));
+        }
+    }
+    for seed in 70_000..70_200 {
+        out.push((format!("seed {seed}"), generated_with(seed, None, &hand)));
+    }
+    out
+}
