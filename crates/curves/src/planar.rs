@@ -55,11 +55,30 @@ pub fn wrap_angle(a: f32) -> f32 {
 /// assert!((a[1] - (2.0 * std::f32::consts::PI - 3.0)).abs() < 1e-6);
 /// ```
 pub fn unwrap_angles(angles: &mut [f32]) {
-    for i in 1..angles.len() {
-        let step = angles[i] - angles[i - 1];
+    if let Some((first, rest)) = angles.split_first_mut() {
+        unwrap_angles_after(*first, rest);
+    }
+}
+
+/// [`unwrap_angles`] of `angles` after `prev`: the same as unwrapping
+/// `[prev, angles…]` (`prev` kept), without making that sequence.
+///
+/// ```
+/// use doodle_curves::planar::{unwrap_angles, unwrap_angles_after};
+/// let mut whole = [3.0_f32, -3.0, 3.1, -3.1];
+/// let mut after = [-3.0_f32, 3.1, -3.1];
+/// unwrap_angles(&mut whole);
+/// unwrap_angles_after(3.0, &mut after);
+/// assert_eq!(whole[1..], after);
+/// ```
+pub fn unwrap_angles_after(prev: f32, angles: &mut [f32]) {
+    let mut prev = prev;
+    for a in angles {
+        let step = *a - prev;
         if step.is_finite() {
-            angles[i] = angles[i - 1] + wrap_angle(step);
+            *a = prev + wrap_angle(step);
         }
+        prev = *a;
     }
 }
 
