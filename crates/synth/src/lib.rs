@@ -27,6 +27,7 @@ pub mod ik;
 pub mod library;
 pub mod limits;
 pub mod measure;
+mod par;
 mod pipeline;
 mod plan;
 mod reach;
@@ -41,7 +42,8 @@ pub use sampler::{Sampler, pose_at};
 
 use body::{Anatomy, Body, FootGoal};
 use doodle_character::{Bone, Character, Joint, Side};
-use doodle_curves::planar::{MAX_KEY_STEP, planar_quat_keys, unwrap_angles};
+use doodle_curves::monotone::Spacing;
+use doodle_curves::planar::{MAX_KEY_STEP, planar_quat_keys, unwrap_angles_after};
 use doodle_curves::{AnyTrack, Clip, Interp, Key, Track, smoothstep};
 use doodle_segment::Motion;
 use doodle_sketch::terrain::UNDER_TOLERANCE;
@@ -163,6 +165,35 @@ impl Carry {
     }
 }
 
+/// About how many keys a track is built from (`Track::new`: its checks,
+/// tangents and segments) in the time of one pose ([`Plan::pose`], some
+/// 10 k instructions): callgrind's counts at c03b8e7, 7.9 M for 17 tracks
+/// of 3,700 keys against 35 M for 3,700 poses. The weight of a track for
+/// [`par::map`].
+const KEYS_PER_POSE: usize = 80;
+
+/// Below this many keys (all the motions an [`Synth::extend`] is given,
+/// some 1.5 µs of poses each) the poses are worked out on the calling
+/// thread: starting and joining a thread costs some 30 µs on the 2-core VM,
+/// a third of what sharing out a one-second step's 60 keys saves.
+const MIN_PARALLEL_KEYS: f64 = 64.0;
+
+/// The most keys a track reserves room for at once (more grow as they
+/// come): 72 minutes at 60 keys a second.
+const MAX_RESERVED_KEYS: f64 = (1 << 18) as f64;
+
+/// One motion planned by [`Synth::extend`], and where its keys go.
+struct Planned<'a> {
+    plan: Plan<'a>,
+    times: Vec<f32>,
+    /// Whether the clip holds its last pose until the motion starts.
+    gap: bool,
+    span: Span,
+    /// The state and body the motion ends in.
+    state: State,
+    body: Body,
+}
+
 /// A motion's place in the clip.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Span {
@@ -276,88 +307,152 @@ impl Synth {
     /// Extends the clip by one motion (never changing it before the end of
     /// the previous one).
     pub fn append(&mut self, motion: &Motion) {
-        let s = self.settings;
-        let start = s.clip_time(motion.t0).max(self.state.t);
-        let end = s.clip_time(motion.t1).max(start + 1.0 / s.rate.max(1.0));
-        if start > self.state.t + 1e-6 {
-            // A gap: hold the pose until the motion starts.
-            self.hold_last();
-        }
-        // Keys on the clip's own grid of 1 / rate (so frames at the rate, or
-        // at any divisor of it, fall on keys), plus the motion's ends.
-        let rate = s.rate.max(1.0);
-        let first = (start * rate).floor() as i64 + 1;
-        let last = (end * rate).ceil() as i64 - 1;
-        let mut times = vec![start];
-        times.extend(
-            (first..=last)
-                .map(|k| k as f32 / rate)
-                .filter(|&t| t > start + 1e-4 && t < end - 1e-4),
-        );
-        times.push(end);
-        let mut plan = Plan::new(&self.rig, motion, self.state, start, end);
-        // The body carried over from where the last motion left it (see
-        // `Carry`), so no joint jumps where one motion meets the next.
-        plan.carry = Carry::between(&self.last_body, &plan.body_raw(start));
-        plan.carry.adapted =
-            self.rig.pose(&self.last_body).root - self.rig.pose(&plan.body(start)).root;
-        plan.prepare();
-        // A pause too is Hermite: it holds its pose with flat tangents, and
-        // what settles during it (the carried pelvis, the upper body
-        // blending in) moves smoothly instead of in steps.
-        let interp = Interp::Hermite;
-        // A pose that is not finite (a degenerate skeleton) keeps the last
-        // good one: the clip must always be valid.
-        // (The first sample stands whatever it is: there is no good one
-        // before it.)
-        let mut last = None;
-        self.last_body = plan.body(end);
-        let samples: Vec<(f32, doodle_character::Pose)> = times
-            .into_iter()
-            .map(|t| {
-                let pose = plan.pose(t);
-                if last.is_none()
-                    || pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite())
-                {
-                    last = Some(pose);
-                }
-                (t, last.unwrap_or(pose))
-            })
-            .collect();
-        let end_state = plan.end();
-        drop(plan);
-        let samples = self.eased(samples);
-        self.push_samples(&samples, interp, true);
-        self.state = end_state;
-        self.spans.push(Span {
-            kind: motion.kind,
-            start,
-            end,
-        });
+        self.extend(std::slice::from_ref(motion));
     }
 
-    /// The clip so far.
-    pub fn clip(&self) -> Clip {
-        let duration = self.state.t;
-        let mut clip = Clip::new(duration);
-        let track = |keys: &[Key<f32>]| {
-            AnyTrack::Scalar(Track::new(keys.to_vec()).expect("keys are in time order"))
+    /// Extends the clip by `motions`, in order: the same clip as appending
+    /// them one by one. Each motion is planned from where the last one left
+    /// the body, which needs no poses but the carry's; the poses at its
+    /// keys are then independent of each other and of later motions, and
+    /// are worked out on all the cores while the next motions are planned
+    /// and the keys of the last ones pushed ([`par::stream`]).
+    pub fn extend(&mut self, motions: &[Motion]) {
+        let s = self.settings;
+        let rate = s.rate.max(1.0);
+        // (The plans borrow their own copy of the rig: the keys are pushed
+        // into `self` while later motions are still being planned.)
+        let rig = self.rig.clone();
+        let mut state = self.state;
+        let mut last_body = self.last_body;
+        let keys: f64 = motions
+            .iter()
+            .map(|m| (m.t1 - m.t0) * s.speed * f64::from(rate))
+            .sum();
+        // Room for every key at once: grown key by key, the tracks
+        // reallocated and copied themselves a dozen times over a minute's
+        // doodle (3 M instructions of 59 M, callgrind).
+        // (Bounded: a file's times are not trusted to size an allocation.)
+        let room = keys.clamp(0.0, MAX_RESERVED_KEYS) as usize + 2 * motions.len();
+        self.position.keys.reserve(room);
+        self.angle.keys.reserve(room);
+        for (_, k) in &mut self.joints {
+            k.keys.reserve(room);
+        }
+        let produce = |i: usize| {
+            let motion = &motions[i];
+            let start = s.clip_time(motion.t0).max(state.t);
+            let end = s.clip_time(motion.t1).max(start + 1.0 / rate);
+            // A gap (the pose is held until the motion starts).
+            let gap = start > state.t + 1e-6;
+            // Keys on the clip's own grid of 1 / rate (so frames at the
+            // rate, or at any divisor of it, fall on keys), plus the
+            // motion's ends.
+            let first = (start * rate).floor() as i64 + 1;
+            let last = (end * rate).ceil() as i64 - 1;
+            let mut times = vec![start];
+            times.extend(
+                (first..=last)
+                    .map(|k| k as f32 / rate)
+                    .filter(|&t| t > start + 1e-4 && t < end - 1e-4),
+            );
+            times.push(end);
+            let mut plan = Plan::new(&rig, motion, state, start, end);
+            // The body carried over from where the last motion left it
+            // (see `Carry`), so no joint jumps where one motion meets the
+            // next.
+            plan.carry = Carry::between(&last_body, &plan.body_raw(start));
+            plan.carry.adapted = rig.pose(&last_body).root - rig.pose(&plan.body(start)).root;
+            plan.prepare();
+            last_body = plan.body(end);
+            state = plan.end();
+            let span = Span {
+                kind: motion.kind,
+                start,
+                end,
+            };
+            Planned {
+                plan,
+                times,
+                gap,
+                span,
+                state,
+                body: last_body,
+            }
         };
-        clip.tracks.insert(
-            tracks::ROOT_POSITION.into(),
-            AnyTrack::Vec2(Track::new(self.position.keys.clone()).expect("keys are in time order")),
+        let consume = |planned: &Planned, poses: Vec<doodle_character::Pose>| {
+            if planned.gap {
+                self.hold_last();
+            }
+            // A pose that is not finite (a degenerate skeleton) keeps the
+            // last good one: the clip must always be valid. (The first
+            // sample stands whatever it is: there is no good one before
+            // it.)
+            let mut last = None;
+            let samples: Vec<(f32, doodle_character::Pose)> = planned
+                .times
+                .iter()
+                .zip(poses)
+                .map(|(&t, pose)| {
+                    if last.is_none()
+                        || pose.root.is_finite() && pose.angles.iter().all(|a| a.is_finite())
+                    {
+                        last = Some(pose);
+                    }
+                    (t, last.unwrap_or(pose))
+                })
+                .collect();
+            let samples = self.eased(samples);
+            // A pause too is Hermite: it holds its pose with flat
+            // tangents, and what settles during it (the carried pelvis, the
+            // upper body blending in) moves smoothly instead of in steps.
+            self.push_samples(&samples, Interp::Hermite, true);
+            self.state = planned.state;
+            self.last_body = planned.body;
+            self.spans.push(planned.span);
+        };
+        par::stream(
+            motions.len(),
+            keys >= MIN_PARALLEL_KEYS,
+            produce,
+            |planned| &planned.times,
+            |planned, &t| planned.plan.pose(t),
+            consume,
         );
-        clip.tracks
-            .insert(tracks::ROOT_ANGLE.into(), track(&self.angle.keys));
-        let rotation = rotation_keys(&self.angle.keys);
-        clip.tracks.insert(
-            tracks::ROOT_ROTATION.into(),
-            AnyTrack::Quat(Track::new(rotation).expect("keys are in time order")),
-        );
+    }
+
+    /// The clip so far: its tracks built on all the cores ([`par::map`]),
+    /// each from its own keys.
+    pub fn clip(&self) -> Clip {
+        enum Source<'a> {
+            Position,
+            Rotation,
+            Angle(&'a [Key<f32>]),
+        }
+        let mut named = vec![
+            (tracks::ROOT_POSITION, Source::Position),
+            (tracks::ROOT_ANGLE, Source::Angle(&self.angle.keys)),
+            (tracks::ROOT_ROTATION, Source::Rotation),
+        ];
         for (bone, keys) in &self.joints {
             if let Some(name) = angle_track(*bone) {
-                clip.tracks.insert(name.into(), track(&keys.keys));
+                named.push((name, Source::Angle(&keys.keys)));
             }
+        }
+        let weight = self.position.keys.len() / KEYS_PER_POSE;
+        let built = par::map(&named, weight, |(_, keys)| match keys {
+            Source::Position => AnyTrack::Vec2(
+                Track::new(self.position.keys.clone()).expect("keys are in time order"),
+            ),
+            Source::Rotation => AnyTrack::Quat(
+                Track::new(rotation_keys(&self.angle.keys)).expect("keys are in time order"),
+            ),
+            Source::Angle(keys) => {
+                AnyTrack::Scalar(Track::new(keys.to_vec()).expect("keys are in time order"))
+            }
+        });
+        let mut clip = Clip::new(self.state.t);
+        for ((name, _), track) in named.iter().zip(built) {
+            clip.tracks.insert((*name).into(), track);
         }
         clip
     }
@@ -430,21 +525,19 @@ impl Synth {
                     .is_some_and(|(k, s)| (k.time - s.0).abs() < 1e-6),
         );
         let times: Vec<f32> = samples.iter().map(|s| s.0).collect();
+        // (The joints share their times: spans and weights once for all.)
+        let spacing = Spacing::new(&times);
         let positions: Vec<Vec2> = samples.iter().map(|s| s.1.root).collect();
-        append(&mut self.position.keys, &times, &positions, interp, skip);
-        let unwrap = |keys: &Keys<f32>, raw: Vec<f32>| -> Vec<f32> {
-            let prev = keys.keys.last().map(|k| k.value);
-            let mut angles: Vec<f32> = prev.into_iter().chain(raw).collect();
-            unwrap_angles(&mut angles);
-            angles.split_off(usize::from(prev.is_some()))
-        };
+        append(&mut self.position.keys, &times, &spacing, &positions, interp, skip);
         let root: Vec<f32> = samples.iter().map(|s| s.1.angle(Bone::Torso)).collect();
         let root = unwrap_from(&self.angle, root, skip);
-        append(&mut self.angle.keys, &times, &root, interp, skip);
+        append(&mut self.angle.keys, &times, &spacing, &root, interp, skip);
         for (bone, keys) in &mut self.joints {
-            let raw: Vec<f32> = samples.iter().map(|s| s.1.angle(*bone)).collect();
-            let values = unwrap(keys, raw);
-            append(&mut keys.keys, &times, &values, interp, skip);
+            let mut values: Vec<f32> = samples.iter().map(|s| s.1.angle(*bone)).collect();
+            if let Some(prev) = keys.keys.last() {
+                unwrap_angles_after(prev.value, &mut values);
+            }
+            append(&mut keys.keys, &times, &spacing, &values, interp, skip);
         }
     }
 }
@@ -466,11 +559,17 @@ fn unwrap_from(keys: &Keys<f32>, raw: Vec<f32>, _skip: usize) -> Vec<f32> {
 /// tangent auto-clamped within these samples (Fritsch–Carlson: no
 /// overshoot between keys; one-sided at the ends), so a key's tangent never
 /// depends on a later motion.
-fn append<T>(keys: &mut Vec<Key<T>>, times: &[f32], values: &[T], interp: Interp, skip: usize)
-where
+fn append<T>(
+    keys: &mut Vec<Key<T>>,
+    times: &[f32],
+    spacing: &Spacing<f32>,
+    values: &[T],
+    interp: Interp,
+    skip: usize,
+) where
     T: doodle_curves::TrackValue,
 {
-    let tangents = doodle_curves::monotone::tangents(times, values);
+    let tangents = spacing.tangents(values);
     for i in skip..values.len() {
         keys.push(Key {
             time: times[i],
@@ -557,9 +656,7 @@ pub fn synthesize_over(
     motions: &[Motion],
 ) -> Synth {
     let mut synth = Synth::over(character, settings, surface, start_y);
-    for m in motions {
-        synth.append(m);
-    }
+    synth.extend(motions);
     synth
 }
 

@@ -215,9 +215,7 @@ impl Pipeline {
             let synth = self.synth.get_or_insert_with(|| {
                 Synth::over(&self.character, self.settings, &self.surface, self.start_y)
             });
-            for m in &read[self.taken..] {
-                synth.append(m);
-            }
+            synth.extend(&read[self.taken..]);
             self.motions.extend_from_slice(&read[self.taken..]);
         } else {
             let mut motions = read.to_vec();

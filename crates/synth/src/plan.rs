@@ -13,8 +13,8 @@ use doodle_curves::{Curve, TimingCurve};
 use doodle_segment::Motion;
 use doodle_sketch::MotionKind;
 use glam::Vec2;
-use std::cell::OnceCell;
 use std::f32::consts::{PI, TAU};
+use std::sync::OnceLock;
 
 /// Where a motion leaves the body, for the next to start from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -367,8 +367,8 @@ pub struct Plan<'a> {
     /// fold's end and at the unfold's start ([`Plan::flip`]): the same at
     /// every key of the flip, so worked out once, when first asked (each
     /// is a pose and its forward kinematics).
-    flip_ends: OnceCell<[Vec2; 2]>,
-    flip_tucks: OnceCell<[(Body, Posed); 2]>,
+    flip_ends: OnceLock<[Vec2; 2]>,
+    flip_tucks: OnceLock<[(Body, Posed); 2]>,
 }
 
 impl<'a> Plan<'a> {
@@ -453,8 +453,8 @@ impl<'a> Plan<'a> {
             toe_off: None,
             takeoff: [None; 2],
             gather: [None; 2],
-            flip_ends: OnceCell::new(),
-            flip_tucks: OnceCell::new(),
+            flip_ends: OnceLock::new(),
+            flip_tucks: OnceLock::new(),
         };
         plan.release = plan.find_release();
         plan
