@@ -81,8 +81,8 @@ where
     out
 }
 
-/// One batch of a [`stream`], published: its items' results, each worked
-/// out once by whichever thread gets to it first.
+/// One batch of a [`stream`], published: its items' results, each kept by
+/// whichever thread worked it out first.
 struct Published<B, R> {
     batch: B,
     /// The next item no thread has taken yet.
@@ -100,7 +100,11 @@ impl<B, R> Published<B, R> {
                 return;
             }
             for (i, item) in items.iter().enumerate().skip(start).take(STREAM_CHUNK) {
-                self.done[i].get_or_init(|| work(&self.batch, item));
+                if self.done[i].get().is_none() {
+                    // (Another thread may have set it meanwhile: the same
+                    // result, dropped.)
+                    let _ = self.done[i].set(work(&self.batch, item));
+                }
             }
         }
     }
@@ -175,13 +179,15 @@ pub(crate) fn stream<B, I, R>(
             };
             let items = items(&p.batch);
             p.take(items, &work);
-            // What another core still works on is waited for; what it took
-            // but has not begun is worked out here.
+            // What another core took but has not finished is worked out
+            // here as well, never waited for: a core descheduled in the
+            // middle of a pose (another build running) does not hold up
+            // the keys.
             let results = p
                 .done
                 .iter()
                 .zip(items)
-                .map(|(d, i)| d.get_or_init(|| work(&p.batch, i)).clone())
+                .map(|(d, i)| d.get().cloned().unwrap_or_else(|| work(&p.batch, i)))
                 .collect();
             consume(&p.batch, results);
         }
