@@ -2,16 +2,17 @@
 //!
 //! The bar (issue 14): under 5 ms, and under 0.5 µs, on the idle 2-core
 //! AMD EPYC VM, measured with `cargo bench --bench synth -- --warm-up-time 1
-//! --measurement-time 3`. Not met. Idle at 61a8c1b: 11.8–15.5 ms and
-//! 337–414 ns. The third round (synth-speed3, against 61a8c1b), the two
-//! bench binaries run in turn three times each at load average 2.5–2.8
-//! (another build running): 16.8–19.5 ms → 13.7–16.8 ms (medians 18.0 →
-//! 14.8 ms); a frame's pose, its code unchanged, 0.59–0.79 µs both. The load
-//! moves the times from run to run; callgrind's counts it does not: a
-//! synthesis and its clip 72.8 M → 59.0 M instructions (114.5 M at e776582,
-//! before the first round), a frame's pose 2,967 (3,480 before the second).
-//! `docs/motion.md`, "What is left", says what the third round removed
-//! and where the time goes now; the earlier rounds' accounts are in this
+//! --measurement-time 3`. Not met. The fourth round (synth-speed4, against
+//! c03b8e7) puts the poses and the clip's tracks on both cores, the exports
+//! the same to the byte. The two bench binaries in turn, three runs each,
+//! at load average 0.6–1.0: 11.0–13.9 ms → 6.8–7.1 ms (medians 12.4 →
+//! 6.9 ms); a frame's pose, its code unchanged, 368–535 ns and 375–512 ns.
+//! At load 3.3–3.7 (another build on both cores) there is no second core
+//! to use and the two are alike (13.5–16.5 ms, 14.5–15.1 ms). Callgrind's
+//! count over all threads, 63.8 M → 62.1 M instructions a synthesis and
+//! its clip (59.0 M by the third round's count, 72.8 M at 61a8c1b, 114.5 M
+//! at e776582); a frame's pose 2,967. `docs/motion.md`, "What is left",
+//! says where the time goes now; the earlier rounds' accounts are in this
 //! file's history.
 
 use criterion::{Criterion, criterion_group, criterion_main};

@@ -528,7 +528,14 @@ impl Synth {
         // (The joints share their times: spans and weights once for all.)
         let spacing = Spacing::new(&times);
         let positions: Vec<Vec2> = samples.iter().map(|s| s.1.root).collect();
-        append(&mut self.position.keys, &times, &spacing, &positions, interp, skip);
+        append(
+            &mut self.position.keys,
+            &times,
+            &spacing,
+            &positions,
+            interp,
+            skip,
+        );
         let root: Vec<f32> = samples.iter().map(|s| s.1.angle(Bone::Torso)).collect();
         let root = unwrap_from(&self.angle, root, skip);
         append(&mut self.angle.keys, &times, &spacing, &root, interp, skip);
