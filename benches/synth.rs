@@ -6,7 +6,9 @@
 //! c03b8e7) puts the poses and the clip's tracks on both cores, the exports
 //! the same to the byte. The two bench binaries in turn, three runs each,
 //! at load average 0.6–1.0: 11.0–13.9 ms → 6.8–7.1 ms (medians 12.4 →
-//! 6.9 ms); a frame's pose, its code unchanged, 368–535 ns and 375–512 ns.
+//! 6.9 ms), and again at load 1.0–1.4: 13.9–14.9 ms → 6.6–8.5 ms
+//! (medians 14.8 → 7.7 ms); a frame's pose, its code unchanged, 368–579 ns
+//! and 375–555 ns.
 //! At load 3.3–3.7 (another build on both cores) there is no second core
 //! to use and the two are alike (13.5–16.5 ms, 14.5–15.1 ms). Callgrind's
 //! count over all threads, 63.8 M → 62.1 M instructions a synthesis and
