@@ -9,6 +9,11 @@
 //! 6.9 ms), and again at load 1.0–1.4: 13.9–14.9 ms → 6.6–8.5 ms
 //! (medians 14.8 → 7.7 ms); a frame's pose, its code unchanged, 368–579 ns
 //! and 375–555 ns.
+//! On main with the stance-snap rise merged (cb3d701), alternating with
+//! c03b8e7 at load 1.05–1.14: 12.0–14.6 ms → 7.1–8.1 ms (medians 12.6 →
+//! 7.6 ms), a frame's pose 504–552 ns and 380–570 ns. Pinned to one core
+//! (`taskset -c 0`) a synthesis takes 9–12 ms, so both cores give about
+//! 1.75×.
 //! At load 3.3–3.7 (another build on both cores) there is no second core
 //! to use and the two are alike (13.5–16.5 ms, 14.5–15.1 ms). Callgrind's
 //! count over all threads, 63.8 M → 62.1 M instructions a synthesis and
