@@ -112,7 +112,11 @@ impl Prep {
                 }
                 let s_end = sq + d;
                 while self.next_s <= s_end {
-                    let u = (self.next_s - sq) / d;
+                    // (At most 1: far from the origin `next_s − sq` rounds
+                    // up past `d`, and a point timed after its sample put
+                    // the next point's time before it, a motion ending
+                    // before it started.)
+                    let u = ((self.next_s - sq) / d).min(1.0);
                     self.emit(Point {
                         pos: q.lerp(p, u),
                         t: tq + (s.t - tq) * u as f64,
