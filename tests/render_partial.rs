@@ -29,6 +29,25 @@ fn assert_same(a: &image::RgbaImage, b: &image::RgbaImage, at: &str) {
     assert_eq!(differ, 0, "{at}: {differ} pixels differ");
 }
 
+/// The frame at `t` of `film` drawn on `screen` as it changed, against
+/// the frame at `t` of `full` drawn whole on `whole`: the same pixels
+/// (`what` names the case in the message).
+fn assert_drawn_alike(
+    (film, screen): (&Film, &mut Offscreen),
+    (full, whole): (&Film, &mut Offscreen),
+    look: &Look,
+    t: f32,
+    what: &str,
+) {
+    let a = film
+        .frame(t, f32::INFINITY, look, |f| screen.render_changed(f))
+        .unwrap();
+    let b = full
+        .frame(t, f32::INFINITY, look, |f| whole.render(f))
+        .unwrap();
+    assert_same(&a, &b, &format!("{what} at t = {t}"));
+}
+
 #[test]
 fn a_partly_drawn_frame_is_the_whole_draw() {
     if common::gpu_skipped("a_partly_drawn_frame_is_the_whole_draw") {
@@ -53,13 +72,13 @@ fn a_partly_drawn_frame_is_the_whole_draw() {
         // Twice over the last frame too: a frame with nothing changed.
         for k in (0..=frames).chain([frames]) {
             let t = (k as f32 / 30.0).min(end);
-            let a = film_a
-                .frame(t, f32::INFINITY, &look, |f| partly.render_changed(f))
-                .unwrap();
-            let b = film_b
-                .frame(t, f32::INFINITY, &look, |f| whole.render(f))
-                .unwrap();
-            assert_same(&a, &b, &format!("{name} at t = {t}"));
+            assert_drawn_alike(
+                (&film_a, &mut partly),
+                (&film_b, &mut whole),
+                &look,
+                t,
+                name,
+            );
         }
         assert!(
             partly.partial_draws() as usize >= frames / 2,
@@ -123,13 +142,13 @@ fn a_remade_film_keeps_what_did_not_change() {
         .unwrap();
     let end = film.clip().duration;
     for t in [0.0, 0.5 * end, end] {
-        let a = film
-            .frame(t, f32::INFINITY, &look, |f| screen.render_changed(f))
-            .unwrap();
-        let b = full_film
-            .frame(t, f32::INFINITY, &look, |f| whole.render(f))
-            .unwrap();
-        assert_same(&a, &b, &format!("at t = {t}"));
+        assert_drawn_alike(
+            (&film, &mut screen),
+            (&full_film, &mut whole),
+            &look,
+            t,
+            "remade",
+        );
     }
 }
 
@@ -173,13 +192,13 @@ fn a_finished_stroke_is_drawn_where_it_lies() {
         .unwrap();
     let parts = screen.partial_draws();
     for (k, t) in [0.5 * end, 0.0, end].into_iter().enumerate() {
-        let a = film
-            .frame(t, f32::INFINITY, &look, |f| screen.render_changed(f))
-            .unwrap();
-        let b = full_film
-            .frame(t, f32::INFINITY, &look, |f| whole.render(f))
-            .unwrap();
-        assert_same(&a, &b, &format!("at t = {t}"));
+        assert_drawn_alike(
+            (&film, &mut screen),
+            (&full_film, &mut whole),
+            &look,
+            t,
+            "after the lift",
+        );
         assert_eq!(
             screen.partial_draws(),
             parts + k as u64 + 1,

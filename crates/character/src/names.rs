@@ -21,6 +21,14 @@ impl Side {
             Side::Far => "far",
         }
     }
+
+    /// The other side's copy.
+    pub const fn other(self) -> Side {
+        match self {
+            Side::Near => Side::Far,
+            Side::Far => Side::Near,
+        }
+    }
 }
 
 /// Declares a name enum in one list: the enum, `ALL` (in declaration

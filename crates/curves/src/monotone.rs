@@ -70,8 +70,8 @@ pub fn tangents<V: VectorSpace>(ts: &[V::Scalar], vs: &[V]) -> Vec<V> {
 
 /// Key times that several tracks share (a synthesized motion's joints),
 /// worked out once for all their [`tangents`]: each span's `1/h` and each
-/// interior key's weights of the harmonic mean. The same operations on the same numbers, so
-/// the same tangents, bit for bit.
+/// interior key's weights of the harmonic mean. The same operations on the
+/// same numbers, so the same tangents, bit for bit.
 ///
 /// ```
 /// use doodle_curves::monotone::{Spacing, tangents};

@@ -439,19 +439,13 @@ impl Anatomy {
         if !short(heel) {
             return Ok(heel);
         }
-        let (mut lo, mut hi) = (heel, top.max(heel));
+        let hi = top.max(heel);
         if short(hi) {
             return Err(hi);
         }
-        for _ in 0..PLANT_BISECTIONS {
-            let mid = 0.5 * (lo + hi);
-            if short(mid) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        Ok(hi)
+        Ok(super::search::least(heel, hi, PLANT_BISECTIONS, |l| {
+            !short(l)
+        }))
     }
 
     /// The ankle's reading of a leg from `hip` to a foot planted at `toe`

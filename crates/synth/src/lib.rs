@@ -32,6 +32,7 @@ mod pipeline;
 mod plan;
 mod reach;
 mod sampler;
+mod search;
 mod snap;
 mod swing;
 
@@ -537,7 +538,7 @@ impl Synth {
             skip,
         );
         let root: Vec<f32> = samples.iter().map(|s| s.1.angle(Bone::Torso)).collect();
-        let root = unwrap_from(&self.angle, root, skip);
+        let root = unwrap_from(&self.angle, root);
         append(&mut self.angle.keys, &times, &spacing, &root, interp, skip);
         for (bone, keys) in &mut self.joints {
             let mut values: Vec<f32> = samples.iter().map(|s| s.1.angle(*bone)).collect();
@@ -551,7 +552,7 @@ impl Synth {
 
 /// The root's angle is already continuous (flips add whole turns); only
 /// the first value is aligned with the last key.
-fn unwrap_from(keys: &Keys<f32>, raw: Vec<f32>, _skip: usize) -> Vec<f32> {
+fn unwrap_from(keys: &Keys<f32>, raw: Vec<f32>) -> Vec<f32> {
     let Some(last) = keys.keys.last().map(|k| k.value) else {
         return raw;
     };

@@ -110,13 +110,6 @@ fn idx(side: Side) -> usize {
     }
 }
 
-fn other(side: Side) -> Side {
-    match side {
-        Side::Near => Side::Far,
-        Side::Far => Side::Near,
-    }
-}
-
 /// The heel lift, degrees, at which the stance foot of a long step pushes
 /// off rather than rise further on its toe: short of the ankle's 50° of
 /// plantarflexion (`assets/limits.ron`), as a push-off is.
@@ -391,7 +384,7 @@ impl<'a> Plan<'a> {
         } else {
             rig.fwd
         };
-        let swing = other(start.lead);
+        let swing = start.lead.other();
         // A step ends with the pelvis between the feet, but never farther
         // from the landing foot than the leg reaches.
         let stance_ankle = start.feet[idx(start.lead)].ankle(rig).x;
@@ -616,16 +609,7 @@ impl<'a> Plan<'a> {
 
     /// The u at which the motion's progress reaches `s`.
     fn u_at(&self, s: f32) -> f32 {
-        let (mut lo, mut hi) = (0.0f32, 1.0f32);
-        for _ in 0..20 {
-            let mid = 0.5 * (lo + hi);
-            if self.progress(mid) < s {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        hi
+        super::search::least(0.0, 1.0, 20, |u| self.progress(u) >= s)
     }
 
     /// How high a step's swinging ankle rises under the hip, px.

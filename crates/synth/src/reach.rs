@@ -14,6 +14,7 @@
 use super::body::{Anatomy, Body, FootGoal, Planted};
 use super::limits::{Measure, Range};
 use super::measure::side_index;
+use super::search::least;
 use doodle_character::{Bone, Pose, Side, screen_angle, turn};
 use doodle_curves::planar::wrap_angle as wrap;
 use doodle_sketch::Link;
@@ -250,19 +251,13 @@ impl Anatomy {
         let most = ADAPT.sit * (self.thigh + self.shin);
         let cap = most * (excess / SIT_FULL_AT.to_radians()).min(1.0);
         let back = |d: f32| pelvis - Vec2::new(self.fwd * d.min(cap), 0.0);
-        let (mut lo, mut hi) = (0.0f32, most);
-        if self.dorsiflexion(body, back(hi), lean) > 0.0 {
-            return (self.rise_within(body, back(hi), lean), lean);
-        }
-        for _ in 0..ADAPT.steps {
-            let mid = 0.5 * (lo + hi);
-            if self.dorsiflexion(body, back(mid), lean) > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        (self.rise_within(body, back(hi), lean), lean)
+        let sits = |d: f32| self.dorsiflexion(body, back(d), lean) <= 0.0;
+        let d = if sits(most) {
+            least(0.0, most, ADAPT.steps as usize, sits)
+        } else {
+            most
+        };
+        (self.rise_within(body, back(d), lean), lean)
     }
 
     /// What sitting back left of a crouching body's dorsiflexion, taken up
@@ -288,19 +283,12 @@ impl Anatomy {
         if self.surface.is_some() || !self.heel_dorsiflexes(body, pelvis, lean) {
             return pelvis;
         }
-        let (mut lo, mut hi) = (0.0f32, ADAPT.rise * (self.thigh + self.shin));
-        if self.heel_dorsiflexes(body, up(hi), lean) {
-            return up(hi);
+        let most = ADAPT.rise * (self.thigh + self.shin);
+        let stands = |d: f32| !self.heel_dorsiflexes(body, up(d), lean);
+        if !stands(most) {
+            return up(most);
         }
-        for _ in 0..ADAPT.steps {
-            let mid = 0.5 * (lo + hi);
-            if self.heel_dorsiflexes(body, up(mid), lean) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        up(hi)
+        up(least(0.0, most, ADAPT.steps as usize, stands))
     }
 
     /// Whether a planted foot of `body`, the pelvis at `pelvis`, would
@@ -359,18 +347,10 @@ impl Anatomy {
         }
         let down = |d: f32| pelvis + Vec2::new(0.0, d);
         let most = ADAPT.drop * (self.thigh + self.shin);
-        let (mut lo, mut hi) = (0.0f32, most);
-        if self.overreach(body, down(hi), lean, planted) > 0.0 {
-            return (down(hi), lean);
+        let mut within = |d: f32| self.overreach(body, down(d), lean, planted) <= 0.0;
+        if !within(most) {
+            return (down(most), lean);
         }
-        for _ in 0..ADAPT.steps {
-            let mid = 0.5 * (lo + hi);
-            if self.overreach(body, down(mid), lean, planted) > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        (down(hi), lean)
+        (down(least(0.0, most, ADAPT.steps as usize, within)), lean)
     }
 }

@@ -83,22 +83,11 @@ fn lerp(a: f32, b: f32, w: f32) -> f32 {
     a + w * wrap(b - a)
 }
 
-/// A leg's joints: hip, knee, ankle, toe.
+/// A leg's joints: hip, knee, ankle, toe (where its three bones start
+/// and end).
 fn joints(side: Side) -> [Joint; 4] {
-    match side {
-        Side::Near => [
-            Joint::NearHip,
-            Joint::NearKnee,
-            Joint::NearAnkle,
-            Joint::NearToe,
-        ],
-        Side::Far => [
-            Joint::FarHip,
-            Joint::FarKnee,
-            Joint::FarAnkle,
-            Joint::FarToe,
-        ],
-    }
+    let [thigh, shank, foot] = bones(side);
+    [thigh.start(), thigh.end(), shank.end(), foot.end()]
 }
 
 /// The leg's angles at one key.
@@ -308,10 +297,7 @@ fn pitch_toward(rig: &Anatomy, pose: &mut Pose, side: Side, toward: f32, w: f32)
     let foot = toe.distance(ankle0);
     let reach = (rig.thigh + rig.shin) * 0.999;
     let was = [Side::Near, Side::Far].map(|s| rig.leg_excess(pose, s));
-    let other = match side {
-        Side::Near => Side::Far,
-        Side::Far => Side::Near,
-    };
+    let other = side.other();
     // The other foot, if it stands: kept where it is as the pelvis rises.
     let other_foot = (clearance(rig, pose, other) < AIRBORNE).then(|| {
         let (_, _, dir) = planted_at(rig, pose, other);
@@ -350,16 +336,8 @@ fn pitch_toward(rig: &Anatomy, pose: &mut Pose, side: Side, toward: f32, w: f32)
         // The least rise that passes, by bisection, where the most does.
         let most = RISE * reach;
         if eased(most).is_some() {
-            let (mut lo, mut hi) = (0.0f32, most);
-            for _ in 0..RISE_STEPS {
-                let mid = 0.5 * (lo + hi);
-                if eased(mid).is_some() {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
-            if let Some(p) = eased(hi) {
+            let rise = super::search::least(0.0, most, RISE_STEPS, |dy| eased(dy).is_some());
+            if let Some(p) = eased(rise) {
                 *pose = p;
                 return;
             }
